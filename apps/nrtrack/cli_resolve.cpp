@@ -1,0 +1,197 @@
+// cli_resolve.cpp — names and files to instances (see resolve.hpp).
+#include "resolve.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <charconv>
+#include <cmath>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <sstream>
+#include <unistd.h>
+
+namespace nrtrack::cli {
+
+namespace fs = std::filesystem;
+
+std::unique_ptr<plugins::Registry> open_registry(const Globals& globals) {
+  for (const auto& d : globals.plugin_dirs) {
+    std::error_code ec;
+    if (!fs::is_directory(d, ec)) throw Failure("--plugin-dir " + d + ": not a folder");
+  }
+  auto registry = std::make_unique<plugins::Registry>();
+  registry->load(plugins::Registry::search_path(globals.plugin_dirs));
+  return registry;
+}
+
+namespace {
+
+bool looks_like_file(const std::string& spec) {
+  return spec.find('/') != std::string::npos || spec.ends_with(".yaml") || spec.ends_with(".yml");
+}
+
+// A plugin error that names a parameter becomes "file:line: key 'k': message".
+[[noreturn]] void rethrow_with_origin(const plugins::PluginError& e, const config::ParamSet& p) {
+  if (!e.key.empty()) throw Failure(p.origin(e.key) + ": key '" + e.key + "': " + e.what());
+  throw Failure(e.what());
+}
+
+config::ParamSet configured(const nrtrack_plugin& plugin, const std::optional<config::ConfigFile>& file,
+                            const std::vector<std::string>& sets) {
+  config::ParamSet params(plugin);
+  try {
+    if (file) params.apply(*file);
+    for (const auto& s : sets) params.set(s);
+  } catch (const config::ConfigError& e) {
+    throw Failure(e.what());
+  }
+  return params;
+}
+
+std::optional<config::ConfigFile> load_config(const std::string& path) {
+  try {
+    return config::ConfigFile::load(path);
+  } catch (const config::ConfigError& e) {
+    throw Failure(e.what());
+  }
+}
+
+}  // namespace
+
+VehicleSetup make_vehicle(const plugins::Registry& registry, const std::string& spec,
+                          const std::vector<std::string>& sets) {
+  std::string path, plugin_name = spec;
+  if (looks_like_file(spec)) {
+    path = spec;
+  } else if (auto found = config::find_config(NRTRACK_KIND_VEHICLE, spec)) {
+    path = *found;
+  }
+  std::optional<config::ConfigFile> file;
+  if (!path.empty()) {
+    file = load_config(path);
+    plugin_name = file->plugin();
+    if (plugin_name.empty()) {
+      if (looks_like_file(spec))
+        throw Failure(path + ": missing 'plugin: <vehicle>' line naming the vehicle plugin");
+      plugin_name = spec;
+    }
+  }
+  const plugins::LoadedPlugin* plugin = nullptr;
+  try {
+    plugin = &registry.find(NRTRACK_KIND_VEHICLE, plugin_name);
+  } catch (const plugins::PluginError& e) {
+    throw Failure(file ? file->where("plugin") + ": " + e.what() : std::string(e.what()));
+  }
+  auto params = configured(*plugin->desc, file, sets);
+  try {
+    plugins::Vehicle v(*plugin, params.values());
+    spdlog::debug("vehicle '{}' from {}", plugin_name, path.empty() ? "plugin defaults" : path);
+    return VehicleSetup{spec, path, std::move(params), std::move(v)};
+  } catch (const plugins::PluginError& e) {
+    rethrow_with_origin(e, params);
+  }
+}
+
+ControllerSetup make_controller(const plugins::Registry& registry, const std::string& name,
+                                const std::string& config_path,
+                                const std::vector<std::string>& sets, const VehicleSetup& model) {
+  std::string path = config_path;
+  std::optional<config::ConfigFile> file;
+  std::string plugin_name = name;
+  if (!path.empty()) {
+    file = load_config(path);
+    if (!file->plugin().empty()) {
+      if (!name.empty() && file->plugin() != name)
+        throw Failure(file->where("plugin") + ": config is for controller '" + file->plugin() +
+                      "', not '" + name + "'");
+      plugin_name = file->plugin();
+    }
+  }
+  const plugins::LoadedPlugin* plugin = nullptr;
+  try {
+    plugin = &registry.find(NRTRACK_KIND_CONTROLLER, plugin_name);
+  } catch (const plugins::PluginError& e) {
+    throw Failure(e.what());
+  }
+  if (!plugin->supports(model.vehicle.name()))
+    throw Failure("controller '" + plugin_name + "' does not support vehicle '" +
+                  model.vehicle.name() + "' (it supports: " + plugin->desc->supported_vehicles +
+                  ")");
+  if (path.empty()) {
+    if (auto found = config::find_config(NRTRACK_KIND_CONTROLLER, plugin_name, model.vehicle.name())) {
+      path = *found;
+      file = load_config(path);
+    } else {
+      spdlog::warn("no config for controller '{}' on '{}' found; using the plugin's defaults",
+                   plugin_name, model.vehicle.name());
+    }
+  }
+  auto params = configured(*plugin->desc, file, sets);
+  try {
+    plugins::Controller c(*plugin, params.values(), model.vehicle);
+    spdlog::debug("controller '{}' from {}", plugin_name, path.empty() ? "plugin defaults" : path);
+    return ControllerSetup{path, std::move(params), std::move(c)};
+  } catch (const plugins::PluginError& e) {
+    rethrow_with_origin(e, params);
+  }
+}
+
+std::unique_ptr<trajectory::Trajectory> make_trajectory(const std::string& spec,
+                                                        const std::string& vehicle_set,
+                                                        const trajectory::Options& options) {
+  try {
+    if (spec.find('.') != std::string::npos && (spec.ends_with(".yaml") || spec.ends_with(".yml") ||
+                                                spec.ends_with(".csv")))
+      return trajectory::load_file(spec);
+    const auto slash = spec.find('/');
+    if (slash != std::string::npos)
+      return trajectory::make(spec.substr(0, slash), spec.substr(slash + 1), options);
+    return trajectory::make(vehicle_set, spec, options);
+  } catch (const trajectory::TrajectoryError& e) {
+    throw Failure(e.what());
+  }
+}
+
+std::vector<double> parse_numbers(const std::string& text, size_t n, const std::string& what) {
+  std::vector<double> out;
+  std::stringstream s(text);
+  std::string item;
+  while (std::getline(s, item, ',')) {
+    const auto b = item.find_first_not_of(" \t");
+    const auto e = item.find_last_not_of(" \t");
+    if (b == std::string::npos) throw Failure(what + ": empty element in '" + text + "'");
+    item = item.substr(b, e - b + 1);
+    double v = 0;
+    auto [p, ec] = std::from_chars(item.data(), item.data() + item.size(), v);
+    if (ec != std::errc() || p != item.data() + item.size() || !std::isfinite(v))
+      throw Failure(what + ": '" + item + "' is not a number");
+    out.push_back(v);
+  }
+  if (n && out.size() != n)
+    throw Failure(what + ": expected " + std::to_string(n) + " comma-separated values, got " +
+                  std::to_string(out.size()));
+  return out;
+}
+
+void write_file_atomically(const std::string& path, const std::string& text) {
+  const fs::path target(path);
+  const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  std::string tmpl = (dir / (target.filename().string() + ".tmp-XXXXXX")).string();
+  const int fd = mkstemp(tmpl.data());
+  if (fd < 0) throw Failure(path + ": cannot write (" + std::strerror(errno) + ")", kOutputFailed);
+  FILE* f = fdopen(fd, "wb");
+  bool ok = f && std::fwrite(text.data(), 1, text.size(), f) == text.size();
+  ok = f && std::fflush(f) == 0 && ok;
+  ok = f && std::fclose(f) == 0 && ok;
+  if (!f) ::close(fd);
+  std::error_code ec;
+  if (ok) fs::rename(tmpl, target, ec);
+  if (!ok || ec) {
+    fs::remove(tmpl, ec);
+    throw Failure(path + ": cannot write", kOutputFailed);
+  }
+}
+
+}  // namespace nrtrack::cli

@@ -1,0 +1,131 @@
+// cmd_bench.cpp — `nrtrack bench`: time each controller's step on states of a real closed-loop
+// run, and compare with NR.
+#include "json_writer.hpp"
+#include "resolve.hpp"
+
+#include <nrtrack/metrics/metrics.hpp>
+#include <nrtrack/sim/simulator.hpp>
+
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <map>
+
+namespace nrtrack::cli {
+namespace {
+
+struct BenchOptions {
+  std::vector<std::string> vehicles{"blimp", "quadrotor"};
+  std::vector<std::string> controllers;  // empty: every controller supporting the vehicle
+  std::string trajectory = "circle_horz";
+  std::vector<std::string> sets;
+  std::string config;
+  int steps = 10000;
+  int warmup = 500;
+  bool json = false;
+};
+
+struct BenchRow {
+  std::string vehicle, controller;
+  metrics::Compute stats;
+};
+
+BenchRow bench_one(const plugins::Registry& registry, const VehicleSetup& vehicle,
+                   const std::string& controller, const BenchOptions& o) {
+  auto ctrl = make_controller(registry, controller, o.config, o.sets, vehicle);
+  auto traj = make_trajectory(o.trajectory, vehicle.vehicle.info().trajectory_set, {});
+  // States from a closed-loop run of this controller, so warm starts see consecutive states.
+  sim::Options sopt;
+  const auto run = sim::simulate(vehicle.vehicle, ctrl.controller, *traj, sopt);
+  if (run.log.rows() < 2) throw Failure("bench: the closed-loop run produced no states", kRunFailed);
+  const auto ref = sim::as_reference(*traj);
+  const int nx = vehicle.vehicle.nx(), nu = vehicle.vehicle.nu();
+  std::vector<double> u(nu);
+  std::vector<double> samples;
+  samples.reserve(o.steps);
+  const size_t rows = run.log.rows();
+  std::string error;
+  for (int i = 0; i < o.warmup + o.steps; ++i) {
+    const size_t k = static_cast<size_t>(i) % rows;
+    const double* x = &run.log.x[k * nx];
+    if (k == 0) ctrl.controller.reset(run.log.t[0], x, &run.log.u[0]);
+    const auto start = std::chrono::steady_clock::now();
+    const bool ok = ctrl.controller.step(run.log.t[k], x, ref, u.data(), &error);
+    const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                        std::chrono::steady_clock::now() - start).count();
+    if (!ok) throw Failure("bench: " + controller + " failed: " + error, kRunFailed);
+    if (i >= o.warmup) samples.push_back(1e-3 * static_cast<double>(ns));
+  }
+  auto stats = metrics::compute(std::move(samples), 1e6 * ctrl.controller.period());
+  return {vehicle.vehicle.name(), controller, stats};
+}
+
+void run(const BenchOptions& o, const Globals& g) {
+  if (o.steps <= 0 || o.warmup < 0) throw Failure("--steps must be positive and --warmup >= 0");
+  auto registry = open_registry(g);
+  std::vector<BenchRow> rows;
+  for (const auto& vname : o.vehicles) {
+    auto vehicle = make_vehicle(*registry, vname);
+    std::vector<std::string> ctrls = o.controllers;
+    if (ctrls.empty())
+      for (const auto& p : registry->plugins())
+        if (p.desc->kind == NRTRACK_KIND_CONTROLLER && p.supports(vehicle.vehicle.name()))
+          ctrls.emplace_back(p.desc->name);
+    for (const auto& c : ctrls) {
+      spdlog::info("bench: {} on {} ({} steps)", c, vname, o.steps);
+      rows.push_back(bench_one(*registry, vehicle, c, o));
+    }
+  }
+  std::map<std::string, double> nr_median;
+  for (const auto& r : rows)
+    if (r.controller == "nr") nr_median[r.vehicle] = r.stats.median_us;
+  if (o.json) {
+    JsonWriter j;
+    j.begin_array();
+    for (const auto& r : rows) {
+      j.begin_object().field("vehicle", r.vehicle).field("controller", r.controller)
+          .field("steps", r.stats.samples).field("mean_us", r.stats.mean_us)
+          .field("median_us", r.stats.median_us).field("p99_us", r.stats.p99_us)
+          .field("max_us", r.stats.max_us).field("deadline_misses", r.stats.deadline_misses);
+      if (nr_median.count(r.vehicle) && nr_median[r.vehicle] > 0)
+        j.field("ratio_to_nr", r.stats.median_us / nr_median[r.vehicle]);
+      j.end_object();
+    }
+    j.end_array();
+    std::cout << j.str() << "\n";
+    return;
+  }
+  std::printf("%-10s %-10s %8s %11s %11s %11s %11s %9s\n", "vehicle", "controller", "steps",
+              "median us", "mean us", "p99 us", "max us", "vs NR");
+  for (const auto& r : rows) {
+    char ratio[32] = "-";
+    if (nr_median.count(r.vehicle) && nr_median[r.vehicle] > 0)
+      std::snprintf(ratio, sizeof ratio, "%.1fx", r.stats.median_us / nr_median[r.vehicle]);
+    std::printf("%-10s %-10s %8zu %11.2f %11.2f %11.2f %11.2f %9s\n", r.vehicle.c_str(),
+                r.controller.c_str(), r.stats.samples, r.stats.median_us, r.stats.mean_us,
+                r.stats.p99_us, r.stats.max_us, ratio);
+  }
+}
+
+const Registration reg{"bench", 30, [](CLI::App& parent, Globals& g) {
+  auto o = std::make_shared<BenchOptions>();
+  auto* cmd = parent.add_subcommand("bench", "Time controller steps (median, p99, max) and compare with NR");
+  cmd->add_option("--vehicle", o->vehicles, "Vehicles to bench (repeatable)")->capture_default_str();
+  cmd->add_option("--controller", o->controllers,
+                  "Controllers to bench (repeatable; default: every one supporting the vehicle)");
+  cmd->add_option("--trajectory,-t", o->trajectory, "Trajectory whose closed-loop states are used")
+      ->capture_default_str();
+  cmd->add_option("--config", o->config, "Controller YAML (default: the installed paper config)")
+      ->type_name("FILE");
+  cmd->add_option("--set", o->sets, "Override a controller parameter")->type_name("KEY=VALUE");
+  cmd->add_option("--steps", o->steps, "Timed steps per controller")->capture_default_str();
+  cmd->add_option("--warmup", o->warmup, "Untimed steps first")->capture_default_str();
+  cmd->add_flag("--json", o->json,
+                "Print [{vehicle, controller, steps, mean_us, median_us, p99_us, max_us}]");
+  cmd->callback([o, &g] { run(*o, g); });
+}};
+
+}  // namespace
+}  // namespace nrtrack::cli

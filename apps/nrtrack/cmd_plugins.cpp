@@ -1,0 +1,116 @@
+// cmd_plugins.cpp — `nrtrack plugins`: what was found on the search path, and each plugin's
+// parameters.
+#include "json_writer.hpp"
+#include "resolve.hpp"
+
+#include <cstdio>
+#include <iostream>
+
+namespace nrtrack::cli {
+namespace {
+
+struct PluginsOptions {
+  bool json = false;
+  bool params = false;
+};
+
+std::string kind_text(nrtrack_kind k) { return k == NRTRACK_KIND_VEHICLE ? "vehicle" : "controller"; }
+
+std::string defaults_text(const nrtrack_param_spec& s) {
+  std::string out;
+  std::vector<std::string> choices;
+  if (s.choices) {
+    std::string c = s.choices;
+    size_t start = 0;
+    while (true) {
+      const auto bar = c.find('|', start);
+      choices.push_back(c.substr(start, bar - start));
+      if (bar == std::string::npos) break;
+      start = bar + 1;
+    }
+  }
+  for (int i = 0; i < s.default_count; ++i) {
+    char buf[32];
+    const double v = s.defaults[i];
+    if (s.type == NRTRACK_PARAM_BOOL) std::snprintf(buf, sizeof buf, "%s", v != 0 ? "true" : "false");
+    else if (s.type == NRTRACK_PARAM_CHOICE && v >= 0 && v < choices.size())
+      std::snprintf(buf, sizeof buf, "%s", choices[static_cast<size_t>(v)].c_str());
+    else std::snprintf(buf, sizeof buf, "%g", v);
+    out += (i ? ", " : "") + std::string(buf);
+  }
+  return s.default_count > 1 ? "[" + out + "]" : out;
+}
+
+void run(const PluginsOptions& o, const Globals& g) {
+  auto registry = open_registry(g);
+  if (o.json) {
+    JsonWriter j;
+    j.begin_array();
+    for (const auto& p : registry->plugins()) {
+      j.begin_object()
+          .field("name", p.desc->name)
+          .field("kind", kind_text(p.desc->kind))
+          .field("version", p.desc->version)
+          .field("path", p.path)
+          .field("description", p.desc->description ? p.desc->description : "");
+      if (p.desc->kind == NRTRACK_KIND_CONTROLLER)
+        j.field("supported_vehicles", p.desc->supported_vehicles);
+      else
+        j.field("nx", p.desc->vehicle->nx).field("nu", p.desc->vehicle->nu);
+      j.key("params").begin_array();
+      for (int i = 0; i < p.desc->param_count; ++i) {
+        const auto& s = p.desc->params[i];
+        j.begin_object().field("key", s.key).field("unit", s.unit ? s.unit : "")
+            .field("count", s.count).field("help", s.help ? s.help : "");
+        j.key("default").begin_array();
+        for (int k = 0; k < s.default_count; ++k) j.value(s.defaults[k]);
+        j.end_array().end_object();
+      }
+      j.end_array().end_object();
+    }
+    j.end_array();
+    std::cout << j.str() << "\n";
+    return;
+  }
+  if (registry->plugins().empty()) {
+    std::cout << "No plugins found. Searched:\n";
+    for (const auto& d : plugins::Registry::search_path(g.plugin_dirs)) std::cout << "  " << d << "\n";
+  }
+  for (nrtrack_kind kind : {NRTRACK_KIND_VEHICLE, NRTRACK_KIND_CONTROLLER}) {
+    bool header = false;
+    for (const auto& p : registry->plugins()) {
+      if (p.desc->kind != kind) continue;
+      if (!header) {
+        std::printf("%s:\n", kind == NRTRACK_KIND_VEHICLE ? "Vehicles" : "Controllers");
+        header = true;
+      }
+      std::string extra = kind == NRTRACK_KIND_CONTROLLER
+                              ? std::string("vehicles: ") + p.desc->supported_vehicles
+                              : "nx " + std::to_string(p.desc->vehicle->nx) + ", nu " +
+                                    std::to_string(p.desc->vehicle->nu);
+      std::printf("  %-12s %-8s %-26s %s\n", p.desc->name, p.desc->version, extra.c_str(),
+                  p.path.c_str());
+      if (p.desc->description) std::printf("  %-12s %s\n", "", p.desc->description);
+      if (o.params) {
+        for (int i = 0; i < p.desc->param_count; ++i) {
+          const auto& s = p.desc->params[i];
+          std::printf("      %-28s %-10s default %s\n", s.key, s.unit && *s.unit ? s.unit : "-",
+                      defaults_text(s).c_str());
+          if (s.help && *s.help) std::printf("      %-28s %s\n", "", s.help);
+        }
+      }
+    }
+  }
+  for (const auto& s : registry->skipped()) std::printf("Skipped %s: %s\n", s.path.c_str(), s.reason.c_str());
+}
+
+const Registration reg{"plugins", 50, [](CLI::App& parent, Globals& g) {
+  auto o = std::make_shared<PluginsOptions>();
+  auto* cmd = parent.add_subcommand("plugins", "List the vehicle and controller plugins found on the search path");
+  cmd->add_flag("--json", o->json, "Print a JSON array of {name, kind, version, path, params, ...}");
+  cmd->add_flag("--params", o->params, "Also list every plugin's parameters with units and defaults");
+  cmd->callback([o, &g] { run(*o, g); });
+}};
+
+}  // namespace
+}  // namespace nrtrack::cli

@@ -1,0 +1,10 @@
+# The miniature blimp of the paper (blimp_spec.md §1.2). Every key is optional; these are the
+# plugin's defaults, written out so they are easy to change.
+plugin: blimp
+m_rb: 0.1249                 # kg, rigid-body mass
+i_rb: 0.005821               # kg m^2, inertia about the CG (x = y = z)
+added_mass: [0.0466, 0.0466, 0.0545, 0.0, 0.0, 0.0]
+damping: [0.0125, 0.0125, 0.0480, 0.000862, 0.000862, 0.000862]
+r_z: 0.05                    # m, CG below the centre of buoyancy
+thrust_lever: 0.245          # m, as the authors apply it (see docs/models.md)
+g: 9.8                       # m/s^2

@@ -1,0 +1,6 @@
+# Quadrotor hardware: Holybro X500 V2 as the paper's NR modelled it (quad_spec.md §1). The
+# authors' MPC used 2.0 kg for the same vehicle and the logged hover throttle suggests 2.0-2.2 kg
+# effective; 1.75 kg is what NR used, so it is the default here.
+plugin: quadrotor
+mass: 1.75     # kg
+g: 9.806       # m/s^2

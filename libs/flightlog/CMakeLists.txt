@@ -1,0 +1,19 @@
+# Flight-log readers for `replay`: the paper's blimp and quadrotor CSVs, nrtrack logs and any CSV
+# through a YAML column mapping, all into a FlightLog (a RunLog plus the producer's details).
+add_library(nrtrack_flightlog STATIC
+  src/flight_log.cpp
+  src/csv_records.cpp
+  src/csv_table.cpp
+  src/format_detection.cpp
+  src/blimp_csv_reader.cpp
+  src/quad_csv_reader.cpp
+  src/nrtrack_log_reader.cpp
+  src/column_mapping.cpp
+  src/mapped_csv_reader.cpp
+  src/throttle_map.cpp)
+add_library(nrtrack::flightlog ALIAS nrtrack_flightlog)
+target_include_directories(nrtrack_flightlog PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(nrtrack_flightlog PUBLIC nrtrack::runlog PRIVATE yaml-cpp)
+target_compile_features(nrtrack_flightlog PUBLIC cxx_std_20)

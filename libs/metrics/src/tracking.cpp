@@ -1,0 +1,83 @@
+// tracking.cpp — tracking errors of a RunLog against its reference columns.
+#include <nrtrack/metrics/metrics.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace nrtrack::metrics {
+
+double wrap_angle(double a) {
+  if (!std::isfinite(a)) return a;
+  // remainder() gives [-pi, pi]; -pi is moved to +pi so the interval is (-pi, pi].
+  double w = std::remainder(a, 2.0 * std::numbers::pi);
+  if (w <= -std::numbers::pi) w += 2.0 * std::numbers::pi;
+  return w;
+}
+
+namespace {
+bool at_lower(double u, double lo) {
+  return std::isfinite(lo) && u <= lo + 1e-9 * std::max(1.0, std::fabs(lo));
+}
+bool at_upper(double u, double hi) {
+  return std::isfinite(hi) && u >= hi - 1e-9 * std::max(1.0, std::fabs(hi));
+}
+}  // namespace
+
+bool row_saturated(const runlog::RunLog& log, size_t r) {
+  const size_t nu = log.input_names.size();
+  // Missing limits mean unlimited; this keeps the function safe on a log not yet shape-checked.
+  const size_t limited = std::min({nu, log.input_lo.size(), log.input_hi.size()});
+  if ((r + 1) * nu > log.u.size()) return false;
+  for (size_t i = 0; i < limited; ++i) {
+    const double u = log.u[r * nu + i];
+    if (at_lower(u, log.input_lo[i]) || at_upper(u, log.input_hi[i])) return true;
+  }
+  return false;
+}
+
+Tracking tracking(const runlog::RunLog& log, double clip_begin, double clip_end) {
+  runlog::check_shape(log);
+  if (log.output_state.size() != 4)
+    throw runlog::LogError("run log: output_state must name 4 states (x, y, z, yaw), it names " +
+                           std::to_string(log.output_state.size()));
+  const size_t nx = log.state_names.size();
+  const size_t ix = log.output_state[0], iy = log.output_state[1], iz = log.output_state[2],
+               iyaw = log.output_state[3];
+
+  double sum_pos2 = 0, sum_yaw2 = 0, sum_combined = 0, sum_clipped2 = 0, max_pos = 0;
+  size_t clipped_rows = 0, saturated_rows = 0;
+  const size_t rows = log.rows();
+  for (size_t r = 0; r < rows; ++r) {
+    const double* x = &log.x[r * nx];
+    const double* ref = &log.ref[r * 4];
+    const double ex = x[ix] - ref[0], ey = x[iy] - ref[1], ez = x[iz] - ref[2];
+    const double eyaw_raw = x[iyaw] - ref[3];
+    const double eyaw = wrap_angle(eyaw_raw);
+    const double pos2 = ex * ex + ey * ey + ez * ez;
+    sum_pos2 += pos2;
+    sum_yaw2 += eyaw * eyaw;
+    // The paper's blimp figure keeps the raw yaw difference: both yaws are unwrapped.
+    sum_combined += pos2 + eyaw_raw * eyaw_raw;
+    max_pos = std::max(max_pos, std::sqrt(pos2));
+    if (log.t[r] >= clip_begin && log.t[r] <= clip_end) {
+      sum_clipped2 += pos2;
+      ++clipped_rows;
+    }
+    if (row_saturated(log, r)) ++saturated_rows;
+  }
+
+  Tracking out;
+  if (rows == 0) return out;
+  const double n = static_cast<double>(rows);
+  out.rmse_position_m = std::sqrt(sum_pos2 / n);
+  out.rmse_yaw_rad = std::sqrt(sum_yaw2 / n);
+  out.rmse_combined = std::sqrt(sum_combined / n);
+  out.rmse_position_clipped_m =
+      clipped_rows ? std::sqrt(sum_clipped2 / static_cast<double>(clipped_rows)) : 0.0;
+  out.max_position_error_m = max_pos;
+  out.saturation_fraction = static_cast<double>(saturated_rows) / n;
+  return out;
+}
+
+}  // namespace nrtrack::metrics

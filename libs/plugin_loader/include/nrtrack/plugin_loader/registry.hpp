@@ -1,0 +1,62 @@
+// nrtrack/plugin_loader/registry.hpp — find, open and check plugins; create instances.
+//
+// Search path, in order: the folders given on the command line (--plugin-dir),
+// $NRTRACK_PLUGIN_PATH (':'-separated), the folder beside the running binary
+// (<exe>/../lib/nrtrack/plugins and <exe>/plugins, so a build tree works uninstalled), and the
+// install prefix's lib/nrtrack/plugins. The first plugin of a given name wins; later ones are
+// reported as shadowed. A file that is not a plugin, has the wrong ABI version or lacks the
+// entry symbol is skipped with a warning naming the file and the reason.
+#pragma once
+
+#include <nrtrack/abi.h>
+
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace nrtrack::plugins {
+
+struct PluginError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+  std::string key;  // the offending parameter, when a plugin reported one
+};
+
+struct LoadedPlugin {
+  const nrtrack_plugin* desc = nullptr;
+  std::string path;
+  bool supports(const std::string& vehicle) const;  // controllers only
+};
+
+struct Skipped {
+  std::string path;
+  std::string reason;
+};
+
+class Registry {
+ public:
+  Registry() = default;
+  Registry(const Registry&) = delete;
+  Registry& operator=(const Registry&) = delete;
+  ~Registry();  // closes the libraries (after every instance is gone)
+
+  static std::vector<std::string> search_path(const std::vector<std::string>& extra_dirs);
+
+  // Opens every lib*.so in the given folders, in order.
+  void load(const std::vector<std::string>& dirs);
+  // Opens one file; returns false and records a Skipped entry when it is refused.
+  bool load_file(const std::string& path);
+
+  const std::vector<LoadedPlugin>& plugins() const { return plugins_; }
+  const std::vector<Skipped>& skipped() const { return skipped_; }
+  std::vector<std::string> names(nrtrack_kind kind) const;
+  // Throws PluginError "unknown controller 'x'; available: nr, nmpc, fbl".
+  const LoadedPlugin& find(nrtrack_kind kind, const std::string& name) const;
+
+ private:
+  std::vector<LoadedPlugin> plugins_;
+  std::vector<Skipped> skipped_;
+  std::vector<void*> handles_;
+};
+
+}  // namespace nrtrack::plugins

@@ -1,0 +1,186 @@
+// registry.cpp — dlopen-based plugin discovery with ABI checks.
+#include <nrtrack/plugin_loader/registry.hpp>
+
+#include <dlfcn.h>
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <sstream>
+
+namespace nrtrack::plugins {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string executable_dir() {
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  return ec ? std::string() : exe.parent_path().string();
+}
+
+const char* kind_name(nrtrack_kind kind) {
+  return kind == NRTRACK_KIND_VEHICLE ? "vehicle" : "controller";
+}
+
+bool valid_name(const char* name) {
+  if (!name || !*name) return false;
+  for (const char* c = name; *c; ++c)
+    if (!((*c >= 'a' && *c <= 'z') || (*c >= '0' && *c <= '9') || *c == '_')) return false;
+  return true;
+}
+
+// Checks a descriptor's shape before anything else trusts it.
+std::string descriptor_problem(const nrtrack_plugin* d) {
+  if (!d) return "the entry point returned no descriptor";
+  if (d->abi_version != NRTRACK_ABI_VERSION)
+    return "ABI version " + std::to_string(d->abi_version) + ", this nrtrack needs " +
+           std::to_string(NRTRACK_ABI_VERSION);
+  if (d->struct_size < sizeof(nrtrack_plugin)) return "descriptor is too small for this ABI";
+  if (!valid_name(d->name)) return "invalid plugin name (expected [a-z0-9_]+)";
+  if (d->param_count < 0 || (d->param_count > 0 && !d->params)) return "bad parameter table";
+  if (d->kind == NRTRACK_KIND_VEHICLE) {
+    const auto* v = d->vehicle;
+    const auto* vt = d->vehicle_vt;
+    if (!v || !vt || !vt->create || !vt->destroy || !vt->f || !vt->jvp || !vt->jacobian ||
+        !vt->equilibrium)
+      return "vehicle descriptor lacks a required function";
+    if (v->nx <= 0 || v->nu <= 0 || v->ny != 4 || !v->state_names || !v->input_names ||
+        !v->output_state || !v->output_is_angle)
+      return "vehicle description is incomplete (nrtrack tracks 4 outputs: x, y, z, yaw)";
+    for (int i = 0; i < v->ny; ++i)
+      if (v->output_state[i] < 0 || v->output_state[i] >= v->nx)
+        return "output index out of range";
+  } else if (d->kind == NRTRACK_KIND_CONTROLLER) {
+    const auto* vt = d->controller_vt;
+    if (!vt || !vt->create || !vt->destroy || !vt->period || !vt->reset || !vt->step ||
+        !vt->input_limits || !vt->counters)
+      return "controller descriptor lacks a required function";
+    if (!d->supported_vehicles) return "controller does not say which vehicles it supports";
+  } else {
+    return "unknown plugin kind " + std::to_string(static_cast<int>(d->kind));
+  }
+  return {};
+}
+
+}  // namespace
+
+bool LoadedPlugin::supports(const std::string& vehicle) const {
+  if (!desc || !desc->supported_vehicles) return false;
+  std::stringstream list(desc->supported_vehicles);
+  std::string item;
+  while (std::getline(list, item, ',')) {
+    item.erase(0, item.find_first_not_of(' '));
+    item.erase(item.find_last_not_of(' ') + 1);
+    if (item == "*" || item == vehicle) return true;
+  }
+  return false;
+}
+
+Registry::~Registry() {
+  for (auto it = handles_.rbegin(); it != handles_.rend(); ++it) dlclose(*it);
+}
+
+std::vector<std::string> Registry::search_path(const std::vector<std::string>& extra_dirs) {
+  std::vector<std::string> dirs(extra_dirs.begin(), extra_dirs.end());
+  if (const char* env = std::getenv("NRTRACK_PLUGIN_PATH")) {
+    std::stringstream list(env);
+    std::string item;
+    while (std::getline(list, item, ':'))
+      if (!item.empty()) dirs.push_back(item);
+  }
+  const std::string exe = executable_dir();
+  if (!exe.empty()) {
+    dirs.push_back((fs::path(exe) / ".." / "lib" / "nrtrack" / "plugins").lexically_normal());
+    dirs.push_back((fs::path(exe) / "plugins").string());
+  }
+  dirs.push_back(NRTRACK_INSTALL_PLUGIN_DIR);
+  // The same folder reached twice (build tree == install prefix) is searched once.
+  std::vector<std::string> unique;
+  for (auto& d : dirs) {
+    std::error_code ec;
+    const auto canon = fs::weakly_canonical(d, ec).string();
+    const auto& key = ec ? d : canon;
+    if (std::find(unique.begin(), unique.end(), key) == unique.end()) unique.push_back(key);
+  }
+  return unique;
+}
+
+void Registry::load(const std::vector<std::string>& dirs) {
+  for (const auto& dir : dirs) {
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec)) {
+      spdlog::debug("plugin folder {} does not exist", dir);
+      continue;
+    }
+    std::vector<fs::path> files;
+    for (const auto& entry : fs::directory_iterator(dir, ec)) {
+      const auto name = entry.path().filename().string();
+      if (entry.is_regular_file() && name.rfind("lib", 0) == 0 && entry.path().extension() == ".so")
+        files.push_back(entry.path());
+    }
+    std::sort(files.begin(), files.end());
+    for (const auto& f : files) load_file(f.string());
+  }
+}
+
+bool Registry::load_file(const std::string& path) {
+  auto refuse = [&](const std::string& reason) {
+    spdlog::warn("skipping plugin {}: {}", path, reason);
+    skipped_.push_back({path, reason});
+    return false;
+  };
+  void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (!handle) {
+    const char* e = dlerror();
+    return refuse(std::string("cannot open: ") + (e ? e : "unknown error"));
+  }
+  dlerror();
+  void* sym = dlsym(handle, NRTRACK_ENTRY_SYMBOL);
+  if (!sym) {
+    dlclose(handle);
+    return refuse(std::string("no '") + NRTRACK_ENTRY_SYMBOL + "' symbol (not an nrtrack plugin)");
+  }
+  auto entry = reinterpret_cast<nrtrack_plugin_entry_fn>(sym);
+  const nrtrack_plugin* desc = entry();
+  if (auto problem = descriptor_problem(desc); !problem.empty()) {
+    dlclose(handle);
+    return refuse(problem);
+  }
+  for (const auto& p : plugins_) {
+    if (p.desc->kind == desc->kind && std::strcmp(p.desc->name, desc->name) == 0) {
+      spdlog::debug("{} plugin '{}' at {} is shadowed by {}", kind_name(desc->kind), desc->name,
+                    path, p.path);
+      dlclose(handle);
+      return false;
+    }
+  }
+  handles_.push_back(handle);
+  plugins_.push_back({desc, path});
+  spdlog::debug("loaded {} plugin '{}' {} from {}", kind_name(desc->kind), desc->name,
+                desc->version, path);
+  return true;
+}
+
+std::vector<std::string> Registry::names(nrtrack_kind kind) const {
+  std::vector<std::string> out;
+  for (const auto& p : plugins_)
+    if (p.desc->kind == kind) out.emplace_back(p.desc->name);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+const LoadedPlugin& Registry::find(nrtrack_kind kind, const std::string& name) const {
+  for (const auto& p : plugins_)
+    if (p.desc->kind == kind && name == p.desc->name) return p;
+  std::string known;
+  for (const auto& n : names(kind)) known += (known.empty() ? "" : ", ") + n;
+  throw PluginError("unknown " + std::string(kind_name(kind)) + " '" + name + "'; available: " +
+                    (known.empty() ? "none (no plugins found; see --plugin-dir)" : known));
+}
+
+}  // namespace nrtrack::plugins

@@ -1,0 +1,80 @@
+// atomic_file.cpp — temp file + fsync + rename (POSIX).
+#include "atomic_file.hpp"
+
+#include <nrtrack/runlog/run_log.hpp>
+
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <sys/stat.h>
+#include <unistd.h>
+#include <vector>
+
+namespace nrtrack::runlog {
+
+AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
+  if (path_.empty()) throw LogError("cannot write a log: empty output path");
+  std::string pattern = path_ + ".tmp-XXXXXX";
+  std::vector<char> name(pattern.begin(), pattern.end());
+  name.push_back('\0');
+  const int fd = ::mkstemp(name.data());
+  if (fd < 0) {
+    const int e = errno;
+    throw LogError("cannot write log '" + path_ + "': cannot create a temporary file in its folder: " +
+                   std::strerror(e));
+  }
+  temp_path_.assign(name.data());
+  // mkstemp creates the file 0600; a log is a normal document others may read.
+  ::fchmod(fd, 0644);
+  file_ = ::fdopen(fd, "wb");
+  if (!file_) {
+    const int e = errno;
+    ::close(fd);
+    fail("cannot open the temporary file", e);
+  }
+}
+
+AtomicFile::~AtomicFile() {
+  if (!committed_) discard();
+}
+
+void AtomicFile::discard() noexcept {
+  if (file_) {
+    std::fclose(file_);
+    file_ = nullptr;
+  }
+  if (!temp_path_.empty()) {
+    ::unlink(temp_path_.c_str());
+    temp_path_.clear();
+  }
+}
+
+void AtomicFile::fail(const std::string& what, int error_number) {
+  discard();
+  throw LogError("cannot write log '" + path_ + "': " + what +
+                 (error_number ? std::string(": ") + std::strerror(error_number) : std::string()));
+}
+
+void AtomicFile::write(std::string_view bytes) {
+  if (!file_) throw LogError("cannot write log '" + path_ + "': file already closed");
+  if (bytes.empty()) return;
+  errno = 0;
+  if (std::fwrite(bytes.data(), 1, bytes.size(), file_) != bytes.size()) fail("write failed", errno);
+}
+
+void AtomicFile::commit() {
+  if (!file_) throw LogError("cannot write log '" + path_ + "': file already closed");
+  errno = 0;
+  if (std::fflush(file_) != 0 || std::ferror(file_)) fail("write failed", errno);
+  // Data on disk before the rename makes it visible: otherwise a power cut could leave an empty
+  // file under the final name.
+  if (::fsync(::fileno(file_)) != 0) fail("fsync failed", errno);
+  std::FILE* f = file_;
+  file_ = nullptr;
+  if (std::fclose(f) != 0) fail("close failed", errno);
+  if (std::rename(temp_path_.c_str(), path_.c_str()) != 0) fail("rename failed", errno);
+  temp_path_.clear();
+  committed_ = true;
+}
+
+}  // namespace nrtrack::runlog

@@ -1,0 +1,153 @@
+// nrtrack/sdk/vehicle.hpp — turn one templated model class into a vehicle plugin.
+//
+// A model is a class with
+//   static constexpr int nx, nu, ny;
+//   explicit Model(const nrtrack::sdk::Params&);                  // may throw ParamError
+//   template <class S> void f(const S* x, const S* u, S* xdot) const;   // the one definition
+//   void equilibrium(const double* y, double* x, double* u) const;
+//   void f_ext(const double* x, const double* u, const double* force_world, double* xdot) const;
+// and NRTRACK_VEHICLE_PLUGIN(Model, "name", "version", "description", info, params) exports it.
+// f<double> is the simulation model; f<Dual<K>> gives exact Jacobian-vector products. The
+// Dual instantiations live only in the plugin's own translation unit.
+#pragma once
+
+#include <nrtrack/abi.h>
+#include <nrtrack/dual.hpp>
+#include <nrtrack/sdk/params.hpp>
+
+#include <array>
+#include <utility>
+
+namespace nrtrack::sdk {
+
+template <class Model>
+struct VehicleAdapter {
+  static constexpr int nx = Model::nx, nu = Model::nu;
+
+  static const nrtrack_param_spec*& specs() {
+    static const nrtrack_param_spec* s = nullptr;
+    return s;
+  }
+  static int& spec_count() {
+    static int n = 0;
+    return n;
+  }
+
+  static void* create(const nrtrack_param_value* values, nrtrack_error* err) {
+    Model* m = nullptr;
+    guarded(err, [&] { m = new Model(Params(specs(), spec_count(), values)); });
+    return m;
+  }
+  static void destroy(void* self) { delete static_cast<Model*>(self); }
+
+  static int f(void* self, const double* x, const double* u, double* xdot) {
+    static_cast<const Model*>(self)->template f<double>(x, u, xdot);
+    return 0;
+  }
+
+  template <int K>
+  static void jvp_k(const Model& m, const double* x, const double* u, const double* dx,
+                    const double* du, double* xdot, double* dxdot) {
+    using D = Dual<K>;
+    std::array<D, nx> xd;
+    std::array<D, nu> ud;
+    std::array<D, nx> fd;
+    for (int i = 0; i < nx; ++i) {
+      xd[i].v = x[i];
+      for (int j = 0; j < K; ++j) xd[i].d[j] = dx ? dx[j * nx + i] : 0.0;
+    }
+    for (int i = 0; i < nu; ++i) {
+      ud[i].v = u[i];
+      for (int j = 0; j < K; ++j) ud[i].d[j] = du ? du[j * nu + i] : 0.0;
+    }
+    m.template f<D>(xd.data(), ud.data(), fd.data());
+    for (int i = 0; i < nx; ++i) {
+      if (xdot) xdot[i] = fd[i].v;
+      for (int j = 0; j < K; ++j) dxdot[j * nx + i] = fd[i].d[j];
+    }
+  }
+
+  using JvpFn = void (*)(const Model&, const double*, const double*, const double*,
+                         const double*, double*, double*);
+  template <int... I>
+  static constexpr std::array<JvpFn, sizeof...(I)> jvp_table(std::integer_sequence<int, I...>) {
+    return {&jvp_k<I + 1>...};
+  }
+
+  static int jvp(void* self, const double* x, const double* u, int k, const double* dx,
+                 const double* du, double* xdot, double* dxdot) {
+    static constexpr auto table =
+        jvp_table(std::make_integer_sequence<int, NRTRACK_MAX_TANGENTS>{});
+    if (k < 1 || k > NRTRACK_MAX_TANGENTS) return 1;
+    table[k - 1](*static_cast<const Model*>(self), x, u, dx, du, xdot, dxdot);
+    return 0;
+  }
+
+  // Identity seeds over [x; u] in chunks of at most NRTRACK_MAX_TANGENTS directions.
+  static int jacobian(void* self, const double* x, const double* u, double* xdot, double* A,
+                      double* B) {
+    constexpr int total = nx + nu;
+    constexpr int chunk = total < NRTRACK_MAX_TANGENTS ? total : NRTRACK_MAX_TANGENTS;
+    std::array<double, nx * chunk> dx{};
+    std::array<double, nu * chunk> du{};
+    std::array<double, nx * chunk> out{};
+    for (int start = 0; start < total; start += chunk) {
+      const int k = total - start < chunk ? total - start : chunk;
+      dx.fill(0.0);
+      du.fill(0.0);
+      for (int j = 0; j < k; ++j) {
+        const int dir = start + j;
+        if (dir < nx) dx[j * nx + dir] = 1.0;
+        else du[j * nu + (dir - nx)] = 1.0;
+      }
+      jvp(self, x, u, k, dx.data(), du.data(), start == 0 ? xdot : nullptr, out.data());
+      for (int j = 0; j < k; ++j) {
+        const int dir = start + j;
+        double* col = dir < nx ? A + dir * nx : B + (dir - nx) * nx;
+        for (int i = 0; i < nx; ++i) col[i] = out[j * nx + i];
+      }
+    }
+    return 0;
+  }
+
+  static int equilibrium(void* self, const double* y, double* x, double* u) {
+    static_cast<const Model*>(self)->equilibrium(y, x, u);
+    return 0;
+  }
+
+  static int f_ext(void* self, const double* x, const double* u, const double* force_world,
+                   double* xdot) {
+    static_cast<const Model*>(self)->f_ext(x, u, force_world, xdot);
+    return 0;
+  }
+
+  static const nrtrack_vehicle_vtable* vtable() {
+    static const nrtrack_vehicle_vtable vt{&create,   &destroy,     &f,    &jvp,
+                                           &jacobian, &equilibrium, &f_ext};
+    return &vt;
+  }
+};
+
+}  // namespace nrtrack::sdk
+
+// Exports the entry point of a vehicle plugin. `info` is a nrtrack_vehicle_info and `params`
+// an array of nrtrack_param_spec, both with static storage.
+#define NRTRACK_VEHICLE_PLUGIN(MODEL, NAME, VERSION, DESCRIPTION, INFO, PARAMS)                 \
+  extern "C" NRTRACK_EXPORT const nrtrack_plugin* nrtrack_plugin_entry(void) {                \
+    using Adapter = ::nrtrack::sdk::VehicleAdapter<MODEL>;                                     \
+    Adapter::specs() = PARAMS;                                                                 \
+    Adapter::spec_count() = static_cast<int>(sizeof(PARAMS) / sizeof(PARAMS[0]));              \
+    static const nrtrack_plugin plugin{NRTRACK_ABI_VERSION,                                    \
+                                       static_cast<uint32_t>(sizeof(nrtrack_plugin)),          \
+                                       NRTRACK_KIND_VEHICLE,                                   \
+                                       NAME,                                                   \
+                                       VERSION,                                                \
+                                       DESCRIPTION,                                            \
+                                       PARAMS,                                                 \
+                                       Adapter::spec_count(),                                  \
+                                       &INFO,                                                  \
+                                       Adapter::vtable(),                                      \
+                                       nullptr,                                                \
+                                       nullptr};                                               \
+    return &plugin;                                                                            \
+  }

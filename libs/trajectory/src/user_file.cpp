@@ -1,0 +1,69 @@
+// user_file.cpp — load_file(): picks the reader by extension; the rules and messages both share.
+#include "user_file.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace nrtrack::trajectory {
+
+void fail(const std::string& path, int line, const std::string& message) {
+  if (line > 0) throw TrajectoryError(path + ":" + std::to_string(line) + ": " + message);
+  throw TrajectoryError(path + ": " + message);
+}
+
+std::string number_text(double v) {
+  char buf[32];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, res.ptr);
+}
+
+bool parse_number(std::string_view text, double& value) {
+  const auto is_space = [](char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; };
+  while (!text.empty() && is_space(text.front())) text.remove_prefix(1);
+  while (!text.empty() && is_space(text.back())) text.remove_suffix(1);
+  if (!text.empty() && text.front() == '+') text.remove_prefix(1);
+  if (text.empty()) return false;
+  const auto res = std::from_chars(text.data(), text.data() + text.size(), value);
+  return res.ec == std::errc() && res.ptr == text.data() + text.size() && std::isfinite(value);
+}
+
+void check_waypoints(const std::string& path, const std::vector<Waypoint>& points, const char* unit,
+                     int end_line) {
+  const auto prefix = [&](std::size_t i) {
+    return *unit ? std::string(unit) + " " + std::to_string(i + 1) + ": " : std::string();
+  };
+  if (points.size() < 2)
+    fail(path, end_line, "need at least 2 points, got " + std::to_string(points.size()));
+  if (points.front().t < 0.0)
+    fail(path, points.front().line, prefix(0) + "time " + number_text(points.front().t) + " s is negative");
+  for (std::size_t i = 1; i < points.size(); ++i)
+    if (!(points[i].t > points[i - 1].t))
+      fail(path, points[i].line,
+           prefix(i) + "time " + number_text(points[i].t) + " s is not after the previous point's " +
+               number_text(points[i - 1].t) + " s (line " + std::to_string(points[i - 1].line) + ")");
+}
+
+std::unique_ptr<Trajectory> load_file(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  const bool yaml = ext == ".yaml" || ext == ".yml";
+  if (!yaml && ext != ".csv")
+    fail(path, 0, "unknown trajectory file type '" + ext + "' (expected .yaml, .yml or .csv)");
+
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) fail(path, 0, "is a directory, not a trajectory file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) fail(path, 0, "cannot open trajectory file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) fail(path, 0, "cannot read trajectory file");
+  return yaml ? read_yaml_waypoints(path, text.str()) : read_csv_samples(path, text.str());
+}
+
+}  // namespace nrtrack::trajectory

@@ -1,0 +1,44 @@
+// fbl_config.cpp — typed view of the fbl parameters, plus the checks the schema cannot express.
+#include "fbl_config.hpp"
+
+#include <string>
+
+namespace nrtrack::fbl {
+
+FblConfig read_config(const sdk::Params& p) {
+  FblConfig c;
+  c.rate_hz = p.real("rate_hz");
+  c.k1 = p.array<kOutputs>("k1");
+  c.k2 = p.array<kOutputs>("k2");
+  c.feedforward = p.flag("feedforward");
+  c.cbf = p.flag("cbf");
+  c.roll_limit = p.real("roll_limit_rad");
+  c.pitch_limit = p.real("pitch_limit_rad");
+  c.cbf_gamma = p.real("cbf_gamma");
+  c.input_box = p.flag("input_box");
+  c.input_lower = p.array<kOutputs>("input_lower");
+  c.input_upper = p.array<kOutputs>("input_upper");
+  c.slack_weight = p.real("slack_weight");
+  c.paper_roll_cbf = p.flag("paper_roll_cbf");
+  check_config(c);
+  return c;
+}
+
+void check_config(const FblConfig& c) {
+  if (!(c.rate_hz > 0.0)) throw sdk::ParamError("rate_hz", "rate_hz must be positive");
+  if (!(c.cbf_gamma > 0.0)) throw sdk::ParamError("cbf_gamma", "cbf_gamma must be positive");
+  if (!(c.roll_limit > 0.0) || !(c.pitch_limit > 0.0))
+    throw sdk::ParamError("roll_limit_rad", "the roll and pitch limits must be positive");
+  if (!(c.slack_weight > 0.0))
+    throw sdk::ParamError("slack_weight", "slack_weight must be positive");
+  // An empty box would make even the relaxed QP infeasible, so refuse it up front rather than
+  // fail at the first tick.
+  if (c.input_box)
+    for (int i = 0; i < kOutputs; ++i)
+      if (!(c.input_lower[i] <= c.input_upper[i]))
+        throw sdk::ParamError("input_lower", "input_lower[" + std::to_string(i) +
+                                                 "] exceeds input_upper[" + std::to_string(i) +
+                                                 "]: the input box is empty");
+}
+
+}  // namespace nrtrack::fbl

@@ -1,0 +1,14 @@
+# The nmpc controller. The core is a static library so tests and benchmarks link the same code
+# the plugin runs, in-process.
+add_library(nrtrack_nmpc_core STATIC
+  nmpc_schema.cpp
+  horizon_targets.cpp
+  single_shooting.cpp
+  plan_shift.cpp
+  bounded_solver.cpp
+  nmpc_controller.cpp)
+target_include_directories(nrtrack_nmpc_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(nrtrack_nmpc_core PUBLIC nrtrack_sdk PRIVATE NLopt::nlopt)
+target_compile_features(nrtrack_nmpc_core PUBLIC cxx_std_20)
+
+nrtrack_add_plugin(nmpc SOURCES nmpc_plugin.cpp LIBRARIES nrtrack_nmpc_core)

@@ -1,0 +1,4 @@
+nrtrack_add_plugin(quadrotor SOURCES quadrotor_plugin.cpp)
+add_library(nrtrack_quadrotor_model INTERFACE)
+target_include_directories(nrtrack_quadrotor_model INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(nrtrack_quadrotor_model INTERFACE nrtrack_sdk)

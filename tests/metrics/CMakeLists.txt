@@ -1,0 +1,3 @@
+nrtrack_add_test(metrics_test
+  SOURCES tracking_test.cpp compute_test.cpp
+  LIBRARIES nrtrack::metrics)
