@@ -10,10 +10,11 @@ add_library(nrtrack_flightlog STATIC
   src/nrtrack_log_reader.cpp
   src/column_mapping.cpp
   src/mapped_csv_reader.cpp
-  src/throttle_map.cpp)
+  src/throttle_map.cpp
+  src/analysis.cpp)
 add_library(nrtrack::flightlog ALIAS nrtrack_flightlog)
 target_include_directories(nrtrack_flightlog PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(nrtrack_flightlog PUBLIC nrtrack::runlog PRIVATE yaml-cpp)
+target_link_libraries(nrtrack_flightlog PUBLIC nrtrack::runlog nrtrack::metrics PRIVATE yaml-cpp)
 target_compile_features(nrtrack_flightlog PUBLIC cxx_std_20)

@@ -1,7 +1,8 @@
 # Tracking and compute statistics of a RunLog, shared by simulate, bench and replay.
 add_library(nrtrack_metrics STATIC
   src/tracking.cpp
-  src/compute.cpp)
+  src/compute.cpp
+  src/paper.cpp)
 add_library(nrtrack::metrics ALIAS nrtrack_metrics)
 target_include_directories(nrtrack_metrics PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -96,8 +96,9 @@ std::string pyulog_info_text(const LogContainer& log) {
   for (const TopicSummary& t : topics) {
     const std::string name_id =
         t.name + " (" + std::to_string(t.multi_id) + ", " + std::to_string(t.message_size) + ")";
-    out += " " + pad_right(name_id, 40) + " " + pad_left(std::to_string(t.samples), 7) + " " +
-           pad_left(std::to_string(t.samples * t.message_size), 10) + "\n";
+    out.append(" ").append(pad_right(name_id, 40)).append(" ");
+    out.append(pad_left(std::to_string(t.samples), 7)).append(" ");
+    out.append(pad_left(std::to_string(t.samples * t.message_size), 10)).append("\n");
   }
   return out;
 }

@@ -23,7 +23,7 @@ class Payload {
   Payload& add(T v) {
     uint8_t b[sizeof(T)];
     std::memcpy(b, &v, sizeof(T));
-    bytes_.insert(bytes_.end(), b, b + sizeof(T));
+    for (uint8_t byte : b) bytes_.push_back(byte);  // (insert() trips a GCC 12 false warning)
     return *this;
   }
   Payload& text(std::string_view s) {

@@ -19,7 +19,7 @@ FlightLog read_nrtrack_log(const std::string& path, std::string_view text) {
   out.vehicle = metadata_or(out.log, "vehicle");
   out.controller = metadata_or(out.log, "controller");
   out.platform = "sim";
-  for (const char* key : {"dt", "period", "controller_period"}) {
+  for (const char* key : {"period_s", "dt", "period"}) {
     double v = 0;
     if (runlog::parse_double(metadata_or(out.log, key), v) && v > 0) {
       out.period_s = v;

@@ -84,7 +84,7 @@ bool expand(const MessageFormat& format, const FormatMap& formats, const std::st
     const bool indexed = field.array_size > 1;
     for (uint32_t i = 0; i < field.array_size; ++i) {
       std::string path = prefix + field.name;
-      if (indexed) path += "[" + std::to_string(i) + "]";
+      if (indexed) path.append("[").append(std::to_string(i)).append("]");
       if (path.size() > path_budget) return false;
       path_budget -= path.size();
       if (field.basic) {

@@ -62,7 +62,7 @@ std::string python_float_repr(double v) {
 
   if (exponent < -4 || exponent >= 16) {  // Python's repr switches to exponent form here
     out += digits[0];
-    if (digits.size() > 1) out += "." + digits.substr(1);
+    if (digits.size() > 1) out.append(".").append(digits, 1);
     char exp_text[16];
     std::snprintf(exp_text, sizeof exp_text, "e%c%02d", exponent < 0 ? '-' : '+', std::abs(exponent));
     return out + exp_text;

@@ -16,6 +16,7 @@
 #include <nrtrack/sdk/params.hpp>
 
 #include <array>
+#include <type_traits>
 #include <utility>
 
 namespace nrtrack::sdk {
@@ -35,7 +36,12 @@ struct VehicleAdapter {
 
   static void* create(const nrtrack_param_value* values, nrtrack_error* err) {
     Model* m = nullptr;
-    guarded(err, [&] { m = new Model(Params(specs(), spec_count(), values)); });
+    if constexpr (std::is_constructible_v<Model, const Params&>) {
+      guarded(err, [&] { m = new Model(Params(specs(), spec_count(), values)); });
+    } else {
+      // A model used in-process (tests, tools) without a parameter schema.
+      fill_error(err, "", "this model is not constructible from parameters");
+    }
     return m;
   }
   static void destroy(void* self) { delete static_cast<Model*>(self); }

@@ -1,0 +1,18 @@
+# nr: Newton-Raphson flow tracking (blimp_spec.md §3, quad_spec.md §3; docs/nr.md).
+#
+# The controller lives in a static core so tests and benchmarks link the code the plugin runs,
+# in-process; the plugin is only the C ABI export around it.
+add_library(nrtrack_nr_core STATIC
+  forward_sensitivity.cpp
+  finite_difference_predictor.cpp
+  jacobian_inverse.cpp
+  integral_cbf.cpp
+  newton_flow.cpp
+  nr_config.cpp
+  nr_controller.cpp
+  nr_step.cpp)
+target_include_directories(nrtrack_nr_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(nrtrack_nr_core PUBLIC nrtrack_sdk)
+target_compile_features(nrtrack_nr_core PUBLIC cxx_std_20)
+
+nrtrack_add_plugin(nr SOURCES nr_plugin.cpp LIBRARIES nrtrack_nr_core)

@@ -1,0 +1,80 @@
+// finite_difference_predictor.cpp — see finite_difference_predictor.hpp.
+#include "finite_difference_predictor.hpp"
+
+#include <cmath>
+
+namespace nrtrack::nr {
+
+FiniteDifferencePredictor::FiniteDifferencePredictor(const sdk::Vehicle& vehicle,
+                                                     const Horizon& horizon, bool rate_term,
+                                                     double step)
+    : vehicle_(vehicle),
+      horizon_(horizon),
+      nx_(vehicle.nx()),
+      nu_(vehicle.nu()),
+      ny_(vehicle.ny()),
+      rate_term_(rate_term),
+      step_(step) {
+  for (int i = 0; i < ny_; ++i) outputs_[i] = vehicle.output_state(i);
+  for (StateVector* v : {&state_, &stage_, &k_, &sum_, &shifted_}) v->setZero(nx_);
+  perturbed_u_.setZero(nu_);
+  y_plus_.setZero(ny_);
+  y_minus_.setZero(ny_);
+}
+
+void FiniteDifferencePredictor::outputs_after_lookahead(const double* x, const double* u,
+                                                        double* y) {
+  state_ = Eigen::Map<const Eigen::VectorXd>(x, nx_);
+  const double h = horizon_.step_s;
+  auto f = [&](const StateVector& s, StateVector& ds) { vehicle_.f(s.data(), u, ds.data()); };
+  for (int n = 0; n < horizon_.steps; ++n) {
+    if (horizon_.integrator == Integrator::kEuler) {
+      f(state_, k_);
+      state_ += h * k_;
+      continue;
+    }
+    f(state_, k_);
+    sum_ = k_;
+    stage_ = state_ + 0.5 * h * k_;
+    f(stage_, k_);
+    sum_ += 2.0 * k_;
+    stage_ = state_ + 0.5 * h * k_;
+    f(stage_, k_);
+    sum_ += 2.0 * k_;
+    stage_ = state_ + h * k_;
+    f(stage_, k_);
+    sum_ += k_;
+    state_ += (h / 6.0) * sum_;
+  }
+  for (int i = 0; i < ny_; ++i) y[i] = state_(outputs_[i]);
+}
+
+void FiniteDifferencePredictor::predict(const double* x, const double* u, Prediction& out) {
+  outputs_after_lookahead(x, u, out.y.data());
+
+  for (int j = 0; j < nu_; ++j) {
+    perturbed_u_ = Eigen::Map<const Eigen::VectorXd>(u, nu_);
+    perturbed_u_(j) = u[j] + step_;
+    outputs_after_lookahead(x, perturbed_u_.data(), y_plus_.data());
+    perturbed_u_(j) = u[j] - step_;
+    outputs_after_lookahead(x, perturbed_u_.data(), y_minus_.data());
+    out.J.col(j) = (y_plus_ - y_minus_) / (2.0 * step_);
+  }
+
+  out.rate.setZero();
+  if (!rate_term_) return;
+  // (dy/dx) f along the unit direction of f, scaled back by |f|: the perturbation stays
+  // `step` long whatever the speed.
+  vehicle_.f(x, u, k_.data());
+  const double speed = k_.norm();
+  if (speed == 0.0) return;
+  const StateVector direction = k_ / speed;
+  const Eigen::Map<const Eigen::VectorXd> x0(x, nx_);
+  shifted_ = x0 + step_ * direction;
+  outputs_after_lookahead(shifted_.data(), u, y_plus_.data());
+  shifted_ = x0 - step_ * direction;
+  outputs_after_lookahead(shifted_.data(), u, y_minus_.data());
+  out.rate = speed * (y_plus_ - y_minus_) / (2.0 * step_);
+}
+
+}  // namespace nrtrack::nr

@@ -1,0 +1,25 @@
+// forward_sensitivity.hpp — the exact predictor: the lookahead integration and its derivatives in
+// one forward-mode sweep.
+//
+// The integrator carries, next to the state x, one tangent per input direction (seeded with
+// dx = 0, du = e_j) and, with the rate term, one along the state's current motion (dx = f(x0, u),
+// du = 0). Every Euler or RK4 stage evaluates the vehicle's jvp once with all tangents, so the
+// result is the exact derivative of the discrete integrator, not of the ODE: no step-size or
+// finite-difference error.
+#pragma once
+
+#include "prediction.hpp"
+
+#include <nrtrack/sdk/controller.hpp>
+
+#include <memory>
+
+namespace nrtrack::nr {
+
+// Picks a version with compile-time sizes for the vehicles and tangent counts nrtrack ships
+// (blimp 12 states, quadrotor 9; 4 inputs with or without the rate direction) and a
+// fixed-capacity dynamic one otherwise. Requires nx <= kMaxStates and nu + rate_term <= 16.
+std::unique_ptr<Predictor> make_forward_sensitivity(const sdk::Vehicle& vehicle,
+                                                    const Horizon& horizon, bool rate_term);
+
+}  // namespace nrtrack::nr

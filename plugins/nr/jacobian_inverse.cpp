@@ -1,0 +1,90 @@
+// jacobian_inverse.cpp — see jacobian_inverse.hpp.
+#include "jacobian_inverse.hpp"
+
+#include <Eigen/SVD>
+
+#include <cmath>
+#include <utility>
+
+namespace nrtrack::nr {
+
+bool JacobianInverse::apply(const ChannelMatrix& J, const ChannelVector& b, ChannelVector& phi) {
+  a_ = J;
+  if (s_.regularization != 0.0) a_.diagonal().array() += s_.regularization;
+  phi.setZero(J.cols());
+
+  if (J.rows() == J.cols()) {
+    const int n = static_cast<int>(J.rows());
+    const double norm1 = a_.cwiseAbs().colwise().sum().maxCoeff();
+    const ChannelMatrix regularized = a_;  // LU overwrites a_; the damped path needs it back
+    if (factor_and_invert(n)) {
+      const double inverse_norm1 = inverse_.cwiseAbs().colwise().sum().maxCoeff();
+      rcond_ = (norm1 > 0.0 && inverse_norm1 > 0.0) ? 1.0 / (norm1 * inverse_norm1) : 0.0;
+      if (std::isfinite(rcond_) && rcond_ >= s_.singular_threshold) {
+        phi.noalias() = inverse_ * b;
+        return false;
+      }
+    } else {
+      rcond_ = 0.0;
+    }
+    a_ = regularized;
+  } else {
+    rcond_ = 0.0;
+  }
+  damped_least_squares(b, phi);
+  return true;
+}
+
+bool JacobianInverse::factor_and_invert(int n) {
+  pivot_.resize(n);
+  for (int c = 0; c < n; ++c) {
+    int p = c;
+    for (int r = c + 1; r < n; ++r)
+      if (std::fabs(a_(r, c)) > std::fabs(a_(p, c))) p = r;
+    pivot_(c) = p;
+    if (a_(p, c) == 0.0 || !std::isfinite(a_(p, c))) return false;
+    if (p != c) a_.row(p).swap(a_.row(c));
+    const double inv_pivot = 1.0 / a_(c, c);
+    for (int r = c + 1; r < n; ++r) {
+      const double l = a_(r, c) * inv_pivot;
+      a_(r, c) = l;
+      for (int k = c + 1; k < n; ++k) a_(r, k) -= l * a_(c, k);
+    }
+  }
+  // Columns of J^-1 = U^-1 L^-1 P e_j: apply the row swaps to the identity, then two
+  // triangular solves per column.
+  inverse_.setIdentity(n, n);
+  for (int c = 0; c < n; ++c)
+    if (pivot_(c) != c) inverse_.row(pivot_(c)).swap(inverse_.row(c));
+  for (int j = 0; j < n; ++j) {
+    for (int r = 1; r < n; ++r) {
+      double s = inverse_(r, j);
+      for (int k = 0; k < r; ++k) s -= a_(r, k) * inverse_(k, j);
+      inverse_(r, j) = s;
+    }
+    for (int r = n - 1; r >= 0; --r) {
+      double s = inverse_(r, j);
+      for (int k = r + 1; k < n; ++k) s -= a_(r, k) * inverse_(k, j);
+      inverse_(r, j) = s / a_(r, r);
+    }
+  }
+  return true;
+}
+
+void JacobianInverse::damped_least_squares(const ChannelVector& b, ChannelVector& phi) const {
+  const Eigen::JacobiSVD<ChannelMatrix> svd(a_, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  const ChannelVector& sigma = svd.singularValues();
+  phi.setZero(a_.cols());
+  if (sigma.size() == 0 || !(sigma(0) > 0.0)) return;  // J = 0 (or NaN): no direction at all
+  const double lambda = s_.pinv_damping * sigma(0);
+  // numpy's pinv cut-off, so pinv_damping = 0 is the plain pseudo-inverse
+  const double cutoff = 1e-15 * sigma(0);
+  const ChannelVector ub = svd.matrixU().transpose() * b;
+  for (int i = 0; i < sigma.size(); ++i) {
+    if (sigma(i) <= cutoff) continue;
+    const double gain = sigma(i) / (sigma(i) * sigma(i) + lambda * lambda);
+    if (std::isfinite(gain)) phi += (gain * ub(i)) * svd.matrixV().col(i);
+  }
+}
+
+}  // namespace nrtrack::nr

@@ -1,0 +1,68 @@
+// nr_controller.cpp — construction, reset, limits and counters of NrController. The tick itself
+// is in nr_step.cpp.
+#include "nr_controller.hpp"
+
+#include "finite_difference_predictor.hpp"
+#include "forward_sensitivity.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace nrtrack::nr {
+namespace {
+
+std::unique_ptr<Predictor> make_predictor(const NrSetup& s, const sdk::Vehicle& v) {
+  if (s.jacobian == JacobianMethod::kFiniteDifference)
+    return std::make_unique<FiniteDifferencePredictor>(v, s.horizon, s.rate_term, s.fd_step);
+  return make_forward_sensitivity(v, s.horizon, s.rate_term);
+}
+
+}  // namespace
+
+NrController::NrController(const sdk::Params& params, const sdk::Vehicle& vehicle)
+    : NrController(config_from_params(params), vehicle) {}
+
+NrController::NrController(const NrConfig& config, const sdk::Vehicle& vehicle)
+    : vehicle_(vehicle),
+      setup_(resolve(config, vehicle)),
+      predictor_(make_predictor(setup_, vehicle)),
+      flow_(setup_.flow) {
+  prediction_.resize(vehicle.ny(), vehicle.nu());
+  u_.setZero(vehicle.nu());
+  r_.setZero(vehicle.ny());
+  rdot_.setZero(vehicle.ny());
+  if (setup_.initial_input) u_ = *setup_.initial_input;
+}
+
+void NrController::reset(double /*t*/, const double* x, const double* u0) {
+  if (setup_.initial_input) {
+    u_ = *setup_.initial_input;
+  } else if (u0) {
+    u_ = Eigen::Map<const Eigen::VectorXd>(u0, vehicle_.nu());
+  } else {
+    // Rest at the current outputs: for the quadrotor the hover thrust, for the blimp zero.
+    ChannelVector y(vehicle_.ny());
+    for (int i = 0; i < vehicle_.ny(); ++i) y(i) = x[vehicle_.output_state(i)];
+    StateVector x_rest(vehicle_.nx());
+    vehicle_.equilibrium(y.data(), x_rest.data(), u_.data());
+  }
+  ticks_ = damped_pinv_ = cbf_active_ = 0;
+}
+
+void NrController::input_limits(double* lo, double* hi) const {
+  const auto& cbf = setup_.flow.cbf;
+  for (int i = 0; i < vehicle_.nu(); ++i) {
+    lo[i] = cbf ? cbf->lower(i) : -INFINITY;
+    hi[i] = cbf ? cbf->upper(i) : INFINITY;
+  }
+}
+
+int NrController::counters(nrtrack_counter* out, int max) const {
+  const nrtrack_counter all[] = {
+      {"ticks", ticks_}, {"damped_pinv", damped_pinv_}, {"cbf_active", cbf_active_}};
+  const int n = static_cast<int>(sizeof(all) / sizeof(all[0]));
+  for (int i = 0; i < std::min(n, max); ++i) out[i] = all[i];
+  return n;
+}
+
+}  // namespace nrtrack::nr

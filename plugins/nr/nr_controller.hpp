@@ -1,0 +1,56 @@
+// nr_controller.hpp — the Newton-Raphson flow tracking controller (blimp_spec §3, quad_spec §3).
+//
+// Each tick (NrController::step, in nr_step.cpp): predict the outputs at t + T from the measured
+// state with the last command held, with their exact sensitivities; compare with the reference at
+// t + T; move the command along the Newton-Raphson flow, filtered by the integral CBF. The parts:
+//   prediction.hpp / forward_sensitivity.hpp / finite_difference_predictor.hpp   steps 1-2
+//   newton_flow.hpp (jacobian_inverse.hpp, integral_cbf.hpp)                      steps 3-6
+//   nr_config.hpp / nr_schema.hpp                                                 parameters
+// The class is the C++ side of the `nr` plugin (nr_plugin.cpp) and links into tests as is.
+#pragma once
+
+#include "newton_flow.hpp"
+#include "nr_config.hpp"
+#include "prediction.hpp"
+
+#include <nrtrack/sdk/controller.hpp>
+
+#include <memory>
+
+namespace nrtrack::nr {
+
+class NrController {
+ public:
+  // The plugin's create(): throws sdk::ParamError naming the key on a bad configuration.
+  NrController(const sdk::Params& params, const sdk::Vehicle& vehicle);
+  NrController(const NrConfig& config, const sdk::Vehicle& vehicle);
+
+  double period() const { return setup_.period_s; }
+  // The held input becomes initial_input if configured, else u0, else the vehicle's
+  // equilibrium input at the outputs of x. Counters restart.
+  void reset(double t, const double* x, const double* u0);
+  // One control tick; writes the new command (nu). Allocation-free; throws only if the
+  // reference cannot be sampled or the command is not finite.
+  void step(double t, const double* x, const sdk::Reference& ref, double* u);
+  // The CBF bounds, or +-infinity without the CBF.
+  void input_limits(double* lo, double* hi) const;
+  // ticks, damped_pinv (near-singular J), cbf_active (ticks where the barrier corrected).
+  int counters(nrtrack_counter* out, int max) const;
+
+  // Inspection, for logs and tests: the last tick's prediction and flow terms.
+  const Prediction& prediction() const { return prediction_; }
+  const NewtonFlow& flow() const { return flow_; }
+  const NrSetup& setup() const { return setup_; }
+  const ChannelVector& held_input() const { return u_; }
+
+ private:
+  sdk::Vehicle vehicle_;
+  NrSetup setup_;
+  std::unique_ptr<Predictor> predictor_;
+  NewtonFlow flow_;
+  Prediction prediction_;
+  ChannelVector u_, r_, rdot_;
+  double ticks_ = 0, damped_pinv_ = 0, cbf_active_ = 0;
+};
+
+}  // namespace nrtrack::nr

@@ -1,0 +1,59 @@
+// prediction.hpp — what the NR flow needs from a predictor, and the fixed-capacity types that
+// keep every tick free of heap allocation.
+//
+// A predictor integrates the vehicle from the measured state over the lookahead with the input
+// held (zero-order hold) and returns
+//   y    = C x(t+T)                         the predicted outputs,
+//   J    = dy/du                            their sensitivity to the held input (ny x nu),
+//   rate = (dy/dx) f(x, u)                  how fast y moves because the state is moving now
+//                                           (the blimp's "enhanced" term; zero if not asked for).
+#pragma once
+
+#include <nrtrack/abi.h>
+
+#include <Eigen/Core>
+
+namespace nrtrack::nr {
+
+// Largest state a vehicle may have; blimp 12, quadrotor 9. Raising it only costs memory.
+inline constexpr int kMaxStates = 32;
+// Input directions plus the rate direction travel in one jvp call of at most
+// NRTRACK_MAX_TANGENTS tangents, so nu <= 15; outputs share the bound.
+inline constexpr int kMaxChannels = NRTRACK_MAX_TANGENTS - 1;
+
+// Dynamic size, fixed capacity: Eigen keeps the storage inline, so none of these allocate.
+using ChannelVector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxChannels, 1>;
+using ChannelMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor,
+                                    kMaxChannels, kMaxChannels>;
+using StateVector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxStates, 1>;
+
+struct Prediction {
+  ChannelVector y;     // ny
+  ChannelMatrix J;     // ny x nu
+  ChannelVector rate;  // ny; zero when the rate term is off
+
+  void resize(int ny, int nu) {
+    y.setZero(ny);
+    J.setZero(ny, nu);
+    rate.setZero(ny);
+  }
+};
+
+// The numerical scheme of the lookahead integration.
+enum class Integrator { kEuler, kRk4 };
+
+// How the lookahead is integrated: `steps` steps of `step_s` with the input held.
+struct Horizon {
+  Integrator integrator = Integrator::kRk4;
+  double step_s = 0.05;
+  int steps = 1;
+};
+
+class Predictor {
+ public:
+  virtual ~Predictor() = default;
+  // Fills `out` (already sized ny, nu) for state x (nx) and held input u (nu). Must not allocate.
+  virtual void predict(const double* x, const double* u, Prediction& out) = 0;
+};
+
+}  // namespace nrtrack::nr

@@ -1,0 +1,35 @@
+# Installs nrtrack into a scratch prefix, builds the point_mass plugin against the installed
+# package only, and checks that the installed binary loads and evaluates it.
+file(REMOVE_RECURSE ${WORK})
+execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${WORK}/prefix
+                RESULT_VARIABLE rc OUTPUT_QUIET)
+if(rc)
+  message(FATAL_ERROR "install failed: ${rc}")
+endif()
+execute_process(COMMAND ${CMAKE_COMMAND} -S ${SOURCE} -B ${WORK}/build -G ${GENERATOR}
+                        -DCMAKE_PREFIX_PATH=${WORK}/prefix -DCMAKE_BUILD_TYPE=Release
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(rc)
+  message(FATAL_ERROR "configure failed: ${out}${err}")
+endif()
+execute_process(COMMAND ${CMAKE_COMMAND} --build ${WORK}/build RESULT_VARIABLE rc
+                OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(rc)
+  message(FATAL_ERROR "build failed: ${out}${err}")
+endif()
+execute_process(COMMAND ${WORK}/prefix/bin/nrtrack plugins --json --plugin-dir ${WORK}/build
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(rc OR NOT out MATCHES "\"name\":\"point_mass\",\"kind\":\"vehicle\",\"version\":\"0.1.0\"")
+  message(FATAL_ERROR "installed nrtrack did not list the plugin (${rc}): ${out}${err}")
+endif()
+if(NOT out MATCHES "\"name\":\"blimp\"")
+  message(FATAL_ERROR "installed nrtrack lost its own plugins: ${out}")
+endif()
+execute_process(COMMAND ${WORK}/prefix/bin/nrtrack --plugin-dir ${WORK}/build model eval
+                        --vehicle point_mass --x 0,0,0,0,1,2,3 --u 1,1,1,0.5 --json
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+# xdot = [v, yaw_rate, u - 0.5 v]
+if(rc OR NOT out MATCHES "\"xdot\":\\[1,2,3,0.5,0.5,0,-0.5\\]")
+  message(FATAL_ERROR "model eval through the out-of-tree plugin failed (${rc}): ${out}${err}")
+endif()
+message(STATUS "out-of-tree plugin built against the installed package and loaded")
