@@ -18,3 +18,11 @@ target_include_directories(nrtrack_flightlog PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(nrtrack_flightlog PUBLIC nrtrack::runlog nrtrack::metrics PRIVATE yaml-cpp)
 target_compile_features(nrtrack_flightlog PUBLIC cxx_std_20)
+
+# PX4 ULog support when libs/ulog is in the tree (it is added after this folder, so test for its
+# folder rather than its target).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/../ulog/CMakeLists.txt)
+  target_sources(nrtrack_flightlog PRIVATE src/ulog_flight_reader.cpp)
+  target_link_libraries(nrtrack_flightlog PUBLIC nrtrack_ulog)
+  target_compile_definitions(nrtrack_flightlog PUBLIC NRTRACK_HAVE_ULOG=1)
+endif()

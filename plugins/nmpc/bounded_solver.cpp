@@ -24,7 +24,8 @@ nlopt_algorithm nlopt_code(Algorithm a) {
 }  // namespace
 
 BoundedSolver::BoundedSolver(Algorithm algorithm, int n, const double* lower,
-                             const double* upper, double ftol_rel, double xtol)
+                             const double* upper, double ftol_rel, double xtol_rel,
+                             const double* xtol_abs)
     : n_(n), lower_(lower, lower + n), upper_(upper, upper + n), best_(n, 0.0) {
   opt_ = nlopt_create(nlopt_code(algorithm), static_cast<unsigned>(n));
   if (!opt_) throw std::runtime_error("NLopt could not create the optimiser");
@@ -32,10 +33,10 @@ BoundedSolver::BoundedSolver(Algorithm algorithm, int n, const double* lower,
   nlopt_set_upper_bounds(opt_, upper_.data());
   nlopt_set_min_objective(opt_, &BoundedSolver::trampoline, this);
   nlopt_set_ftol_rel(opt_, ftol_rel);
-  // z is scaled so 1 is half an input's range: xtol also works as an absolute floor, which
-  // matters because a centred z is often near 0, where a relative test never fires.
-  nlopt_set_xtol_rel(opt_, xtol);
-  nlopt_set_xtol_abs1(opt_, xtol);
+  // A centred z is often near 0, where a relative step test never fires: the absolute floor
+  // (the caller's, in input units turned into z) is what stops a converged solve.
+  nlopt_set_xtol_rel(opt_, xtol_rel);
+  nlopt_set_xtol_abs(opt_, xtol_abs);
 }
 
 BoundedSolver::~BoundedSolver() {

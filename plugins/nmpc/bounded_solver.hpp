@@ -39,8 +39,9 @@ class BoundedSolver {
   // J(z) and, when grad is non-null, dJ/dz.
   using Objective = double (*)(const double* z, double* grad, void* ctx);
 
+  // xtol_abs: n per-variable absolute step tolerances (in z), on top of the relative xtol.
   BoundedSolver(Algorithm algorithm, int n, const double* lower, const double* upper,
-                double ftol_rel, double xtol);
+                double ftol_rel, double xtol_rel, const double* xtol_abs);
   ~BoundedSolver();
   BoundedSolver(const BoundedSolver&) = delete;
   BoundedSolver& operator=(const BoundedSolver&) = delete;

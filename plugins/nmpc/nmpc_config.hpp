@@ -22,6 +22,10 @@ enum class TerminalReference { kTrajectory = 0, kOrigin = 1 };
 // t + i N h / (N - 1), the quadrotor code's linspace(t, t + T, N) (quad_spec §4 FLAG).
 enum class ReferenceTiming { kNodes = 0, kPaperLinspace = 1 };
 
+// How inputs map to NLopt's variables (input_scaling.hpp): kCurvature = unit Gauss-Newton
+// diagonal per node and input, kBox = each input's box mapped to [-1, 1].
+enum class Scaling { kCurvature = 0, kBox = 1 };
+
 // Where the stage input cost's reference comes from.
 enum class InputReference { kEquilibrium = 0, kFixed = 1 };
 
@@ -51,6 +55,7 @@ struct NmpcConfig {
   std::vector<double> input_lower, input_upper;  // nu each; +-inf where unbounded
 
   Algorithm algorithm = Algorithm::kSlsqp;
+  Scaling scaling = Scaling::kCurvature;
   int max_evaluations = 200;  // safety budget per solve; reaching it counts a budget hit
   double max_time_s = 0.0;    // wall-clock budget per solve, 0 = none (keeps runs deterministic)
   int rti_iterations = 0;     // > 0: real-time iteration, stop after this many evaluations

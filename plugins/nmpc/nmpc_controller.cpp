@@ -1,6 +1,7 @@
 // nmpc_controller.cpp — the tick: warm start, targets, solve, fall back, apply.
 #include "nmpc_controller.hpp"
 
+#include "input_scaling.hpp"
 #include "nmpc_schema.hpp"
 #include "plan_shift.hpp"
 
@@ -44,45 +45,53 @@ NmpcController::NmpcController(const NmpcConfig& config, const sdk::Vehicle& veh
       n_(config.horizon_steps),
       targets_(config_, vehicle_),
       shooting_(config_, vehicle_, targets_),
-      center_(nu_, 0.0),
-      scale_(nu_, 1.0),
       plan_(n_ * nu_, 0.0),
       warm_(n_ * nu_, 0.0),
       z_(n_ * nu_, 0.0),
       U_(n_ * nu_, 0.0),
       gU_(n_ * nu_, 0.0) {
-  // Scale each bounded input to [-1, 1]; an input open on either side keeps its units.
-  std::vector<double> zlo(n_ * nu_), zhi(n_ * nu_);
+  InputScaling map = curvature_scaling(config_, vehicle_);
+  center_ = map.center;
+  scale_ = map.scale;
+  std::vector<double> zlo(n_ * nu_), zhi(n_ * nu_), xtol_abs(n_ * nu_);
   for (int k = 0; k < nu_; ++k) {
     const double lo = config_.input_lower[k], hi = config_.input_upper[k];
-    if (std::isfinite(lo) && std::isfinite(hi) && hi > lo) {
-      center_[k] = 0.5 * (lo + hi);
-      scale_[k] = 0.5 * (hi - lo);
-    }
+    const bool boxed = std::isfinite(lo) && std::isfinite(hi) && hi > lo;
+    const double half = boxed ? 0.5 * (hi - lo) : 1.0;
     for (int i = 0; i < n_; ++i) {
-      zlo[i * nu_ + k] = (lo - center_[k]) / scale_[k];
-      zhi[i * nu_ + k] = (hi - center_[k]) / scale_[k];
+      const int v = i * nu_ + k;
+      if (config_.scaling == Scaling::kBox) scale_[v] = half;
+      zlo[v] = (lo - center_[v]) / scale_[v];
+      zhi[v] = (hi - center_[v]) / scale_[v];
+      // xtol in input units is a fraction of the box half width (1 if unbounded).
+      xtol_abs[v] = config_.xtol_rel * half / scale_[v];
     }
   }
-  solver_ = std::make_unique<BoundedSolver>(config_.algorithm, n_ * nu_, zlo.data(),
-                                            zhi.data(), config_.ftol_rel, config_.xtol_rel);
+  solver_ = std::make_unique<BoundedSolver>(config_.algorithm, n_ * nu_, zlo.data(), zhi.data(),
+                                            config_.ftol_rel, config_.xtol_rel, xtol_abs.data());
 }
 
 void NmpcController::to_inputs(const double* z, double* U) const {
   for (int i = 0; i < n_; ++i)
-    for (int k = 0; k < nu_; ++k) U[i * nu_ + k] = center_[k] + scale_[k] * z[i * nu_ + k];
+    for (int k = 0; k < nu_; ++k) {
+      const int v = i * nu_ + k;
+      U[v] = center_[v] + scale_[v] * z[v];
+    }
 }
 
 void NmpcController::to_scaled(const double* U, double* z) const {
   for (int i = 0; i < n_; ++i)
-    for (int k = 0; k < nu_; ++k) z[i * nu_ + k] = (U[i * nu_ + k] - center_[k]) / scale_[k];
+    for (int k = 0; k < nu_; ++k) {
+      const int v = i * nu_ + k;
+      z[v] = (U[v] - center_[v]) / scale_[v];
+    }
 }
 
 void NmpcController::clamp_inputs(double* U) const {
   for (int i = 0; i < n_; ++i)
     for (int k = 0; k < nu_; ++k) {
       double& v = U[i * nu_ + k];
-      v = std::clamp(std::isfinite(v) ? v : center_[k], config_.input_lower[k],
+      v = std::clamp(std::isfinite(v) ? v : center_[i * nu_ + k], config_.input_lower[k],
                      config_.input_upper[k]);
     }
 }
@@ -99,9 +108,7 @@ double NmpcController::objective(const double* z, double* grad, void* data) {
   const double J = self->shooting_.evaluate(self->U_.data(), grad ? self->gU_.data() : nullptr);
   if (grad) {
     // dJ/dz = dJ/dU * dU/dz.
-    for (int i = 0; i < self->n_; ++i)
-      for (int k = 0; k < self->nu_; ++k)
-        grad[i * self->nu_ + k] = self->gU_[i * self->nu_ + k] * self->scale_[k];
+    for (int v = 0; v < self->n_ * self->nu_; ++v) grad[v] = self->gU_[v] * self->scale_[v];
   }
   return J;
 }

@@ -2,9 +2,8 @@
 //
 // Each tick: shift the previous plan by the elapsed time (warm start), sample the reference on
 // the horizon nodes, minimise J(U) (single_shooting.hpp) over the input box with the configured
-// NLopt algorithm and budget, apply U_0. Decision variables are the inputs scaled so the box is
-// [-1, 1] (where it is finite): the blimp's inputs span 0.001 N m to 0.4 N, and quasi-Newton
-// methods converge far faster on a well-scaled problem.
+// NLopt algorithm and budget, apply U_0. Decision variables are the inputs scaled per node and
+// input (input_scaling.hpp): quasi-Newton methods converge far faster on a well-scaled problem.
 //
 // Nothing is fatal: on an NLopt error, a NaN, a budget hit or an unusable reference the
 // controller applies the best plan it has (the best point seen, else the shifted previous plan)
@@ -69,7 +68,7 @@ class NmpcController {
   int nx_, nu_, n_;
   HorizonTargets targets_;
   SingleShooting shooting_;
-  std::vector<double> center_, scale_;  // U = center + scale z, per input
+  std::vector<double> center_, scale_;  // U = center + scale z, per node and input
   std::unique_ptr<BoundedSolver> solver_;
   std::vector<double> plan_, warm_, z_, U_, gU_;
   double plan_t_ = 0.0;

@@ -60,6 +60,8 @@ const nrtrack_param_spec kSchema[kSchemaSize] = {
      "per input", "upper input bounds (nu values or one broadcast; .inf = none)"},
     {"algorithm", NRTRACK_PARAM_CHOICE, 1, kZero, 1, 0, 3, "slsqp|lbfgs|mma|ccsaq", "",
      "NLopt local gradient algorithm (all take the input box natively)"},
+    {"scaling", NRTRACK_PARAM_CHOICE, 1, kZero, 1, 0, 1, "curvature|box", "",
+     "decision variables: unit Gauss-Newton diagonal per node (curvature) or input box -> [-1, 1]"},
     {"max_evaluations", NRTRACK_PARAM_INT, 1, kMaxEvals, 1, 1, 1e7, nullptr, "",
      "budget per solve: objective+gradient evaluations; reaching it counts a budget hit"},
     {"max_time_s", NRTRACK_PARAM_REAL, 1, kZero, 1, 0.0, 100.0, nullptr, "s",
@@ -125,6 +127,7 @@ NmpcConfig read_config(const sdk::Params& p, const sdk::Vehicle& v) {
       throw sdk::ParamError("input_upper", "input " + std::to_string(i) +
                                                ": upper bound below the lower bound");
   c.algorithm = static_cast<Algorithm>(p.choice("algorithm"));
+  c.scaling = static_cast<Scaling>(p.choice("scaling"));
   c.max_evaluations = p.integer("max_evaluations");
   c.max_time_s = p.real("max_time_s");
   c.rti_iterations = p.integer("rti_iterations");

@@ -8,7 +8,7 @@
 
 namespace nrtrack::nmpc {
 
-inline constexpr int kSchemaSize = 24;
+inline constexpr int kSchemaSize = 25;
 // The schema as the host sees it (`nrtrack plugins --params nmpc`). A complete array type so
 // NRTRACK_CONTROLLER_PLUGIN can count it.
 extern const nrtrack_param_spec kSchema[kSchemaSize];

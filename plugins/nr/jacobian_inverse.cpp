@@ -3,10 +3,25 @@
 
 #include <Eigen/SVD>
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
 namespace nrtrack::nr {
+namespace {
+
+// Largest column sum of |a|: plain loops, n is at most 15.
+double one_norm(const ChannelMatrix& a) {
+  double best = 0.0;
+  for (int j = 0; j < a.cols(); ++j) {
+    double s = 0.0;
+    for (int i = 0; i < a.rows(); ++i) s += std::fabs(a(i, j));
+    best = std::max(best, s);
+  }
+  return best;
+}
+
+}  // namespace
 
 bool JacobianInverse::apply(const ChannelMatrix& J, const ChannelVector& b, ChannelVector& phi) {
   a_ = J;
@@ -15,10 +30,10 @@ bool JacobianInverse::apply(const ChannelMatrix& J, const ChannelVector& b, Chan
 
   if (J.rows() == J.cols()) {
     const int n = static_cast<int>(J.rows());
-    const double norm1 = a_.cwiseAbs().colwise().sum().maxCoeff();
+    const double norm1 = one_norm(a_);
     const ChannelMatrix regularized = a_;  // LU overwrites a_; the damped path needs it back
     if (factor_and_invert(n)) {
-      const double inverse_norm1 = inverse_.cwiseAbs().colwise().sum().maxCoeff();
+      const double inverse_norm1 = one_norm(inverse_);
       rcond_ = (norm1 > 0.0 && inverse_norm1 > 0.0) ? 1.0 / (norm1 * inverse_norm1) : 0.0;
       if (std::isfinite(rcond_) && rcond_ >= s_.singular_threshold) {
         phi.noalias() = inverse_ * b;
@@ -79,11 +94,13 @@ void JacobianInverse::damped_least_squares(const ChannelVector& b, ChannelVector
   const double lambda = s_.pinv_damping * sigma(0);
   // numpy's pinv cut-off, so pinv_damping = 0 is the plain pseudo-inverse
   const double cutoff = 1e-15 * sigma(0);
-  const ChannelVector ub = svd.matrixU().transpose() * b;
+  const ChannelMatrix& U = svd.matrixU();
+  const ChannelMatrix& V = svd.matrixV();
   for (int i = 0; i < sigma.size(); ++i) {
     if (sigma(i) <= cutoff) continue;
     const double gain = sigma(i) / (sigma(i) * sigma(i) + lambda * lambda);
-    if (std::isfinite(gain)) phi += (gain * ub(i)) * svd.matrixV().col(i);
+    const double along = U.col(i).dot(b);
+    if (std::isfinite(gain)) phi += (gain * along) * V.col(i);
   }
 }
 

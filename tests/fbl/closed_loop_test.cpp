@@ -141,8 +141,66 @@ TEST_P(FblPaperTrajectory, BarriersHoldAndTrackingStaysBounded) {
   EXPECT_LT(run.rmse, 0.5);
 }
 
+// The paper's trajectories never tilt the blimp past ~3.4 deg from rest, so at 10 deg the
+// barriers never bind. Tighten them to 1.7 deg and start 0.5 m off the reference in x, y and z:
+// the barriers bind for hundreds of ticks and must still hold at every plant step.
+TEST_P(FblPaperTrajectory, TightBarriersHoldFromAnOffsetStart) {
+  BlimpVehicle blimp;
+  FblConfig c = paper_config();
+  c.roll_limit = c.pitch_limit = 0.03;
+  FblController ctrl(c, blimp.vehicle());
+  PaperTrajectory traj(GetParam(), kStart);
+  LoopOptions o;
+  o.initial_offset = {0.5, -0.5, 0.5, 0.0};
+  const auto run = run_local_loop(ctrl, blimp.model, traj, o);
+  nrtrack_counter counters[8];
+  ctrl.counters(counters, 8);
+  ASSERT_STREQ(counters[0].name, "qp_modified");
+  std::printf("%-17s 0.03 rad, 0.5 m offset: rmse %.4f  max|phi| %.5f  max|theta| %.5f  "
+              "barrier-active ticks %g\n",
+              GetParam().c_str(), run.rmse, run.max_abs_roll, run.max_abs_pitch,
+              counters[0].value);
+  ASSERT_FALSE(run.diverged);
+  EXPECT_GT(counters[0].value, 50);
+  EXPECT_LE(run.max_abs_roll, c.roll_limit * 1.001);
+  EXPECT_LE(run.max_abs_pitch, c.pitch_limit * 1.001);
+}
+
 INSTANTIATE_TEST_SUITE_P(AllEight, FblPaperTrajectory,
                          ::testing::ValuesIn(PaperTrajectory::names()));
+
+// The original's roll row (L_f psi1 := psi1) is not a barrier condition: in the same scenario
+// roll overshoots its limit by more than 10 %, while pitch (correct in the original) holds.
+TEST(FblClosedLoop, PaperRollTermLetsRollExceedItsLimit) {
+  BlimpVehicle blimp;
+  FblConfig c = paper_config();
+  c.roll_limit = c.pitch_limit = 0.03;
+  c.paper_roll_cbf = true;
+  FblController ctrl(c, blimp.vehicle());
+  LoopOptions o;
+  o.initial_offset = {0.5, -0.5, 0.5, 0.0};
+  const auto run = run_local_loop(ctrl, blimp.model, PaperTrajectory("circle_horz", kStart), o);
+  ASSERT_FALSE(run.diverged);
+  std::printf("paper roll term: max|phi| %.4f rad against a 0.03 rad limit\n", run.max_abs_roll);
+  EXPECT_GT(run.max_abs_roll, 1.1 * c.roll_limit);
+  EXPECT_LE(run.max_abs_pitch, c.pitch_limit * 1.001);
+}
+
+// With the input box on, every command stays inside it, and the run still does not diverge.
+TEST(FblClosedLoop, InputBoxIsRespected) {
+  BlimpVehicle blimp;
+  FblConfig c = paper_config();
+  c.input_box = true;
+  FblController ctrl(c, blimp.vehicle());
+  const auto run = run_local_loop(ctrl, blimp.model, PaperTrajectory("fig8_horz", kStart));
+  ASSERT_FALSE(run.diverged);
+  for (const auto& u : run.u)
+    for (int k = 0; k < 4; ++k) {
+      ASSERT_GE(u[k], c.input_lower[k] - 1e-15);
+      ASSERT_LE(u[k], c.input_upper[k] + 1e-15);
+    }
+  std::printf("fig8_horz with the input box: rmse %.4f\n", run.rmse);
+}
 
 }  // namespace
 }  // namespace nrtrack::fbl

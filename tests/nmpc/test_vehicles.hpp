@@ -67,15 +67,17 @@ inline InProcessVehicle<LinearVehicle> make_linear() {
   return InProcessVehicle<LinearVehicle>(LinearVehicle(), {0, 1, 2, 3}, {0, 0, 0, 0});
 }
 
-// The linear vehicle, except that f is NaN once the first input exceeds 0.5: the optimiser
-// walks into it when the reference asks for a large input.
+// The linear vehicle, except that f is NaN once the first input exceeds 0.5 (sqrt of a negative
+// number, times zero so it changes nothing below): the optimiser walks into it when the
+// reference asks for a large input. Branch-free, as every model must be.
 struct BrittleVehicle : LinearVehicle {
   BrittleVehicle() = default;
   explicit BrittleVehicle(const sdk::Params&) {}
   template <class S>
   void f(const S* x, const S* u, S* xdot) const {
+    using std::sqrt;
     LinearVehicle::f(x, u, xdot);
-    if (value_of(u[0]) > 0.5) xdot[0] = xdot[0] * std::nan("");
+    xdot[0] = xdot[0] + 0.0 * sqrt(0.5 - u[0]);
   }
 };
 

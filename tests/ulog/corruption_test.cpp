@@ -2,7 +2,9 @@
 // their offsets and reading goes on. The random cases exist for ASan/UBSan runs.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -24,7 +26,8 @@ std::string temp_path(const std::string& name) {
 
 void write_file(const std::string& path, const std::vector<uint8_t>& bytes) {
   std::ofstream out(path, std::ios::binary);
-  out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  out.write(reinterpret_cast<const char*>(bytes.data()),
+            static_cast<std::streamsize>(bytes.size()));
 }
 
 // Parses `bytes` and returns the UlogError it must throw.
@@ -188,7 +191,8 @@ TEST(Recovery, TruncatedLastMessage) {
   const uint64_t last = offsets.all.back();
 
   for (uint64_t cut : {last + 2, last + 5}) {  // inside the header, inside the payload
-    const LogContainer log = load_log(std::vector<uint8_t>(full.begin(), full.begin() + cut), "cut");
+    const LogContainer log =
+        load_log(std::vector<uint8_t>(full.begin(), full.begin() + cut), "cut");
     ASSERT_EQ(log.errors().size(), 1u) << cut;
     EXPECT_EQ(log.errors()[0].kind, ErrorKind::TruncatedMessage);
     EXPECT_EQ(log.errors()[0].offset, last);
@@ -291,14 +295,14 @@ TEST(Recovery, BadMessagesWithIntactFramingAreSkippedOneByOne) {
   const LogContainer log = load_log(w.bytes());
   std::vector<std::pair<uint64_t, ErrorKind>> got;
   for (const auto& e : log.errors()) got.emplace_back(e.offset, e.kind);
-  EXPECT_EQ(got, (std::vector<std::pair<uint64_t, ErrorKind>>{
-                     {bad_key, ErrorKind::MalformedMessage},
-                     {bad_value, ErrorKind::MalformedMessage},
-                     {bad_format, ErrorKind::MalformedMessage},
-                     {missing, ErrorKind::UnresolvedFormat},
-                     {orphan, ErrorKind::UnknownSubscription},
-                     {short_data, ErrorKind::DataSizeMismatch},
-                     {bad_log, ErrorKind::MalformedMessage}}));
+  EXPECT_EQ(got,
+            (std::vector<std::pair<uint64_t, ErrorKind>>{{bad_key, ErrorKind::MalformedMessage},
+                                                         {bad_value, ErrorKind::MalformedMessage},
+                                                         {bad_format, ErrorKind::MalformedMessage},
+                                                         {missing, ErrorKind::UnresolvedFormat},
+                                                         {orphan, ErrorKind::UnknownSubscription},
+                                                         {short_data, ErrorKind::DataSizeMismatch},
+                                                         {bad_log, ErrorKind::MalformedMessage}}));
   EXPECT_EQ(log.topic("a_s")->timestamps(), std::vector<uint64_t>{5});
   ASSERT_EQ(log.logged_messages().size(), 1u);
   EXPECT_EQ(log.logged_messages()[0].text, "fine");
@@ -324,36 +328,58 @@ void parse_and_touch(const std::vector<uint8_t>& bytes) {
   }
 }
 
-TEST(Fuzz, RandomByteFlipsOnASampleLog) {
-  const std::vector<uint8_t> clean = read_file_bytes(kSmallLog);
-  for (uint32_t seed = 0; seed < 60; ++seed) {
+// Seeds per fuzz test: the default keeps the suite quick; NRTRACK_ULOG_FUZZ_SEEDS=N runs more.
+uint32_t fuzz_seeds(uint32_t fallback) {
+  const char* env = std::getenv("NRTRACK_ULOG_FUZZ_SEEDS");
+  return env ? static_cast<uint32_t>(std::strtoul(env, nullptr, 10)) : fallback;
+}
+
+void flip_bits_in_sample(const std::string& path, uint32_t seeds) {
+  const std::vector<uint8_t> clean = read_file_bytes(path);
+  for (uint32_t seed = 0; seed < seeds; ++seed) {
     std::mt19937 rng(seed);
     std::vector<uint8_t> bytes = clean;
     const int flips = 1 + static_cast<int>(rng() % 64);
-    for (int i = 0; i < flips; ++i) {
-      // Every fourth seed also hits the header region, to reach the fatal paths.
-      const size_t range = seed % 4 == 0 ? 64 : bytes.size();
-      bytes[rng() % range] ^= static_cast<uint8_t>(1u << (rng() % 8));
-    }
+    // A quarter of the seeds hit the file header (fatal paths), a quarter the definitions
+    // (formats, info, parameters), the rest anywhere.
+    const size_t range = seed % 4 == 0   ? 64
+                         : seed % 4 == 1 ? std::min<size_t>(100'000, bytes.size())
+                                         : bytes.size();
+    for (int i = 0; i < flips; ++i) bytes[rng() % range] ^= static_cast<uint8_t>(1u << (rng() % 8));
     if (seed % 3 == 0) bytes.resize(rng() % bytes.size());
-    SCOPED_TRACE("seed " + std::to_string(seed));
+    SCOPED_TRACE(path + " seed " + std::to_string(seed));
     parse_and_touch(bytes);
   }
 }
 
+TEST(Fuzz, RandomByteFlipsOnTheSampleLogs) {
+  flip_bits_in_sample(kSmallLog, fuzz_seeds(60));
+  flip_bits_in_sample(std::string(NRTRACK_TEST_DATA_DIR) + "/ulog/sample_appended_multiple.ulg",
+                      fuzz_seeds(40));
+}
+
 TEST(Fuzz, RandomBytesOnSyntheticLogs) {
   const SyncedLog base = synced_log(30);
-  for (uint32_t seed = 0; seed < 3000; ++seed) {
+  for (uint32_t seed = 0; seed < fuzz_seeds(3000); ++seed) {
     std::mt19937 rng(seed);
     std::vector<uint8_t> bytes = base.bytes;
     const int edits = 1 + static_cast<int>(rng() % 16);
     for (int i = 0; i < edits; ++i) {
       const size_t at = rng() % bytes.size();
       switch (rng() % 4) {
-        case 0: bytes[at] = static_cast<uint8_t>(rng()); break;
-        case 1: bytes.insert(bytes.begin() + static_cast<std::ptrdiff_t>(at), static_cast<uint8_t>(rng())); break;
-        case 2: bytes.erase(bytes.begin() + static_cast<std::ptrdiff_t>(at)); break;
-        case 3: bytes[at] ^= 0x80; break;
+        case 0:
+          bytes[at] = static_cast<uint8_t>(rng());
+          break;
+        case 1:
+          bytes.insert(bytes.begin() + static_cast<std::ptrdiff_t>(at),
+                       static_cast<uint8_t>(rng()));
+          break;
+        case 2:
+          bytes.erase(bytes.begin() + static_cast<std::ptrdiff_t>(at));
+          break;
+        case 3:
+          bytes[at] ^= 0x80;
+          break;
       }
       if (bytes.size() < 20) break;
     }
@@ -363,7 +389,7 @@ TEST(Fuzz, RandomBytesOnSyntheticLogs) {
 }
 
 TEST(Fuzz, ValidHeaderThenNoise) {
-  for (uint32_t seed = 0; seed < 200; ++seed) {
+  for (uint32_t seed = 0; seed < fuzz_seeds(200); ++seed) {
     std::mt19937 rng(seed);
     TestLogWriter w;
     w.format("a_s:uint64_t timestamp;float[3] v;");

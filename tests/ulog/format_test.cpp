@@ -1,9 +1,10 @@
 // format_test.cpp — format text, flattening (nesting, arrays, padding) and value printing.
+#include "nrtrack/ulog/format.hpp"
+
 #include <gtest/gtest.h>
 
 #include <limits>
 
-#include "nrtrack/ulog/format.hpp"
 #include "nrtrack/ulog/value.hpp"
 
 namespace nrtrack::ulog {
@@ -20,7 +21,8 @@ FormatMap formats_of(std::initializer_list<std::string_view> texts) {
 }
 
 TEST(Format, ParsesFieldsArraysAndNestedTypes) {
-  const auto f = parse_format("sensor_s:uint64_t timestamp;float[3] xyz;vec_s v;uint8_t[5] _padding0;");
+  const auto f =
+      parse_format("sensor_s:uint64_t timestamp;float[3] xyz;vec_s v;uint8_t[5] _padding0;");
   ASSERT_TRUE(f);
   EXPECT_EQ(f->name, "sensor_s");
   ASSERT_EQ(f->fields.size(), 4u);
@@ -55,10 +57,10 @@ TEST(Format, FlattensNestedArraysWithPyulogNames) {
   std::vector<std::string> paths;
   for (const auto& f : layout->fields) paths.push_back(f.path);
   // Nested padding stays (it is inside the struct); only the trailing one is dropped.
-  EXPECT_EQ(paths, (std::vector<std::string>{
-                       "timestamp", "v.x", "v.y", "esc[0].rpm", "esc[0]._padding0[0]",
-                       "esc[0]._padding0[1]", "esc[1].rpm", "esc[1]._padding0[0]",
-                       "esc[1]._padding0[1]", "single"}));
+  EXPECT_EQ(paths,
+            (std::vector<std::string>{"timestamp", "v.x", "v.y", "esc[0].rpm",
+                                      "esc[0]._padding0[0]", "esc[0]._padding0[1]", "esc[1].rpm",
+                                      "esc[1]._padding0[0]", "esc[1]._padding0[1]", "single"}));
   EXPECT_EQ(layout->fields[3].offset, 16u);
   EXPECT_EQ(layout->fields[6].offset, 20u);
   EXPECT_EQ(layout->fields[9].offset, 24u);
@@ -72,7 +74,8 @@ TEST(Format, RefusesMissingCyclicAndOversizedFormats) {
   EXPECT_NE(why.find("b_s"), std::string::npos);
   EXPECT_FALSE(flatten_format("a_s", formats_of({"a_s:b_s x;", "b_s:a_s y;"}), &why));
   EXPECT_FALSE(flatten_format("a_s", formats_of({"a_s:a_s[2] self;"}), &why));
-  EXPECT_FALSE(flatten_format("big_s", formats_of({"big_s:mid_s[1000] m;", "mid_s:double[1000] d;"}), &why));
+  EXPECT_FALSE(
+      flatten_format("big_s", formats_of({"big_s:mid_s[1000] m;", "mid_s:double[1000] d;"}), &why));
   EXPECT_FALSE(flatten_format("nope", FormatMap{}, &why));
 }
 

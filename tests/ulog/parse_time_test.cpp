@@ -20,6 +20,9 @@ constexpr bool kTimed = true;
 #else
 constexpr bool kTimed = false;
 #endif
+// Enough runs for a stable median where it is asserted; a few elsewhere (sanitizer builds are
+// 100x slower and only need the code paths).
+constexpr int kRuns = kTimed ? 31 : 3;
 
 template <class F>
 double median_ms(int runs, F&& f) {
@@ -27,7 +30,8 @@ double median_ms(int runs, F&& f) {
   for (int i = 0; i < runs; ++i) {
     const auto t0 = std::chrono::steady_clock::now();
     f();
-    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    ms.push_back(
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
   }
   std::sort(ms.begin(), ms.end());
   return ms[ms.size() / 2];
@@ -39,7 +43,8 @@ std::vector<uint8_t> synthetic_log() {
   w.flag_bits();
   for (int t = 0; t < 12; ++t) {
     std::string format = "topic" + std::to_string(t) + "_s:uint64_t timestamp;";
-    format += "float[" + std::to_string(4 + 5 * t) + "] values;uint8_t status;uint8_t[3] _padding0;";
+    format +=
+        "float[" + std::to_string(4 + 5 * t) + "] values;uint8_t status;uint8_t[3] _padding0;";
     w.format(format);
   }
   for (int t = 0; t < 12; ++t)
@@ -59,14 +64,16 @@ std::vector<uint8_t> synthetic_log() {
 
 void time_parse(const std::string& label, const std::vector<uint8_t>& bytes) {
   DataHandler ignore_all;
-  const double framing = median_ms(15, [&] { Reader(ignore_all).parse(bytes); });
-  const double full = median_ms(15, [&] {
+  const double framing = median_ms(kRuns, [&] { Reader(ignore_all).parse(bytes); });
+  const double one_pass = median_ms(kRuns, [&] {
     LogContainer log;
     Reader(log).parse(bytes);
   });
-  std::printf("[ parse time ] %s (%.2f MB): reader alone %.2f ms, into LogContainer %.2f ms "
-              "(median of 15)\n",
-              label.c_str(), static_cast<double>(bytes.size()) / 1e6, framing, full);
+  const double full = median_ms(kRuns, [&] { (void)load_log(bytes); });
+  std::printf(
+      "[ parse time ] %s (%.2f MB), median of %d: reader alone %.2f ms, "
+      "Reader into LogContainer %.2f ms, load_log %.2f ms\n",
+      label.c_str(), static_cast<double>(bytes.size()) / 1e6, kRuns, framing, one_pass, full);
   ::testing::Test::RecordProperty(label + "_ms", std::to_string(full));
   if (kTimed) {
     EXPECT_LT(full, 100.0) << label;

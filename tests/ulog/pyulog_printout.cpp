@@ -13,7 +13,8 @@ std::string hms(uint64_t us) {
   const uint64_t s = us / 1'000'000;
   char buf[64];
   std::snprintf(buf, sizeof buf, "%llu:%02llu:%02llu", static_cast<unsigned long long>(s / 3600),
-                static_cast<unsigned long long>(s / 60 % 60), static_cast<unsigned long long>(s % 60));
+                static_cast<unsigned long long>(s / 60 % 60),
+                static_cast<unsigned long long>(s % 60));
   return buf;
 }
 
@@ -64,7 +65,8 @@ std::string pyulog_info_text(const LogContainer& log) {
     out += "No Dropouts\n";
   } else {
     char buf[160];
-    std::snprintf(buf, sizeof buf, "Dropouts: count: %zu, total duration: %.1f s, max: %u ms, mean: %llu ms\n",
+    std::snprintf(buf, sizeof buf,
+                  "Dropouts: count: %zu, total duration: %.1f s, max: %u ms, mean: %llu ms\n",
                   dropouts.count, static_cast<double>(dropouts.total_ms) / 1000.0, dropouts.max_ms,
                   static_cast<unsigned long long>(dropouts.total_ms / dropouts.count));
     out += buf;
@@ -87,7 +89,8 @@ std::string pyulog_info_text(const LogContainer& log) {
     }
   }
   out += "\n";
-  out += pad_right("Name (multi id, message size in bytes)", 41) + " number of data points, total bytes\n";
+  out += pad_right("Name (multi id, message size in bytes)", 41) +
+         " number of data points, total bytes\n";
   // pyulog sorts by name + str(multi_id).
   std::vector<TopicSummary> topics = log.topics();
   std::sort(topics.begin(), topics.end(), [](const TopicSummary& a, const TopicSummary& b) {

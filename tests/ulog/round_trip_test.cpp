@@ -18,9 +18,9 @@ constexpr uint64_t kStart = 1'000'000;
 std::vector<uint8_t> sample_s(uint64_t t, float base, bool with_padding) {
   Payload p;
   p.add(t);
-  for (int i = 0; i < 4; ++i) p.add(base + static_cast<float>(i));          // q[4]
-  p.add(base * 10).add(base * 20).add(base * 30);                           // accel
-  for (int i = 0; i < 6; ++i) p.add(-base - static_cast<float>(i));         // pair[2]
+  for (int i = 0; i < 4; ++i) p.add(base + static_cast<float>(i));   // q[4]
+  p.add(base * 10).add(base * 20).add(base * 30);                    // accel
+  for (int i = 0; i < 6; ++i) p.add(-base - static_cast<float>(i));  // pair[2]
   p.add(static_cast<int16_t>(-40)).add(static_cast<uint8_t>(0xA5)).add(static_cast<uint8_t>(1));
   p.text("abc");
   if (with_padding) p.zeros(5);
@@ -29,7 +29,10 @@ std::vector<uint8_t> sample_s(uint64_t t, float base, bool with_padding) {
 
 std::vector<uint8_t> all_s(uint64_t t) {
   Payload p;
-  p.add(t).add(static_cast<int8_t>(-8)).add(static_cast<uint8_t>(200)).add(static_cast<int16_t>(-16000));
+  p.add(t)
+      .add(static_cast<int8_t>(-8))
+      .add(static_cast<uint8_t>(200))
+      .add(static_cast<int16_t>(-16000));
   p.add(static_cast<uint16_t>(60000)).add(static_cast<int32_t>(-2'000'000'000)).add(4'000'000'000u);
   p.add(static_cast<int64_t>(-(int64_t{1} << 40))).add(static_cast<uint64_t>(1) << 50);
   p.add(1.5f).add(-2.25).add(static_cast<uint8_t>(1)).add('z');
@@ -41,10 +44,12 @@ std::vector<uint8_t> full_log() {
   TestLogWriter w(kStart);
   w.flag_bits({1, 0, 0, 0, 0, 0, 0, 0});
   w.format("vec3_s:float x;float y;float z;");
-  w.format("sample_s:uint64_t timestamp;float[4] q;vec3_s accel;vec3_s[2] pair;int16_t temp;"
-           "uint8_t flags;bool ok;char[3] tag;uint8_t[5] _padding0;");
-  w.format("all_s:uint64_t timestamp;int8_t a;uint8_t b;int16_t c;uint16_t d;int32_t e;uint32_t f;"
-           "int64_t g;uint64_t h;float i;double j;bool k;char l;");
+  w.format(
+      "sample_s:uint64_t timestamp;float[4] q;vec3_s accel;vec3_s[2] pair;int16_t temp;"
+      "uint8_t flags;bool ok;char[3] tag;uint8_t[5] _padding0;");
+  w.format(
+      "all_s:uint64_t timestamp;int8_t a;uint8_t b;int16_t c;uint16_t d;int32_t e;uint32_t f;"
+      "int64_t g;uint64_t h;float i;double j;bool k;char l;");
   w.info_string("sys_name", "nrtrack");
   w.info("int32_t", "ver_data", Payload().add(int32_t{7}).bytes());
   w.info("uint64_t", "big", Payload().add((uint64_t{1} << 60) + 3).bytes());
@@ -98,8 +103,8 @@ TEST(RoundTrip, TopicsAndFields) {
   EXPECT_EQ(s.full_size(), 72u);
   EXPECT_EQ(s.format().fields.size(), 9u);
   EXPECT_EQ(s.raw(0).size(), 67u);
-  const auto cols = s.columns({"timestamp", "q[0]", "q[3]", "accel.z", "pair[1].y", "temp", "flags",
-                               "ok", "tag[2]"});
+  const auto cols = s.columns(
+      {"timestamp", "q[0]", "q[3]", "accel.z", "pair[1].y", "temp", "flags", "ok", "tag[2]"});
   for (size_t i = 0; i < 5; ++i) {
     const double base = static_cast<double>(i);
     EXPECT_EQ(cols[0][i], static_cast<double>(kStart + 1000 * (i + 1)));
@@ -122,8 +127,8 @@ TEST(RoundTrip, TopicsAndFields) {
 
   const Topic& a = *log.topic("all_s");
   const char* names[] = {"a", "b", "c", "d", "e", "f", "g", "h", "i", "j", "k", "l"};
-  const double expected[] = {-8, 200, -16000, 60000, -2e9, 4e9, -1099511627776.0,
-                             1125899906842624.0, 1.5, -2.25, 1, 'z'};
+  const double expected[] = {
+      -8, 200, -16000, 60000, -2e9, 4e9, -1099511627776.0, 1125899906842624.0, 1.5, -2.25, 1, 'z'};
   for (size_t i = 0; i < 12; ++i) EXPECT_EQ(a.value(0, names[i]), expected[i]) << names[i];
   EXPECT_EQ(a.message_size(), 8u + 1 + 1 + 2 + 2 + 4 + 4 + 8 + 8 + 4 + 8 + 1 + 1);
 }

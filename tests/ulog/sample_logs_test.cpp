@@ -23,7 +23,8 @@ std::string read_text(const std::string& path) {
 std::string describe(const std::vector<ParseError>& errors) {
   std::string out;
   for (const auto& e : errors)
-    out += std::to_string(e.offset) + ": " + std::string(to_string(e.kind)) + ": " + e.detail + "\n";
+    out +=
+        std::to_string(e.offset) + ": " + std::string(to_string(e.kind)) + ": " + e.detail + "\n";
   return out;
 }
 
@@ -131,8 +132,8 @@ TEST(SampleLogs, SmallLogTopicsDecode) {
   ASSERT_GT(attitude->size(), 10u);
   const auto q = attitude->columns({"q[0]", "q[1]", "q[2]", "q[3]"});
   for (size_t i = 0; i < attitude->size(); ++i) {
-    const double norm = std::sqrt(q[0][i] * q[0][i] + q[1][i] * q[1][i] + q[2][i] * q[2][i] +
-                                  q[3][i] * q[3][i]);
+    const double norm =
+        std::sqrt(q[0][i] * q[0][i] + q[1][i] * q[1][i] + q[2][i] * q[2][i] + q[3][i] * q[3][i]);
     EXPECT_NEAR(norm, 1.0, 1e-5);
   }
   const std::vector<double> ts = attitude->column("timestamp");

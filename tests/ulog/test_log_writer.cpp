@@ -14,7 +14,8 @@ TestLogWriter::TestLogWriter(uint64_t start_us, uint8_t version) {
   bytes_.insert(bytes_.end(), ts.bytes().begin(), ts.bytes().end());
 }
 
-size_t TestLogWriter::message(uint8_t type, const std::vector<uint8_t>& payload, int size_override) {
+size_t TestLogWriter::message(uint8_t type, const std::vector<uint8_t>& payload,
+                              int size_override) {
   const size_t offset = bytes_.size();
   const uint16_t size = size_override >= 0 ? static_cast<uint16_t>(size_override)
                                            : static_cast<uint16_t>(payload.size());
@@ -89,13 +90,15 @@ size_t TestLogWriter::data(uint16_t msg_id, const std::vector<uint8_t>& sample) 
 }
 
 size_t TestLogWriter::logging(char level, uint64_t timestamp_us, std::string_view text) {
-  return message('L', Payload().add(static_cast<uint8_t>(level)).add(timestamp_us).text(text).bytes());
+  return message('L',
+                 Payload().add(static_cast<uint8_t>(level)).add(timestamp_us).text(text).bytes());
 }
 
 size_t TestLogWriter::tagged_logging(char level, uint16_t tag, uint64_t timestamp_us,
                                      std::string_view text) {
   return message(
-      'C', Payload().add(static_cast<uint8_t>(level)).add(tag).add(timestamp_us).text(text).bytes());
+      'C',
+      Payload().add(static_cast<uint8_t>(level)).add(tag).add(timestamp_us).text(text).bytes());
 }
 
 size_t TestLogWriter::sync() {

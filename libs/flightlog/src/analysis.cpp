@@ -6,12 +6,25 @@
 
 namespace nrtrack::flightlog {
 
+namespace {
+bool finite_reference(const runlog::RunLog& log, size_t row) {
+  for (size_t k = 0; k < 4; ++k)
+    if (!std::isfinite(log.ref[row * 4 + k])) return false;
+  return true;
+}
+}  // namespace
+
 runlog::RunLog aligned_for_tracking(const FlightLog& flight) {
   const runlog::RunLog& in = flight.log;
-  if (!(flight.reference_lead_s > 0)) return in;
   runlog::check_shape(in);
   const size_t rows = in.rows(), nx = in.state_names.size(), nu = in.input_names.size();
-  const std::vector<size_t> pair = metrics::lookahead_pairs(in.t, 0, rows, flight.reference_lead_s);
+  bool all_finite = true;
+  for (size_t r = 0; r < rows && all_finite; ++r) all_finite = finite_reference(in, r);
+  if (!(flight.reference_lead_s > 0) && all_finite) return in;
+  std::vector<size_t> pair;
+  if (flight.reference_lead_s > 0) pair = metrics::lookahead_pairs(in.t, 0, rows, flight.reference_lead_s);
+  else
+    for (size_t i = 0; i < rows; ++i) pair.push_back(i);
   runlog::RunLog out;
   out.metadata = in.metadata;
   out.state_names = in.state_names;
@@ -22,7 +35,7 @@ runlog::RunLog aligned_for_tracking(const FlightLog& flight) {
   out.reserve(rows);
   for (size_t i = 0; i < rows; ++i) {
     const size_t j = pair[i];
-    if (j >= rows) continue;
+    if (j >= rows || !finite_reference(in, i)) continue;
     out.t.push_back(in.t[j]);
     out.x.insert(out.x.end(), in.x.begin() + j * nx, in.x.begin() + (j + 1) * nx);
     out.u.insert(out.u.end(), in.u.begin() + j * nu, in.u.begin() + (j + 1) * nu);
@@ -67,7 +80,15 @@ PaperBlock paper_block(const FlightLog& flight) {
   PaperBlock p;
   p.compute_column = flight.compute_column;
   p.compute_ms = metrics::mean_std(compute_column_ms(flight), PaperBlock::kSkippedRows);
-  if (flight.vehicle == "blimp") {
+  if (!flight.no_reference.empty()) {
+    p.why_not = flight.no_reference;
+  } else if (flight.format == "ulog") {
+    p.why_not = "the paper's rules are those of its own loggers (blimp and quadrotor CSVs), not PX4 logs";
+  } else if (flight.vehicle.empty()) {
+    p.why_not = "the log does not say which vehicle flew (blimp or quadrotor), so no paper rule applies";
+  } else if (flight.vehicle != "blimp" && flight.vehicle != "quadrotor") {
+    p.why_not = "the paper analysed blimp and quadrotor logs only";
+  } else if (flight.vehicle == "blimp") {
     p.rule = "blimp";
     p.rmse_blimp = metrics::paper_blimp_rmse(flight.log);
   } else if (flight.vehicle == "quadrotor") {
@@ -86,10 +107,13 @@ PaperBlock paper_block(const FlightLog& flight) {
 
 Report analyse(const FlightLog& flight) {
   Report r;
-  const runlog::RunLog aligned = aligned_for_tracking(flight);
-  std::tie(r.clip_begin_s, r.clip_end_s) = tracked_window(aligned, flight.vehicle);
-  r.tracking = metrics::tracking(aligned, r.clip_begin_s, r.clip_end_s);
-  r.tracking_rows = aligned.rows();
+  if (flight.no_reference.empty()) {
+    const runlog::RunLog aligned = aligned_for_tracking(flight);
+    std::tie(r.clip_begin_s, r.clip_end_s) = tracked_window(aligned, flight.vehicle);
+    r.tracking = metrics::tracking(aligned, r.clip_begin_s, r.clip_end_s);
+    r.tracking_rows = aligned.rows();
+    r.has_tracking = r.tracking_rows > 0;
+  }
   r.compute = metrics::compute(metrics::solve_times_us(flight.log), flight.period_s * 1e6);
   r.paper = paper_block(flight);
   return r;

@@ -1,6 +1,9 @@
 // format_detection.cpp — which reader a file needs, from its first bytes and header row.
 #include <nrtrack/flightlog/csv_table.hpp>
 #include <nrtrack/flightlog/readers.hpp>
+#ifdef NRTRACK_HAVE_ULOG
+#include <nrtrack/flightlog/ulog_flight.hpp>
+#endif
 #include <nrtrack/runlog/file_text.hpp>
 
 #include <algorithm>
@@ -74,7 +77,15 @@ FlightLog read_flight_log(const std::string& path, const ReadOptions& options) {
   const std::string text = runlog::read_file_text(path);
   if (format.empty()) format = detect_from_text(path, text);
   if (format == "nrtrack") return read_nrtrack_log(path, text);
-  if (format == "ulog") throw LogError(path + ": a PX4 ULog; read it with the ULog reader");
+  if (format == "ulog") {
+#ifdef NRTRACK_HAVE_ULOG
+    ULogReadOptions ulog_options;
+    ulog_options.allow_damaged = options.allow_damaged;
+    return read_ulog_flight(path, text, ulog_options);
+#else
+    throw LogError(path + ": a PX4 ULog, and this build has no ULog reader");
+#endif
+  }
   if (format == "blimp-csv") return read_blimp_csv(path, text);
   if (format == "quad-nr-csv" || format == "quad-mpc-csv") {
     FlightLog log = read_quad_csv(path, text);

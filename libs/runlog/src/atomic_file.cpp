@@ -1,5 +1,5 @@
 // atomic_file.cpp — temp file + fsync + rename (POSIX).
-#include "atomic_file.hpp"
+#include <nrtrack/runlog/atomic_file.hpp>
 
 #include <nrtrack/runlog/run_log.hpp>
 
@@ -12,15 +12,16 @@
 
 namespace nrtrack::runlog {
 
-AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
-  if (path_.empty()) throw LogError("cannot write a log: empty output path");
+AtomicFile::AtomicFile(std::string path, std::string kind)
+    : path_(std::move(path)), kind_(std::move(kind)) {
+  if (path_.empty()) throw LogError("cannot write a " + kind_ + ": empty output path");
   std::string pattern = path_ + ".tmp-XXXXXX";
   std::vector<char> name(pattern.begin(), pattern.end());
   name.push_back('\0');
   const int fd = ::mkstemp(name.data());
   if (fd < 0) {
     const int e = errno;
-    throw LogError("cannot write log '" + path_ + "': cannot create a temporary file in its folder: " +
+    throw LogError("cannot write " + kind_ + " '" + path_ + "': cannot create a temporary file in its folder: " +
                    std::strerror(e));
   }
   temp_path_.assign(name.data());
@@ -51,19 +52,19 @@ void AtomicFile::discard() noexcept {
 
 void AtomicFile::fail(const std::string& what, int error_number) {
   discard();
-  throw LogError("cannot write log '" + path_ + "': " + what +
+  throw LogError("cannot write " + kind_ + " '" + path_ + "': " + what +
                  (error_number ? std::string(": ") + std::strerror(error_number) : std::string()));
 }
 
 void AtomicFile::write(std::string_view bytes) {
-  if (!file_) throw LogError("cannot write log '" + path_ + "': file already closed");
+  if (!file_) throw LogError("cannot write " + kind_ + " '" + path_ + "': file already closed");
   if (bytes.empty()) return;
   errno = 0;
   if (std::fwrite(bytes.data(), 1, bytes.size(), file_) != bytes.size()) fail("write failed", errno);
 }
 
 void AtomicFile::commit() {
-  if (!file_) throw LogError("cannot write log '" + path_ + "': file already closed");
+  if (!file_) throw LogError("cannot write " + kind_ + " '" + path_ + "': file already closed");
   errno = 0;
   if (std::fflush(file_) != 0 || std::ferror(file_)) fail("write failed", errno);
   // Data on disk before the rename makes it visible: otherwise a power cut could leave an empty

@@ -2,7 +2,7 @@
 #include <nrtrack/runlog/number_text.hpp>
 #include <nrtrack/runlog/run_log.hpp>
 
-#include "atomic_file.hpp"
+#include <nrtrack/runlog/atomic_file.hpp>
 #include "metadata_text.hpp"
 #include "csv_names.hpp"
 

@@ -17,12 +17,18 @@ struct TypeRow {
 };
 
 constexpr std::array<TypeRow, 12> kTypes{{
-    {"int8_t", BasicType::Int8, 1},     {"uint8_t", BasicType::UInt8, 1},
-    {"int16_t", BasicType::Int16, 2},   {"uint16_t", BasicType::UInt16, 2},
-    {"int32_t", BasicType::Int32, 4},   {"uint32_t", BasicType::UInt32, 4},
-    {"int64_t", BasicType::Int64, 8},   {"uint64_t", BasicType::UInt64, 8},
-    {"float", BasicType::Float, 4},     {"double", BasicType::Double, 8},
-    {"bool", BasicType::Bool, 1},       {"char", BasicType::Char, 1},
+    {"int8_t", BasicType::Int8, 1},
+    {"uint8_t", BasicType::UInt8, 1},
+    {"int16_t", BasicType::Int16, 2},
+    {"uint16_t", BasicType::UInt16, 2},
+    {"int32_t", BasicType::Int32, 4},
+    {"uint32_t", BasicType::UInt32, 4},
+    {"int64_t", BasicType::Int64, 8},
+    {"uint64_t", BasicType::UInt64, 8},
+    {"float", BasicType::Float, 4},
+    {"double", BasicType::Double, 8},
+    {"bool", BasicType::Bool, 1},
+    {"char", BasicType::Char, 1},
 }};
 
 }  // namespace
@@ -42,18 +48,30 @@ bool is_integer(BasicType type) { return type != BasicType::Float && type != Bas
 double decode_double(BasicType type, const uint8_t* p) {
   using detail::load_le;
   switch (type) {
-    case BasicType::Int8: return load_le<int8_t>(p);
-    case BasicType::UInt8: return load_le<uint8_t>(p);
-    case BasicType::Int16: return load_le<int16_t>(p);
-    case BasicType::UInt16: return load_le<uint16_t>(p);
-    case BasicType::Int32: return load_le<int32_t>(p);
-    case BasicType::UInt32: return load_le<uint32_t>(p);
-    case BasicType::Int64: return static_cast<double>(load_le<int64_t>(p));
-    case BasicType::UInt64: return static_cast<double>(load_le<uint64_t>(p));
-    case BasicType::Float: return load_le<float>(p);
-    case BasicType::Double: return load_le<double>(p);
-    case BasicType::Bool: return load_le<uint8_t>(p);
-    case BasicType::Char: return load_le<int8_t>(p);
+    case BasicType::Int8:
+      return load_le<int8_t>(p);
+    case BasicType::UInt8:
+      return load_le<uint8_t>(p);
+    case BasicType::Int16:
+      return load_le<int16_t>(p);
+    case BasicType::UInt16:
+      return load_le<uint16_t>(p);
+    case BasicType::Int32:
+      return load_le<int32_t>(p);
+    case BasicType::UInt32:
+      return load_le<uint32_t>(p);
+    case BasicType::Int64:
+      return static_cast<double>(load_le<int64_t>(p));
+    case BasicType::UInt64:
+      return static_cast<double>(load_le<uint64_t>(p));
+    case BasicType::Float:
+      return load_le<float>(p);
+    case BasicType::Double:
+      return load_le<double>(p);
+    case BasicType::Bool:
+      return load_le<uint8_t>(p);
+    case BasicType::Char:
+      return load_le<int8_t>(p);
   }
   return 0.0;
 }
@@ -76,21 +94,28 @@ I float_to_integer(double v) {
 int64_t decode_int64(BasicType type, const uint8_t* p) {
   using detail::load_le;
   switch (type) {
-    case BasicType::UInt64: return static_cast<int64_t>(load_le<uint64_t>(p));
-    case BasicType::Int64: return load_le<int64_t>(p);
+    case BasicType::UInt64:
+      return static_cast<int64_t>(load_le<uint64_t>(p));
+    case BasicType::Int64:
+      return load_le<int64_t>(p);
     case BasicType::Float:
-    case BasicType::Double: return float_to_integer<int64_t>(decode_double(type, p));
-    default: return static_cast<int64_t>(decode_double(type, p));  // exact for <= 32 bits
+    case BasicType::Double:
+      return float_to_integer<int64_t>(decode_double(type, p));
+    default:
+      return static_cast<int64_t>(decode_double(type, p));  // exact for <= 32 bits
   }
 }
 
 uint64_t decode_uint64(BasicType type, const uint8_t* p) {
   using detail::load_le;
   switch (type) {
-    case BasicType::UInt64: return load_le<uint64_t>(p);
+    case BasicType::UInt64:
+      return load_le<uint64_t>(p);
     case BasicType::Float:
-    case BasicType::Double: return float_to_integer<uint64_t>(decode_double(type, p));
-    default: return static_cast<uint64_t>(decode_int64(type, p));
+    case BasicType::Double:
+      return float_to_integer<uint64_t>(decode_double(type, p));
+    default:
+      return static_cast<uint64_t>(decode_int64(type, p));
   }
 }
 
@@ -104,8 +129,7 @@ std::optional<TypeSpec> parse_type_spec(std::string_view text) {
     const std::string_view digits = text.substr(open + 1, text.size() - open - 2);
     uint32_t n = 0;
     const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), n);
-    if (ec != std::errc{} || end != digits.data() + digits.size() || n > 65535)
-      return std::nullopt;
+    if (ec != std::errc{} || end != digits.data() + digits.size() || n > 65535) return std::nullopt;
     spec.base = text.substr(0, open);
     spec.count = n;
     spec.is_array = true;

@@ -76,7 +76,8 @@ void LogContainer::on_header_complete() { header_complete_ = true; }
 
 void LogContainer::on_add_subscription(const AddSubscriptionMessage& message) {
   const std::string name(message.message_name);
-  if (topic_by_msg_id_.size() <= message.msg_id) topic_by_msg_id_.resize(message.msg_id + 1u, kNoTopic);
+  if (topic_by_msg_id_.size() <= message.msg_id)
+    topic_by_msg_id_.resize(message.msg_id + 1u, kNoTopic);
   int32_t& slot = topic_by_msg_id_[message.msg_id];
   if (slot >= 0) {
     const Topic& existing = *topics_[static_cast<size_t>(slot)];
@@ -95,6 +96,8 @@ void LogContainer::on_add_subscription(const AddSubscriptionMessage& message) {
   }
   topics_.push_back(std::make_unique<Topic>(name, message.multi_id, message.msg_id,
                                             formats_.find(name)->second, std::move(*layout)));
+  if (message.msg_id < expected_bytes_.size())
+    topics_.back()->reserve_bytes(expected_bytes_[message.msg_id]);
   slot = static_cast<int32_t>(topics_.size() - 1);
 }
 
@@ -142,7 +145,8 @@ std::vector<TopicSummary> LogContainer::topics(bool include_empty) const {
   std::vector<TopicSummary> out;
   for (const auto& t : topics_)
     if (include_empty || !t->empty())
-      out.push_back(TopicSummary{t->name(), t->multi_id(), t->msg_id(), t->message_size(), t->size()});
+      out.push_back(
+          TopicSummary{t->name(), t->multi_id(), t->msg_id(), t->message_size(), t->size()});
   std::stable_sort(out.begin(), out.end(), [](const TopicSummary& a, const TopicSummary& b) {
     return a.name != b.name ? a.name < b.name : a.multi_id < b.multi_id;
   });
@@ -179,20 +183,36 @@ DropoutStats LogContainer::dropout_stats() const {
     stats.total_ms += d.duration_ms;
     stats.max_ms = std::max(stats.max_ms, d.duration_ms);
   }
-  if (stats.count) stats.mean_ms = static_cast<double>(stats.total_ms) / static_cast<double>(stats.count);
+  if (stats.count)
+    stats.mean_ms = static_cast<double>(stats.total_ms) / static_cast<double>(stats.count);
   return stats;
 }
 
-LogContainer load_log(const std::filesystem::path& path) {
+namespace {
+
+// Sums data payload bytes per msg_id; everything else (errors too) is left to the real pass.
+class DataByteCount : public DataHandler {
+ public:
+  void on_data(const DataMessage& message) override {
+    if (bytes.size() <= message.msg_id) bytes.resize(message.msg_id + 1u, 0);
+    bytes[message.msg_id] += message.payload.size();
+  }
+  std::vector<size_t> bytes;
+};
+
+}  // namespace
+
+LogContainer load_log(std::span<const uint8_t> file, std::string source_name) {
+  DataByteCount count;
+  Reader(count, source_name).parse(file);  // a fatal error throws here already
   LogContainer log;
-  read_file(path, log);
+  log.expect_data_bytes(std::move(count.bytes));
+  Reader(log, std::move(source_name)).parse(file);
   return log;
 }
 
-LogContainer load_log(std::span<const uint8_t> file, std::string source_name) {
-  LogContainer log;
-  Reader(log, std::move(source_name)).parse(file);
-  return log;
+LogContainer load_log(const std::filesystem::path& path) {
+  return load_log(read_file_bytes(path), path.string());
 }
 
 }  // namespace nrtrack::ulog

@@ -5,22 +5,38 @@ namespace nrtrack::ulog {
 
 std::string_view to_string(ErrorKind kind) {
   switch (kind) {
-    case ErrorKind::CannotOpen: return "cannot open";
-    case ErrorKind::BadMagic: return "bad magic";
-    case ErrorKind::TruncatedHeader: return "truncated header";
-    case ErrorKind::UnsupportedIncompatFlags: return "unsupported incompatible flags";
-    case ErrorKind::UnknownVersion: return "unknown version";
-    case ErrorKind::BadAppendedOffset: return "bad appended offset";
-    case ErrorKind::TruncatedMessage: return "truncated message";
-    case ErrorKind::CorruptHeader: return "corrupt message header";
-    case ErrorKind::UnknownMessageType: return "unknown message type";
-    case ErrorKind::MalformedMessage: return "malformed message";
-    case ErrorKind::UnexpectedMessage: return "unexpected message";
-    case ErrorKind::UnknownSubscription: return "unknown subscription";
-    case ErrorKind::DataSizeMismatch: return "data size mismatch";
-    case ErrorKind::UnresolvedFormat: return "unresolved format";
-    case ErrorKind::DuplicateFormat: return "duplicate format";
-    case ErrorKind::DuplicateSubscription: return "duplicate subscription";
+    case ErrorKind::CannotOpen:
+      return "cannot open";
+    case ErrorKind::BadMagic:
+      return "bad magic";
+    case ErrorKind::TruncatedHeader:
+      return "truncated header";
+    case ErrorKind::UnsupportedIncompatFlags:
+      return "unsupported incompatible flags";
+    case ErrorKind::UnknownVersion:
+      return "unknown version";
+    case ErrorKind::BadAppendedOffset:
+      return "bad appended offset";
+    case ErrorKind::TruncatedMessage:
+      return "truncated message";
+    case ErrorKind::CorruptHeader:
+      return "corrupt message header";
+    case ErrorKind::UnknownMessageType:
+      return "unknown message type";
+    case ErrorKind::MalformedMessage:
+      return "malformed message";
+    case ErrorKind::UnexpectedMessage:
+      return "unexpected message";
+    case ErrorKind::UnknownSubscription:
+      return "unknown subscription";
+    case ErrorKind::DataSizeMismatch:
+      return "data size mismatch";
+    case ErrorKind::UnresolvedFormat:
+      return "unresolved format";
+    case ErrorKind::DuplicateFormat:
+      return "duplicate format";
+    case ErrorKind::DuplicateSubscription:
+      return "duplicate subscription";
   }
   return "unknown error";
 }

@@ -13,7 +13,8 @@ std::vector<uint8_t> read_file_bytes(const std::filesystem::path& path) {
     throw UlogError(path.string(), 0, ErrorKind::CannotOpen,
                     std::string(what) + ": " + std::strerror(errno));
   };
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"), &std::fclose);
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"),
+                                                       &std::fclose);
   if (!file) fail("cannot open");
   std::vector<uint8_t> bytes;
   std::error_code ec;

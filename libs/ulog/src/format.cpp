@@ -92,8 +92,8 @@ bool expand(const MessageFormat& format, const FormatMap& formats, const std::st
         offset += basic_type_size(*field.basic);
       } else {
         // Resolved by SizeSolver beforehand, so the nested format exists and is acyclic.
-        if (!expand(formats.find(field.type_name)->second, formats, path + ".", offset,
-                    path_budget, out))
+        if (!expand(formats.find(field.type_name)->second, formats, path + ".", offset, path_budget,
+                    out))
           return false;
       }
     }

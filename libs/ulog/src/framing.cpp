@@ -11,9 +11,19 @@ namespace nrtrack::ulog::detail {
 
 bool is_known_type(uint8_t type) {
   switch (type) {
-    case kFlagBits: case kFormat: case kInfo: case kMultiInfo: case kParameter:
-    case kParameterDefault: case kAddSubscription: case kRemoveSubscription: case kData:
-    case kLogging: case kLoggingTagged: case kSync: case kDropout:
+    case kFlagBits:
+    case kFormat:
+    case kInfo:
+    case kMultiInfo:
+    case kParameter:
+    case kParameterDefault:
+    case kAddSubscription:
+    case kRemoveSubscription:
+    case kData:
+    case kLogging:
+    case kLoggingTagged:
+    case kSync:
+    case kDropout:
       return true;
     default:
       return false;
@@ -22,19 +32,33 @@ bool is_known_type(uint8_t type) {
 
 size_t min_payload_size(uint8_t type) {
   switch (type) {
-    case kFlagBits: return 40;               // compat[8], incompat[8], appended_offsets[3]
-    case kFormat: return 2;                  // "n:"
-    case kInfo: case kParameter: return 4;   // key_len, "t k"
-    case kMultiInfo: return 5;               // is_continued + the above
-    case kParameterDefault: return 5;        // default_types + the above
-    case kAddSubscription: return 4;         // multi_id, msg_id, one name byte
-    case kRemoveSubscription: return 2;
-    case kData: return 2;
-    case kLogging: return 9;                 // level, timestamp
-    case kLoggingTagged: return 11;          // level, tag, timestamp
-    case kSync: return kSyncMagic.size();
-    case kDropout: return 2;
-    default: return 1;
+    case kFlagBits:
+      return 40;  // compat[8], incompat[8], appended_offsets[3]
+    case kFormat:
+      return 2;  // "n:"
+    case kInfo:
+    case kParameter:
+      return 4;  // key_len, "t k"
+    case kMultiInfo:
+      return 5;  // is_continued + the above
+    case kParameterDefault:
+      return 5;  // default_types + the above
+    case kAddSubscription:
+      return 4;  // multi_id, msg_id, one name byte
+    case kRemoveSubscription:
+      return 2;
+    case kData:
+      return 2;
+    case kLogging:
+      return 9;  // level, timestamp
+    case kLoggingTagged:
+      return 11;  // level, tag, timestamp
+    case kSync:
+      return kSyncMagic.size();
+    case kDropout:
+      return 2;
+    default:
+      return 1;
   }
 }
 

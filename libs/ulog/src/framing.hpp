@@ -15,9 +15,19 @@ inline constexpr size_t kMessageHeaderSize = 3;
 
 // Message types of the specification.
 enum MessageType : uint8_t {
-  kFlagBits = 'B', kFormat = 'F', kInfo = 'I', kMultiInfo = 'M', kParameter = 'P',
-  kParameterDefault = 'Q', kAddSubscription = 'A', kRemoveSubscription = 'R', kData = 'D',
-  kLogging = 'L', kLoggingTagged = 'C', kSync = 'S', kDropout = 'O',
+  kFlagBits = 'B',
+  kFormat = 'F',
+  kInfo = 'I',
+  kMultiInfo = 'M',
+  kParameter = 'P',
+  kParameterDefault = 'Q',
+  kAddSubscription = 'A',
+  kRemoveSubscription = 'R',
+  kData = 'D',
+  kLogging = 'L',
+  kLoggingTagged = 'C',
+  kSync = 'S',
+  kDropout = 'O',
 };
 
 bool is_known_type(uint8_t type);

@@ -146,8 +146,8 @@ class Parse {
   }
 
   void parse_section(size_t pos, size_t end) {
-    const std::string where =
-        end == file_.size() ? "the end of the file" : "appended data at byte " + std::to_string(end);
+    const std::string where = end == file_.size() ? "the end of the file"
+                                                  : "appended data at byte " + std::to_string(end);
     while (pos < end) {
       if (end - pos < kMessageHeaderSize) {
         summary_.bytes_skipped += end - pos;
@@ -160,9 +160,9 @@ class Parse {
       const uint8_t msg_type = p[2];
       const size_t msg_end = pos + kMessageHeaderSize + size;
       if (msg_type == 0 || size == 0) {
-        pos = resync(pos, end, ErrorKind::CorruptHeader, "message header of type " +
-                                                             type_text(msg_type) + " with size " +
-                                                             std::to_string(size));
+        pos = resync(
+            pos, end, ErrorKind::CorruptHeader,
+            "message header of type " + type_text(msg_type) + " with size " + std::to_string(size));
         continue;
       }
       if (!type::is_known_type(msg_type)) {
@@ -189,9 +189,9 @@ class Parse {
       }
       std::optional<Problem> problem;
       if (size < type::min_payload_size(msg_type)) {
-        problem = Problem{ErrorKind::MalformedMessage,
-                          "message of type " + type_text(msg_type) + " with only " +
-                              std::to_string(size) + " payload bytes"};
+        problem = Problem{ErrorKind::MalformedMessage, "message of type " + type_text(msg_type) +
+                                                           " with only " + std::to_string(size) +
+                                                           " payload bytes"};
       } else {
         problem = dispatch(msg_type, pos, std::span<const uint8_t>(p + kMessageHeaderSize, size));
       }
@@ -227,23 +227,25 @@ class Parse {
     const std::string_view key = text_of(payload.subspan(1, key_len));
     const size_t space = key.find(' ');
     if (space == std::string_view::npos || space == 0 || space + 1 == key.size())
-      return Problem{ErrorKind::MalformedMessage, "key '" + printable(key) + "' is not 'type name'"};
+      return Problem{ErrorKind::MalformedMessage,
+                     "key '" + printable(key) + "' is not 'type name'"};
     out.type_name = key.substr(0, space);
     out.key = key.substr(space + 1);
     out.value = payload.subspan(1 + key_len);
     const auto spec = parse_type_spec(out.type_name);
     if (!spec)
-      return Problem{ErrorKind::MalformedMessage, "key '" + printable(key) + "' has a malformed type"};
+      return Problem{ErrorKind::MalformedMessage,
+                     "key '" + printable(key) + "' has a malformed type"};
     // Strings may be shorter than declared; numbers must have exactly their size.
     if (spec->basic && *spec->basic != BasicType::Char &&
         out.value.size() != basic_type_size(*spec->basic) * spec->count)
-      return Problem{ErrorKind::MalformedMessage,
-                     "value of '" + printable(key) + "' has " + std::to_string(out.value.size()) +
-                         " bytes"};
+      return Problem{ErrorKind::MalformedMessage, "value of '" + printable(key) + "' has " +
+                                                      std::to_string(out.value.size()) + " bytes"};
     return std::nullopt;
   }
 
-  std::optional<Problem> dispatch(uint8_t msg_type, size_t offset, std::span<const uint8_t> payload) {
+  std::optional<Problem> dispatch(uint8_t msg_type, size_t offset,
+                                  std::span<const uint8_t> payload) {
     switch (msg_type) {
       case type::kFormat: {
         if (header_complete_)
@@ -289,8 +291,9 @@ class Parse {
       case type::kRemoveSubscription: {
         const uint16_t msg_id = load_le<uint16_t>(payload.data());
         if (!subscribed_.test(msg_id))
-          return Problem{ErrorKind::UnknownSubscription,
-                         "removal of msg_id " + std::to_string(msg_id) + ", which is not subscribed"};
+          return Problem{
+              ErrorKind::UnknownSubscription,
+              "removal of msg_id " + std::to_string(msg_id) + ", which is not subscribed"};
         subscribed_.reset(msg_id);
         handler_.on_remove_subscription(RemoveSubscriptionMessage{offset, msg_id});
         return std::nullopt;

@@ -7,7 +7,8 @@
 
 namespace nrtrack::ulog {
 
-Topic::Topic(std::string name, uint8_t multi_id, uint16_t msg_id, MessageFormat format, Layout layout)
+Topic::Topic(std::string name, uint8_t multi_id, uint16_t msg_id, MessageFormat format,
+             Layout layout)
     : name_(std::move(name)),
       multi_id_(multi_id),
       msg_id_(msg_id),
@@ -56,7 +57,8 @@ std::vector<std::vector<double>> Topic::columns(std::span<const std::string_view
   return out;
 }
 
-std::vector<std::vector<double>> Topic::columns(std::initializer_list<std::string_view> paths) const {
+std::vector<std::vector<double>> Topic::columns(
+    std::initializer_list<std::string_view> paths) const {
   return columns(std::span<const std::string_view>(paths.begin(), paths.size()));
 }
 

@@ -24,7 +24,8 @@ std::string Value::as_string() const { return std::string(bytes_.begin(), bytes_
 namespace {
 
 const uint8_t* element(const Value& v, size_t index) {
-  if (!v.basic_type()) throw std::out_of_range("value of type '" + v.type_name() + "' is not numeric");
+  if (!v.basic_type())
+    throw std::out_of_range("value of type '" + v.type_name() + "' is not numeric");
   const size_t size = basic_type_size(*v.basic_type());
   if ((index + 1) * size > v.bytes().size())
     throw std::out_of_range("value of type '" + v.type_name() + "' has no element " +
@@ -34,7 +35,9 @@ const uint8_t* element(const Value& v, size_t index) {
 
 }  // namespace
 
-double Value::as_double(size_t index) const { return decode_double(*basic_, element(*this, index)); }
+double Value::as_double(size_t index) const {
+  return decode_double(*basic_, element(*this, index));
+}
 int64_t Value::as_int64(size_t index) const { return decode_int64(*basic_, element(*this, index)); }
 uint64_t Value::as_uint64(size_t index) const {
   return decode_uint64(*basic_, element(*this, index));
@@ -64,12 +67,15 @@ std::string python_float_repr(double v) {
     out += digits[0];
     if (digits.size() > 1) out.append(".").append(digits, 1);
     char exp_text[16];
-    std::snprintf(exp_text, sizeof exp_text, "e%c%02d", exponent < 0 ? '-' : '+', std::abs(exponent));
+    std::snprintf(exp_text, sizeof exp_text, "e%c%02d", exponent < 0 ? '-' : '+',
+                  std::abs(exponent));
     return out + exp_text;
   }
-  if (exponent < 0) return out + "0." + std::string(static_cast<size_t>(-exponent - 1), '0') + digits;
+  if (exponent < 0)
+    return out + "0." + std::string(static_cast<size_t>(-exponent - 1), '0') + digits;
   const size_t int_digits = static_cast<size_t>(exponent) + 1;
-  if (digits.size() <= int_digits) return out + digits + std::string(int_digits - digits.size(), '0') + ".0";
+  if (digits.size() <= int_digits)
+    return out + digits + std::string(int_digits - digits.size(), '0') + ".0";
   return out + digits.substr(0, int_digits) + "." + digits.substr(int_digits);
 }
 
@@ -78,11 +84,16 @@ namespace {
 std::string element_text(BasicType type, const uint8_t* p) {
   switch (type) {
     case BasicType::Float:
-    case BasicType::Double: return python_float_repr(decode_double(type, p));
-    case BasicType::Bool: return *p ? "True" : "False";
-    case BasicType::Char: return std::string(1, static_cast<char>(*p));
-    case BasicType::UInt64: return std::to_string(decode_uint64(type, p));
-    default: return std::to_string(decode_int64(type, p));
+    case BasicType::Double:
+      return python_float_repr(decode_double(type, p));
+    case BasicType::Bool:
+      return *p ? "True" : "False";
+    case BasicType::Char:
+      return std::string(1, static_cast<char>(*p));
+    case BasicType::UInt64:
+      return std::to_string(decode_uint64(type, p));
+    default:
+      return std::to_string(decode_int64(type, p));
   }
 }
 

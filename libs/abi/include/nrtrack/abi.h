@@ -94,6 +94,12 @@ typedef struct nrtrack_vehicle_info {
   const char* trajectory_set;      /* built-in trajectory family that fits, e.g. "blimp" */
 } nrtrack_vehicle_info;
 
+/* What `emit_c` is asked to produce. */
+typedef struct nrtrack_codegen_request {
+  const char* prefix;   /* symbol prefix, e.g. "blimp_" -> blimp_f(), blimp_jacobian() */
+  int single_precision; /* 1: float, 0: double */
+} nrtrack_codegen_request;
+
 typedef struct nrtrack_vehicle_vtable {
   void* (*create)(const nrtrack_param_value* params, nrtrack_error* err);
   void (*destroy)(void* self);
@@ -113,6 +119,11 @@ typedef struct nrtrack_vehicle_vtable {
    * point: how `simulate` applies wind and gusts. May be NULL (no disturbance support). */
   int (*f_ext)(void* self, const double* x, const double* u, const double* force_world,
                double* xdot);
+  /* Code generation: writes self-contained C for f and its Jacobians, traced from the same
+   * model definition, through `write` (called repeatedly with chunks of text). May be NULL. */
+  int (*emit_c)(void* self, const nrtrack_codegen_request* request,
+                void (*write)(void* ctx, const char* text, size_t length), void* ctx,
+                nrtrack_error* err);
 } nrtrack_vehicle_vtable;
 
 /* One vehicle instance, as handed to a controller. */

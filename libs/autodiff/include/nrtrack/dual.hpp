@@ -2,111 +2,227 @@
 //
 // A vehicle model is written once as a template on its scalar type S. Instantiated with
 // S = double it is the simulation model; with S = Dual<N> one evaluation also returns N
-// directional derivatives, i.e. exact Jacobian-vector products. Tangents live in a fixed-size
-// array so the loops below vectorise and nothing allocates.
+// directional derivatives, i.e. exact Jacobian-vector products. Nothing allocates.
 //
 // Model code must use only the operations defined here (+ - * /, sin, cos, sincos, tan, sqrt,
 // atan2, exp, log, square) through unqualified calls (`using std::sin;` then `sin(x)`), so the
 // same source also works with the code-generation tracer.
+//
+// Speed matters here: the NR controller evaluates f<Dual<5>> 480 times per tick. Hence
+//  - the tangents are GCC/Clang vector-extension registers (4 lanes, then a 1-, 2- or 4-lane
+//    tail), so every tangent operation is one or two SIMD instructions whatever N is, instead
+//    of a loop the compiler may or may not vectorise;
+//  - every operation is forced inline: with N = 5..16 GCC otherwise stops inlining operator*=
+//    half-way through a model and passes 100-byte temporaries through memory;
+//  - sin and cos of a Dual come from one inline polynomial (nrtrack::dual_sincos) that the
+//    compiler interleaves with the rest of the model, instead of a libm call per angle.
+//    Its value part agrees with std::sin/std::cos to 1-2 ulp; f<double> still calls libm.
 #pragma once
 
-#include <array>
 #include <cmath>
+#include <cstdint>
+#include <type_traits>
+
+#define NRTRACK_DUAL_INLINE __attribute__((always_inline)) inline
 
 namespace nrtrack {
+
+namespace dual_detail {
+
+// may_alias: Lanes hands out double& into these (operator[] below), like Intel's __m256d.
+typedef double Vec4 __attribute__((vector_size(32), __may_alias__));
+typedef double Vec2 __attribute__((vector_size(16), __may_alias__));
+typedef double Vec1 __attribute__((vector_size(8), __may_alias__));
+
+template <int N>
+using SmallVec = std::conditional_t<(N <= 1), Vec1, std::conditional_t<(N <= 2), Vec2, Vec4>>;
+
+// N tangent values, zero-initialised; lanes past N (padding) stay zero.
+template <int N, bool Small = (N <= 4)>
+struct Lanes;
+
+template <int N>
+struct Lanes<N, true> {
+  SmallVec<N> a{};
+
+  NRTRACK_DUAL_INLINE double& operator[](int i) { return reinterpret_cast<double*>(&a)[i]; }
+  NRTRACK_DUAL_INLINE double operator[](int i) const {
+    return reinterpret_cast<const double*>(&a)[i];
+  }
+  NRTRACK_DUAL_INLINE Lanes& operator+=(const Lanes& o) { a += o.a; return *this; }
+  NRTRACK_DUAL_INLINE Lanes& operator-=(const Lanes& o) { a -= o.a; return *this; }
+  NRTRACK_DUAL_INLINE Lanes& operator*=(double s) { a *= s; return *this; }
+  // this = this * s + o * t, the shape of the product rule.
+  NRTRACK_DUAL_INLINE void scale_add(double s, const Lanes& o, double t) { a = a * s + o.a * t; }
+  NRTRACK_DUAL_INLINE void negate() { a = -a; }
+};
+
+template <int N>
+struct Lanes<N, false> {
+  Vec4 a{};
+  Lanes<N - 4> rest{};
+
+  NRTRACK_DUAL_INLINE double& operator[](int i) { return reinterpret_cast<double*>(&a)[i]; }
+  NRTRACK_DUAL_INLINE double operator[](int i) const {
+    return reinterpret_cast<const double*>(&a)[i];
+  }
+  NRTRACK_DUAL_INLINE Lanes& operator+=(const Lanes& o) { a += o.a; rest += o.rest; return *this; }
+  NRTRACK_DUAL_INLINE Lanes& operator-=(const Lanes& o) { a -= o.a; rest -= o.rest; return *this; }
+  NRTRACK_DUAL_INLINE Lanes& operator*=(double s) { a *= s; rest *= s; return *this; }
+  NRTRACK_DUAL_INLINE void scale_add(double s, const Lanes& o, double t) {
+    a = a * s + o.a * t;
+    rest.scale_add(s, o.rest, t);
+  }
+  NRTRACK_DUAL_INLINE void negate() { a = -a; rest.negate(); }
+};
+
+}  // namespace dual_detail
+
+// sin and cos of one angle, branch-free for |a| < 1e5 (libm beyond, and for NaN/inf): Cody-Waite
+// reduction by pi/2 in two parts (the first has 33 significant bits, so k * part exactly) and
+// fdlibm's minimax polynomials on [-pi/4, pi/4]. Absolute error about 2e-16.
+NRTRACK_DUAL_INLINE void dual_sincos(double a, double& s, double& c) {
+  if (!(std::fabs(a) < 1e5)) {
+    s = std::sin(a);
+    c = std::cos(a);
+    return;
+  }
+  constexpr double kTwoOverPi = 6.36619772367581382433e-01;
+  constexpr double kPiOver2Hi = 1.57079632673412561417e+00;  // 33 bits of pi/2
+  constexpr double kPiOver2Lo = 6.07710050650619224932e-11;  // pi/2 - kPiOver2Hi
+  constexpr double kRoundShift = 6755399441055744.0;          // 1.5 * 2^52: round to integer
+  const double k = (a * kTwoOverPi + kRoundShift) - kRoundShift;
+  const double r = (a - k * kPiOver2Hi) - k * kPiOver2Lo;
+  const double z = r * r;
+  const double sr =
+      r + r * z *
+              (-1.66666666666666324348e-01 +
+               z * (8.33333333332248946124e-03 +
+                    z * (-1.98412698298579493134e-04 +
+                         z * (2.75573137070700676789e-06 +
+                              z * (-2.50507602534068634195e-08 + z * 1.58969099521155010221e-10)))));
+  const double cr =
+      1.0 - 0.5 * z +
+      z * z *
+          (4.16666666666666019037e-02 +
+           z * (-1.38888888888741095749e-03 +
+                z * (2.48015872894767294178e-05 +
+                     z * (-2.75573143513906633035e-07 +
+                          z * (2.08757232129817482790e-09 + z * -1.13596475577881948265e-11)))));
+  // Quadrant q of a: sin a = (sr, cr, -sr, -cr)[q], cos a = (cr, -sr, -cr, sr)[q].
+  const int q = static_cast<int>(static_cast<std::int64_t>(k) & 3);
+  const double sa = (q & 1) ? cr : sr;
+  const double ca = (q & 1) ? sr : cr;
+  s = (q & 2) ? -sa : sa;
+  c = ((q + 1) & 2) ? -ca : ca;
+}
 
 template <int N>
 struct Dual {
   static_assert(N >= 1, "a dual number needs at least one tangent lane");
+  using Tangents = dual_detail::Lanes<N>;
+
   double v = 0.0;
-  std::array<double, N> d{};
+  Tangents d{};  // d[i], i < N: the tangent lanes
 
   Dual() = default;
   Dual(double value) : v(value) {}  // NOLINT: constants mix freely with duals
 
-  Dual& operator+=(const Dual& o) {
+  NRTRACK_DUAL_INLINE Dual& operator+=(const Dual& o) {
     v += o.v;
-    for (int i = 0; i < N; ++i) d[i] += o.d[i];
+    d += o.d;
     return *this;
   }
-  Dual& operator-=(const Dual& o) {
+  NRTRACK_DUAL_INLINE Dual& operator-=(const Dual& o) {
     v -= o.v;
-    for (int i = 0; i < N; ++i) d[i] -= o.d[i];
+    d -= o.d;
     return *this;
   }
-  Dual& operator*=(const Dual& o) {
-    for (int i = 0; i < N; ++i) d[i] = d[i] * o.v + v * o.d[i];
+  NRTRACK_DUAL_INLINE Dual& operator*=(const Dual& o) {
+    d.scale_add(o.v, o.d, v);
     v *= o.v;
     return *this;
   }
-  Dual& operator*=(double s) {
+  NRTRACK_DUAL_INLINE Dual& operator*=(double s) {
     v *= s;
-    for (int i = 0; i < N; ++i) d[i] *= s;
+    d *= s;
     return *this;
   }
-  Dual& operator/=(const Dual& o) { return *this = *this / o; }
+  NRTRACK_DUAL_INLINE Dual& operator/=(const Dual& o) { return *this = *this / o; }
 
   // Chain rule for a scalar function with value fv and derivative dfv at v.
-  Dual chain(double fv, double dfv) const {
+  NRTRACK_DUAL_INLINE Dual chain(double fv, double dfv) const {
     Dual r(fv);
-    for (int i = 0; i < N; ++i) r.d[i] = dfv * d[i];
+    r.d = d;
+    r.d *= dfv;
     return r;
   }
 
-  friend Dual operator+(Dual a, const Dual& b) { return a += b; }
-  friend Dual operator-(Dual a, const Dual& b) { return a -= b; }
-  friend Dual operator-(const Dual& a) {
-    Dual r(-a.v);
-    for (int i = 0; i < N; ++i) r.d[i] = -a.d[i];
-    return r;
+  friend NRTRACK_DUAL_INLINE Dual operator+(Dual a, const Dual& b) { return a += b; }
+  friend NRTRACK_DUAL_INLINE Dual operator-(Dual a, const Dual& b) { return a -= b; }
+  friend NRTRACK_DUAL_INLINE Dual operator-(Dual a) {
+    a.v = -a.v;
+    a.d.negate();
+    return a;
   }
-  friend Dual operator*(Dual a, const Dual& b) { return a *= b; }
-  friend Dual operator*(Dual a, double s) { return a *= s; }
-  friend Dual operator*(double s, Dual a) { return a *= s; }
-  friend Dual operator+(Dual a, double s) { a.v += s; return a; }
-  friend Dual operator+(double s, Dual a) { a.v += s; return a; }
-  friend Dual operator-(Dual a, double s) { a.v -= s; return a; }
-  friend Dual operator-(double s, const Dual& a) { return s + (-a); }
-  friend Dual operator/(const Dual& a, double s) { return a * (1.0 / s); }
-  friend Dual operator/(const Dual& a, const Dual& b) {
+  friend NRTRACK_DUAL_INLINE Dual operator*(Dual a, const Dual& b) { return a *= b; }
+  friend NRTRACK_DUAL_INLINE Dual operator*(Dual a, double s) { return a *= s; }
+  friend NRTRACK_DUAL_INLINE Dual operator*(double s, Dual a) { return a *= s; }
+  friend NRTRACK_DUAL_INLINE Dual operator+(Dual a, double s) { a.v += s; return a; }
+  friend NRTRACK_DUAL_INLINE Dual operator+(double s, Dual a) { a.v += s; return a; }
+  friend NRTRACK_DUAL_INLINE Dual operator-(Dual a, double s) { a.v -= s; return a; }
+  friend NRTRACK_DUAL_INLINE Dual operator-(double s, const Dual& a) { return s + (-a); }
+  friend NRTRACK_DUAL_INLINE Dual operator/(const Dual& a, double s) { return a * (1.0 / s); }
+  friend NRTRACK_DUAL_INLINE Dual operator/(const Dual& a, const Dual& b) {
     const double ib = 1.0 / b.v;
     Dual r(a.v * ib);
-    for (int i = 0; i < N; ++i) r.d[i] = (a.d[i] - r.v * b.d[i]) * ib;
+    r.d = a.d;
+    r.d.scale_add(ib, b.d, -r.v * ib);  // (a' - (a/b) b') / b
     return r;
   }
-  friend Dual operator/(double s, const Dual& b) {
+  friend NRTRACK_DUAL_INLINE Dual operator/(double s, const Dual& b) {
     const double ib = 1.0 / b.v;
     return b.chain(s * ib, -s * ib * ib);
   }
 
-  friend Dual sin(const Dual& a) { return a.chain(std::sin(a.v), std::cos(a.v)); }
-  friend Dual cos(const Dual& a) { return a.chain(std::cos(a.v), -std::sin(a.v)); }
-  // One trig evaluation for both: models call this wherever they need sin and cos of one angle.
-  friend void sincos(const Dual& a, Dual& s, Dual& c) {
-    const double sv = std::sin(a.v), cv = std::cos(a.v);
+  friend NRTRACK_DUAL_INLINE Dual sin(const Dual& a) {
+    double s, c;
+    dual_sincos(a.v, s, c);
+    return a.chain(s, c);
+  }
+  friend NRTRACK_DUAL_INLINE Dual cos(const Dual& a) {
+    double s, c;
+    dual_sincos(a.v, s, c);
+    return a.chain(c, -s);
+  }
+  // One reduction for both: models call this wherever they need sin and cos of one angle.
+  friend NRTRACK_DUAL_INLINE void sincos(const Dual& a, Dual& s, Dual& c) {
+    double sv, cv;
+    dual_sincos(a.v, sv, cv);
     s = a.chain(sv, cv);
     c = a.chain(cv, -sv);
   }
-  friend Dual tan(const Dual& a) {
+  friend NRTRACK_DUAL_INLINE Dual tan(const Dual& a) {
     const double t = std::tan(a.v);
     return a.chain(t, 1.0 + t * t);
   }
-  friend Dual sqrt(const Dual& a) {
+  friend NRTRACK_DUAL_INLINE Dual sqrt(const Dual& a) {
     const double s = std::sqrt(a.v);
     return a.chain(s, 0.5 / s);
   }
-  friend Dual exp(const Dual& a) {
+  friend NRTRACK_DUAL_INLINE Dual exp(const Dual& a) {
     const double e = std::exp(a.v);
     return a.chain(e, e);
   }
-  friend Dual log(const Dual& a) { return a.chain(std::log(a.v), 1.0 / a.v); }
-  friend Dual atan2(const Dual& y, const Dual& x) {
-    const double r2 = x.v * x.v + y.v * y.v;
+  friend NRTRACK_DUAL_INLINE Dual log(const Dual& a) { return a.chain(std::log(a.v), 1.0 / a.v); }
+  friend NRTRACK_DUAL_INLINE Dual atan2(const Dual& y, const Dual& x) {
+    const double ir2 = 1.0 / (x.v * x.v + y.v * y.v);
     Dual r(std::atan2(y.v, x.v));
-    for (int i = 0; i < N; ++i) r.d[i] = (x.v * y.d[i] - y.v * x.d[i]) / r2;
+    r.d = y.d;
+    r.d.scale_add(x.v * ir2, x.d, -y.v * ir2);  // (x y' - y x') / r^2
     return r;
   }
-  friend Dual square(const Dual& a) { return a.chain(a.v * a.v, 2.0 * a.v); }
+  friend NRTRACK_DUAL_INLINE Dual square(const Dual& a) { return a.chain(a.v * a.v, 2.0 * a.v); }
 };
 
 // Scalar versions so model templates compile unchanged for S = double.

@@ -12,8 +12,10 @@
 namespace nrtrack::flightlog {
 
 struct PaperBlock {
-  // "blimp" (blimp_spec §7.2), "quadrotor" (quad_spec §6.3(b)) or "" when the vehicle is unknown.
+  // "blimp" (blimp_spec §7.2), "quadrotor" (quad_spec §6.3(b)) or "" when no rule applies
+  // (unknown vehicle, no reference, a PX4 log), with the reason in `why_not`.
   std::string rule;
+  std::string why_not;
   std::optional<double> rmse_blimp;
   std::optional<metrics::QuadRmse> quad_clipped, quad_with_transients;
   metrics::QuadRule quad_rule;  // the parameters used (clip is per figure)
@@ -24,6 +26,8 @@ struct PaperBlock {
 };
 
 struct Report {
+  // False when the log has no reference (FlightLog::no_reference) or no row with one.
+  bool has_tracking = false;
   metrics::Tracking tracking;
   double clip_begin_s = 0, clip_end_s = 0;  // the window of rmse_position_clipped_m
   size_t tracking_rows = 0;                 // rows (or reference/state pairs) compared
@@ -34,7 +38,8 @@ struct Report {
 // The log as the tracking metrics must see it: each row's state next to the reference for the
 // same instant. For logs whose reference leads the state (reference_lead_s > 0, the quadrotor
 // loggers), reference row i is paired with the first state at least the lead later, the
-// pairing the paper uses; other logs come back unchanged.
+// pairing the paper uses. Rows without a reference (NaN, e.g. a PX4 log before its first
+// setpoint) are left out.
 runlog::RunLog aligned_for_tracking(const FlightLog& flight);
 
 // The part of the run the "clipped" figures use: for quadrotor logs from the first to the last

@@ -36,6 +36,9 @@ struct FlightLog {
   // -1 when the file logged negative throttle (PX4 thrust_body convention), +1 otherwise.
   int throttle_sign = 1;
 
+  // Empty when the log has a reference; otherwise why not (tracking metrics are then skipped).
+  std::string no_reference;
+
   std::vector<std::string> notes;     // the log's own metadata strings, in order
   std::vector<std::string> warnings;  // things worth telling the user (e.g. row-count mismatch)
   std::vector<ExtraColumn> extra;     // columns kept as logged

@@ -30,11 +30,12 @@ std::vector<std::string> format_names();
 std::string detect_format(const std::string& path);
 
 struct ReadOptions {
-  std::string format;        // "" = detect
-  std::string mapping_path;  // YAML column mapping; implies mapped-csv
+  std::string format;          // "" = detect
+  std::string mapping_path;    // YAML column mapping; implies mapped-csv
+  bool allow_damaged = false;  // ULog: replay the readable part of a damaged file
 };
 
-// Reads a CSV-family log (every format above except ulog, which throws LogError saying so).
+// Reads a log of any format above (ULog only in builds with libs/ulog; otherwise LogError).
 FlightLog read_flight_log(const std::string& path, const ReadOptions& options = {});
 
 // The single readers, on a file's text already in memory.

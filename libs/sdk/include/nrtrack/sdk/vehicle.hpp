@@ -7,12 +7,14 @@
 //   void equilibrium(const double* y, double* x, double* u) const;
 //   void f_ext(const double* x, const double* u, const double* force_world, double* xdot) const;
 // and NRTRACK_VEHICLE_PLUGIN(Model, "name", "version", "description", info, params) exports it.
-// f<double> is the simulation model; f<Dual<K>> gives exact Jacobian-vector products. The
-// Dual instantiations live only in the plugin's own translation unit.
+// f<double> is the simulation model; f<Dual<K>> gives exact Jacobian-vector products and
+// f<codegen::Sym> the generated C (`nrtrack codegen`, docs/codegen.md). These instantiations
+// live only in the plugin's own translation unit.
 #pragma once
 
 #include <nrtrack/abi.h>
 #include <nrtrack/dual.hpp>
+#include <nrtrack/sdk/codegen_c_model.hpp>
 #include <nrtrack/sdk/params.hpp>
 
 #include <array>
@@ -127,9 +129,21 @@ struct VehicleAdapter {
     return 0;
   }
 
+  // C for f and its Jacobians, from f<codegen::Sym>: every plugin built on this adapter can
+  // generate code without writing any (codegen_c_model.hpp describes the text).
+  static int emit_c(void* self, const nrtrack_codegen_request* request,
+                    void (*write)(void* ctx, const char* text, size_t length), void* ctx,
+                    nrtrack_error* err) {
+    return guarded(err, [&] {
+      codegen::ModelTrace trace = codegen::trace_model(*static_cast<const Model*>(self));
+      const std::string text = codegen::model_c_bundle(trace, *request);
+      write(ctx, text.data(), text.size());
+    });
+  }
+
   static const nrtrack_vehicle_vtable* vtable() {
-    static const nrtrack_vehicle_vtable vt{&create,   &destroy,     &f,    &jvp,
-                                           &jacobian, &equilibrium, &f_ext};
+    static const nrtrack_vehicle_vtable vt{&create,   &destroy,     &f,     &jvp,
+                                           &jacobian, &equilibrium, &f_ext, &emit_c};
     return &vt;
   }
 };

@@ -11,7 +11,18 @@
 namespace nrtrack::ulog {
 
 enum class BasicType : uint8_t {
-  Int8, UInt8, Int16, UInt16, Int32, UInt32, Int64, UInt64, Float, Double, Bool, Char
+  Int8,
+  UInt8,
+  Int16,
+  UInt16,
+  Int32,
+  UInt32,
+  Int64,
+  UInt64,
+  Float,
+  Double,
+  Bool,
+  Char
 };
 
 std::optional<BasicType> basic_type_from_name(std::string_view name);
@@ -27,10 +38,10 @@ uint64_t decode_uint64(BasicType type, const uint8_t* p);  // negative values wr
 
 // A parsed type string. `base` views the input text.
 struct TypeSpec {
-  std::string_view base;             // "float", "char", "sensor_accel_s"
-  std::optional<BasicType> basic;    // empty: base names another format
-  uint32_t count = 1;                // N of "base[N]", 1 for a scalar
-  bool is_array = false;             // written with [N] (even N == 1)
+  std::string_view base;           // "float", "char", "sensor_accel_s"
+  std::optional<BasicType> basic;  // empty: base names another format
+  uint32_t count = 1;              // N of "base[N]", 1 for a scalar
+  bool is_array = false;           // written with [N] (even N == 1)
 };
 
 // Parses "base" or "base[N]" with 0 <= N <= 65535 (loggers write "char[0]" for an empty

@@ -73,6 +73,14 @@ class LogContainer : public DataHandler {
   // file can produce one per message.
   static constexpr size_t kMaxStoredErrors = 1000;
 
+  // Optional: the data payload bytes to expect per msg_id, so that each topic's sample buffer
+  // is allocated once instead of growing (growth copies were most of the parse time). load_log()
+  // sums them in a first, framing-only pass, which costs a few percent. Bytes, not counts: the
+  // total is bounded by the file size whatever the formats claim.
+  void expect_data_bytes(std::vector<size_t> bytes_by_msg_id) {
+    expected_bytes_ = std::move(bytes_by_msg_id);
+  }
+
   // --- DataHandler
   void on_file_header(const FileHeader& header) override;
   void on_flag_bits(const FlagBits& flags) override;
@@ -151,6 +159,7 @@ class LogContainer : public DataHandler {
   std::vector<ParseError> errors_;
   size_t error_count_ = 0;
   size_t dropped_samples_ = 0;
+  std::vector<size_t> expected_bytes_;
 };
 
 // Reads and parses a whole file into a container; throws UlogError on a fatal error.

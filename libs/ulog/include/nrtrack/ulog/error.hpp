@@ -19,18 +19,18 @@ enum class ErrorKind : uint8_t {
   TruncatedHeader,           // file header or flag-bits message cut short
   UnsupportedIncompatFlags,  // an incompatible flag this reader does not know is set
   // recoverable
-  UnknownVersion,            // header version > 1: read anyway
-  BadAppendedOffset,         // an appended-data offset points outside the file or backwards
-  TruncatedMessage,          // a message runs past the end of the file or of its section
-  CorruptHeader,             // message header with type 0, size 0 or an absurd size
-  UnknownMessageType,        // plausible header of a type this reader does not know: skipped
-  MalformedMessage,          // known type, but its payload does not parse
-  UnexpectedMessage,         // a valid message in a section where the format does not allow it
-  UnknownSubscription,       // data (or a removal) for a msg_id with no subscription
-  DataSizeMismatch,          // data payload size does not fit its format
-  UnresolvedFormat,          // a subscription's format (or a nested type) is missing or cyclic
-  DuplicateFormat,           // a second format with the same name replaced the first
-  DuplicateSubscription,     // a msg_id subscribed again to another topic
+  UnknownVersion,         // header version > 1: read anyway
+  BadAppendedOffset,      // an appended-data offset points outside the file or backwards
+  TruncatedMessage,       // a message runs past the end of the file or of its section
+  CorruptHeader,          // message header with type 0, size 0 or an absurd size
+  UnknownMessageType,     // plausible header of a type this reader does not know: skipped
+  MalformedMessage,       // known type, but its payload does not parse
+  UnexpectedMessage,      // a valid message in a section where the format does not allow it
+  UnknownSubscription,    // data (or a removal) for a msg_id with no subscription
+  DataSizeMismatch,       // data payload size does not fit its format
+  UnresolvedFormat,       // a subscription's format (or a nested type) is missing or cyclic
+  DuplicateFormat,        // a second format with the same name replaced the first
+  DuplicateSubscription,  // a msg_id subscribed again to another topic
 };
 
 std::string_view to_string(ErrorKind kind);

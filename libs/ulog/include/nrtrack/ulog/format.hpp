@@ -18,9 +18,9 @@
 namespace nrtrack::ulog {
 
 struct Field {
-  std::string type_name;            // base type without "[N]": "float" or a format name
-  std::optional<BasicType> basic;   // empty: nested format named type_name
-  uint32_t array_size = 1;          // N of "type[N]", 1 for a scalar
+  std::string type_name;           // base type without "[N]": "float" or a format name
+  std::optional<BasicType> basic;  // empty: nested format named type_name
+  uint32_t array_size = 1;         // N of "type[N]", 1 for a scalar
   bool is_array = false;
   std::string name;
 
@@ -40,9 +40,9 @@ using FormatMap = std::map<std::string, MessageFormat, std::less<>>;
 
 // One scalar of a flattened format.
 struct FlatField {
-  std::string path;    // "timestamp", "q[0]", "accel.x", "esc[3].rpm"
+  std::string path;  // "timestamp", "q[0]", "accel.x", "esc[3].rpm"
   BasicType type;
-  uint32_t offset;     // byte offset inside a sample
+  uint32_t offset;  // byte offset inside a sample
 };
 
 struct Layout {

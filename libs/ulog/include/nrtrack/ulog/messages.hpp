@@ -40,9 +40,9 @@ struct FormatMessage {
 
 // The key/value part shared by info, multi-info, parameter and parameter-default messages.
 struct KeyedValue {
-  std::string_view type_name;        // "int32_t", "char[12]", "float"
-  std::string_view key;              // "sys_name", "MC_ROLL_P"
-  std::span<const uint8_t> value;    // raw little-endian bytes
+  std::string_view type_name;      // "int32_t", "char[12]", "float"
+  std::string_view key;            // "sys_name", "MC_ROLL_P"
+  std::span<const uint8_t> value;  // raw little-endian bytes
 };
 
 struct InfoMessage {

@@ -25,8 +25,8 @@ class Topic {
   uint16_t msg_id() const { return msg_id_; }
   const MessageFormat& format() const { return format_; }
   const std::vector<FlatField>& fields() const { return layout_.fields; }
-  uint32_t message_size() const { return layout_.size; }      // bytes kept per sample
-  uint32_t full_size() const { return layout_.full_size; }    // with trailing padding
+  uint32_t message_size() const { return layout_.size; }    // bytes kept per sample
+  uint32_t full_size() const { return layout_.full_size; }  // with trailing padding
 
   size_t size() const { return count_; }  // number of samples
   bool empty() const { return count_ == 0; }
@@ -56,6 +56,8 @@ class Topic {
   // Stores one data payload. Accepts message_size() <= size <= full_size() (the logger may or
   // may not write trailing padding) and keeps the first message_size() bytes; false otherwise.
   bool append(std::span<const uint8_t> payload);
+  // Makes room for `bytes` of samples in one allocation.
+  void reserve_bytes(size_t bytes) { bytes_.reserve(bytes); }
 
  private:
   std::string name_;

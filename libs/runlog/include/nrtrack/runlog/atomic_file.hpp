@@ -1,4 +1,4 @@
-// atomic_file.hpp — a file that appears under its final name only once completely written.
+// nrtrack/runlog/atomic_file.hpp — a file that appears under its final name only once completely written.
 //
 // The bytes go to `<path>.tmp-XXXXXX` in the same folder (so the final rename stays on one file
 // system and is atomic); commit() flushes, syncs, closes and renames. Any failure, or destruction
@@ -14,7 +14,8 @@ namespace nrtrack::runlog {
 
 class AtomicFile {
  public:
-  explicit AtomicFile(std::string path);  // throws LogError naming the path
+  // `kind` names the document in error messages: "cannot write <kind> '<path>': ...".
+  explicit AtomicFile(std::string path, std::string kind = "log");  // throws LogError
   ~AtomicFile();
   AtomicFile(const AtomicFile&) = delete;
   AtomicFile& operator=(const AtomicFile&) = delete;
@@ -29,6 +30,7 @@ class AtomicFile {
   void discard() noexcept;
 
   std::string path_;
+  std::string kind_;
   std::string temp_path_;
   std::FILE* file_ = nullptr;
   bool committed_ = false;

@@ -1,0 +1,153 @@
+// cmd_codegen.cpp — `nrtrack codegen`: self-contained C99 of a vehicle model (and the NR
+// controller) for fixed-size embedded targets, generated from the model's one templated
+// definition (docs/codegen.md).
+#include "resolve.hpp"
+
+#include <nrtrack/codegen/example_project.hpp>
+#include <nrtrack/codegen/model_code.hpp>
+#include <nrtrack/codegen/nr_code.hpp>
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+
+namespace nrtrack::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CodegenOptions {
+  std::string vehicle;
+  std::vector<std::string> vehicle_sets;
+  std::string controller;  // empty: the model only (unless --config names a controller)
+  std::string config;
+  std::vector<std::string> sets;
+  bool single = false;
+  bool double_precision = false;
+  std::string prefix;  // empty: "<vehicle plugin>_"
+  std::string out;
+};
+
+int count_lines(const std::string& text) {
+  return static_cast<int>(std::count(text.begin(), text.end(), '\n'));
+}
+
+std::vector<std::string> c_sources(const codegen::GeneratedFiles& files) {
+  std::vector<std::string> sources;
+  for (const auto& f : files)
+    if (f.name.ends_with(".c") && f.name != "main.c") sources.push_back(f.name);
+  return sources;
+}
+
+// The NR controller's files, configured exactly as `simulate` would configure the plugin.
+void add_controller(const plugins::Registry& registry, const CodegenOptions& o,
+                    const VehicleSetup& vehicle, const std::vector<double>& rest_x,
+                    const std::vector<double>& rest_u, const codegen::CodeNames& names,
+                    codegen::GeneratedFiles& files) {
+  if (!o.controller.empty() && o.controller != "nr")
+    throw Failure("codegen generates the nr controller only, not '" + o.controller + "'");
+  // Creating the controller runs the plugin's own checks, with file and line in the errors.
+  ControllerSetup setup = make_controller(registry, o.controller.empty() ? "nr" : o.controller,
+                                          o.config, o.sets, vehicle);
+  if (setup.controller.name() != "nr")
+    throw Failure(o.config + ": codegen generates the nr controller only, not '" +
+                  setup.controller.name() + "'");
+  codegen::NrSettings settings;
+  try {
+    settings = codegen::nr_settings(setup.params, vehicle.vehicle.info(), rest_x, rest_u);
+  } catch (const codegen::CodegenError& e) {
+    if (!e.key.empty()) throw Failure(setup.params.origin(e.key) + ": " + e.what());
+    throw Failure(e.what());
+  }
+  settings.vehicle = vehicle.vehicle.name();
+  settings.source = setup.config_path.empty() ? "the nr plugin's defaults" : setup.config_path;
+  if (!o.sets.empty()) settings.source += " with --set overrides";
+  for (const auto& note : settings.notes) spdlog::warn("{}", note);
+  files.push_back(codegen::nr_header(settings, names));
+  files.push_back(codegen::nr_source(settings, names));
+  files.push_back(codegen::example_main_nr(settings, names));
+}
+
+void run(const CodegenOptions& o, const Globals& g) {
+  auto registry = open_registry(g);
+  VehicleSetup vehicle = make_vehicle(*registry, o.vehicle, o.vehicle_sets);
+  const auto& v = vehicle.vehicle;
+
+  codegen::GeneratedFiles files;
+  codegen::CodeNames names;
+  try {
+    names = codegen::CodeNames::make(o.prefix.empty() ? v.name() + "_" : o.prefix, o.single);
+    files = codegen::model_code(v.model(), v.name(), names);
+  } catch (const codegen::CodegenError& e) {
+    throw Failure(e.what());
+  }
+
+  // The rest point at outputs 0: where reset starts without a u0, and the example begins.
+  std::vector<double> y0(static_cast<std::size_t>(v.ny()), 0.0), rest_x(v.nx()), rest_u(v.nu());
+  v.equilibrium(y0.data(), rest_x.data(), rest_u.data());
+
+  if (!o.controller.empty() || !o.config.empty() || !o.sets.empty()) {
+    add_controller(*registry, o, vehicle, rest_x, rest_u, names, files);
+  } else {
+    files.push_back(codegen::example_main_model(rest_x, rest_u, names));
+  }
+  const auto sources = c_sources(files);
+  files.push_back(codegen::cmake_lists(sources, names));
+  files.push_back(codegen::makefile(sources));
+
+  std::error_code ec;
+  fs::create_directories(o.out, ec);
+  if (ec || !fs::is_directory(o.out))
+    throw Failure("--out " + o.out + ": cannot create the folder (" + ec.message() + ")",
+                  kOutputFailed);
+  for (const auto& f : files) write_file_atomically((fs::path(o.out) / f.name).string(), f.text);
+
+  std::printf("%s: %s C99, prefix '%s', in %s\n", v.name().c_str(),
+              names.precision.single ? "float" : "double", names.prefix.c_str(), o.out.c_str());
+  for (const auto& f : files) std::printf("  %-20s %6d lines\n", f.name.c_str(), count_lines(f.text));
+}
+
+const Registration reg{"codegen", 60, [](CLI::App& parent, Globals& g) {
+  auto o = std::make_shared<CodegenOptions>();
+  auto* cmd = parent.add_subcommand(
+      "codegen",
+      "Generate self-contained C99 (no malloc, float or double) of a vehicle model, its exact "
+      "Jacobians and the NR controller, for embedded targets");
+  cmd->footer(
+      "Writes <prefix>model.h/.c (f, jacobian, jvp), with --controller nr also <prefix>nr.h/.c "
+      "(one NR step, parameters compiled in, state in a caller-owned struct), plus main.c, "
+      "CMakeLists.txt and a Makefile. Units are the vehicle's SI units (see `nrtrack plugins "
+      "--params`); the generated headers list them. See docs/codegen.md.");
+  cmd->add_option("--vehicle", o->vehicle, "Vehicle plugin, installed config name or YAML file")
+      ->required();
+  cmd->add_option("--vehicle-set", o->vehicle_sets,
+                  "Override a vehicle model parameter (SI units), e.g. mass=1.6")
+      ->type_name("KEY=VALUE");
+  cmd->add_option("--controller", o->controller,
+                  "Also generate this controller (only nr); default: the model only")
+      ->type_name("NAME");
+  cmd->add_option("--config", o->config,
+                  "Controller YAML (implies --controller nr); default: the installed "
+                  "configs/controllers/nr-<vehicle>.yaml")
+      ->type_name("FILE");
+  cmd->add_option("--set", o->sets,
+                  "Override a controller parameter (its units: Hz, s, 1/s, input units), e.g. "
+                  "alpha=20,20,20,10")
+      ->type_name("KEY=VALUE");
+  auto* single = cmd->add_flag("--float", o->single, "Compute in float (sinf, cosf, ...)");
+  auto* dbl = cmd->add_flag("--double", o->double_precision, "Compute in double (the default)");
+  single->excludes(dbl);
+  cmd->add_option("--prefix", o->prefix,
+                  "Prefix of every generated symbol and file name (default: '<vehicle>_')")
+      ->type_name("P");
+  cmd->add_option("--out", o->out, "Folder to write into (created if missing; files replaced "
+                                   "atomically)")
+      ->required()
+      ->type_name("DIR");
+  cmd->callback([o, &g] { run(*o, g); });
+}};
+
+}  // namespace
+}  // namespace nrtrack::cli

@@ -1,0 +1,125 @@
+// replay.hpp — the pieces of `nrtrack replay` (cmd_replay.cpp wires them together):
+// reading and analysing a log (libs/flightlog), the model-fit and counterfactual runs on vehicle
+// and controller plugins, the ULog topic listing, and the table / JSON output.
+#pragma once
+
+#include "subcommand.hpp"
+
+#include <nrtrack/flightlog/analysis.hpp>
+#include <nrtrack/flightlog/flight_log.hpp>
+#include <nrtrack/flightlog/throttle_map.hpp>
+#include <nrtrack/metrics/metrics.hpp>
+#include <nrtrack/plugin_loader/instances.hpp>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace nrtrack::cli::replay {
+
+struct Options {
+  std::string log;
+  std::string format;
+  std::string mapping;
+  std::string plot;
+  bool json = false;
+  bool topics = false;
+  bool allow_damaged = false;
+  // --model-fit
+  bool model_fit = false;
+  std::string vehicle;  // default: the log's vehicle (quadrotor hardware: quadrotor_hw)
+  std::vector<std::string> vehicle_sets;
+  double lookahead_s = 0;  // default: 1.2 s blimp, 0.8 s quadrotor (the NR lookaheads)
+  size_t fit_stride = 1;
+  std::string thrust_map;  // default: from the log's platform
+  // --controller
+  std::string controller;
+  std::string config;
+  std::vector<std::string> sets;
+  bool reset_each_row = false;
+  std::string commands_csv;
+};
+
+// --- log <-> vehicle model (cli_replay_model_io.cpp)
+
+// How a FlightLog's states and inputs map onto a vehicle plugin's.
+struct ModelIo {
+  bool usable = false;
+  std::string why_not;  // when !usable
+  // Quadrotor logs give normalised throttle; the model takes thrust in N.
+  std::optional<flightlog::ThrustMap> thrust_map;
+  // Logged values -> model vectors (nx, nu); false when a value is not finite.
+  bool state(const flightlog::FlightLog& log, size_t row, double* x) const;
+  bool input(const flightlog::FlightLog& log, size_t row, double* u) const;
+  // A model input back in the log's units (thrust -> throttle).
+  double input_in_log_units(size_t index, double model_value) const;
+};
+
+ModelIo model_io(const flightlog::FlightLog& log, const plugins::Vehicle& vehicle,
+                 const std::string& thrust_map_name);
+
+// The vehicle spec replay uses when --vehicle is not given; "" when the log does not say.
+std::string default_vehicle(const flightlog::FlightLog& log);
+
+// --- model fit (cli_replay_model_fit.cpp)
+
+struct OutputError {
+  std::string name;
+  double mean = 0, rms = 0, max_abs = 0;  // prediction minus logged, in the output's unit
+};
+
+struct ModelFit {
+  std::string vehicle;
+  std::string thrust_map;  // "" when not needed
+  double lookahead_s = 0;
+  size_t samples = 0;   // predictions compared
+  size_t skipped = 0;   // start rows without a full window, finite data or a finite prediction
+  std::vector<OutputError> outputs;  // x, y, z, yaw
+};
+
+ModelFit fit_model(const flightlog::FlightLog& log, const plugins::Vehicle& vehicle,
+                   const ModelIo& io, double lookahead_s, size_t stride);
+
+// --- counterfactual (cli_replay_counterfactual.cpp)
+
+struct InputComparison {
+  std::string name;
+  double logged_mean = 0, controller_mean = 0;
+  double rms_difference = 0, max_abs_difference = 0;  // log units
+};
+
+struct Counterfactual {
+  std::string controller;
+  double period_s = 0;
+  bool reset_each_row = false;
+  std::vector<double> commands;  // rows * nu, log units; NaN where the step failed
+  std::vector<double> step_us;   // rows; wall-clock time of the row's step, NaN where none ran
+  metrics::Compute compute;
+  size_t failures = 0;
+  std::string first_failure;
+  std::vector<InputComparison> inputs;
+};
+
+Counterfactual run_counterfactual(const flightlog::FlightLog& log, plugins::Controller& controller,
+                                  const ModelIo& io, bool reset_each_row);
+
+// Writes t, the logged inputs and the controller's, and the step time, as CSV.
+void write_commands_csv(const flightlog::FlightLog& log, const Counterfactual& cf,
+                        const std::string& path);
+
+// --- output (cli_replay_output.cpp)
+
+struct Extras {
+  std::optional<ModelFit> model_fit;
+  std::string model_fit_unavailable;
+  std::optional<Counterfactual> counterfactual;
+};
+
+void print_table(const flightlog::FlightLog& log, const flightlog::Report& report, const Extras& extras);
+std::string report_json(const flightlog::FlightLog& log, const flightlog::Report& report, const Extras& extras);
+
+// --- ULog topics (cli_replay_topics.cpp)
+
+void list_topics(const Options& options);
+
+}  // namespace nrtrack::cli::replay

@@ -1,0 +1,62 @@
+// nrtrack/codegen/nr_settings.hpp — the nr controller's configuration, resolved per channel for
+// the generated C controller.
+//
+// The values come from the same validated ParamSet the nr plugin is created from (so a bad
+// config is reported by the plugin, with file and line, before anything is generated) and are
+// resolved the way the plugin resolves them (docs/nr.md): gains broadcast to every channel,
+// round(T/h) predictor steps, barrier switch at the bounds' midpoint by default, the
+// reference lead shortened to a whole number of periods with paper_lookahead_truncation.
+#pragma once
+
+#include <nrtrack/abi.h>
+#include <nrtrack/config/param_set.hpp>
+
+#include <string>
+#include <vector>
+
+namespace nrtrack::codegen {
+
+struct NrSettings {
+  std::string source;   // where the values came from, for the generated comment
+  std::string vehicle;  // the vehicle's name, for the generated comment
+
+  // The vehicle.
+  int nx = 0, nu = 0, ny = 0;
+  std::vector<int> output_state;     // ny
+  std::vector<int> output_is_angle;  // ny, 0 or 1
+  std::vector<std::string> output_names, input_names, input_units;
+  std::vector<double> rest_state, rest_input;  // the vehicle's equilibrium at outputs 0
+
+  // Timing and prediction.
+  double period_s = 0.01;
+  double reference_lead_s = 0.8;
+  bool rk4 = true;
+  double step_s = 0.05;
+  int steps = 16;
+  bool rate_term = false;
+
+  // The flow.
+  std::vector<double> alpha;  // ny (on outputs) or nu (on inputs)
+  bool alpha_on_inputs = false;
+
+  // The Jacobian inverse.
+  double singular_threshold = 1e-6;
+  double pinv_damping = 1e-6;
+  double regularization = 0.0;
+
+  // The integral CBF (per input), when enabled.
+  bool cbf = false;
+  std::vector<double> cbf_lower, cbf_upper, cbf_gamma, cbf_switch;
+  bool cbf_both_bounds = false;
+
+  std::vector<double> initial_input;  // nu values, or empty
+
+  // What the config asked for that the C controller does differently, for a warning.
+  std::vector<std::string> notes;
+};
+
+// Throws CodegenError (with the key) for values the plugin itself would refuse.
+NrSettings nr_settings(const config::ParamSet& params, const nrtrack_vehicle_info& vehicle,
+                       std::vector<double> rest_state, std::vector<double> rest_input);
+
+}  // namespace nrtrack::codegen

@@ -1,0 +1,242 @@
+// panel.cpp — draw_panel.
+#include "panel.hpp"
+
+#include "axis_ticks.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace nrtrack::plot {
+
+namespace {
+
+constexpr double kLeft = 62, kRight = 14, kTop = 28, kBottom = 40;
+constexpr double kFont = 11;
+const char* kLimitColor = "#d62728";
+
+struct Range {
+  double lo = std::numeric_limits<double>::infinity();
+  double hi = -std::numeric_limits<double>::infinity();
+  void add(double v) {
+    if (!std::isfinite(v)) return;
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+  bool empty() const { return !(lo <= hi); }
+};
+
+// Ticks of a nice step that fall inside an exact [lo, hi] (equal-aspect axes keep their range).
+AxisScale exact_scale(double lo, double hi) {
+  AxisScale nice = nice_scale(lo, hi, 5);
+  AxisScale s;
+  s.lo = lo;
+  s.hi = hi;
+  s.step = nice.step;
+  // A tick a hair outside (t = 0 when the log starts at 2.6 us) is still worth its label.
+  const double slack = 0.005 * (hi - lo);
+  for (double t : nice.ticks)
+    if (t >= lo - slack && t <= hi + slack) s.ticks.push_back(t);
+  return s;
+}
+
+double text_width(const std::string& s, double size) {
+  // Rough advance of DejaVu Sans: enough to lay out a legend without measuring glyphs.
+  size_t glyphs = 0;
+  for (unsigned char c : s)
+    if ((c & 0xC0) != 0x80) ++glyphs;
+  return 0.6 * size * static_cast<double>(glyphs);
+}
+
+struct LegendEntry {
+  std::string label;
+  Stroke stroke;
+};
+
+std::vector<LegendEntry> legend_entries(const Panel& p) {
+  std::vector<LegendEntry> entries;
+  for (const Series& s : p.series)
+    if (!s.label.empty()) entries.push_back({s.label, s.stroke});
+  if (!p.limits.empty()) entries.push_back({"limit", Stroke{kLimitColor, 1.2, "5 3"}});
+  return entries;
+}
+
+constexpr double kLegendFont = kFont - 1;
+constexpr double kLegendSample = 34;  // line sample plus gaps before each label
+
+double legend_width(const std::vector<LegendEntry>& entries) {
+  double w = 0;
+  for (const auto& e : entries) w += text_width(e.label, kLegendFont) + kLegendSample;
+  return w;
+}
+
+// Entries right-aligned to `right` on `baseline`; with `boxed`, on a white card (used inside
+// the plot area when the header line has no room next to the title).
+void draw_legend(SvgWriter& svg, const std::vector<LegendEntry>& entries, double right,
+                 double baseline, bool boxed) {
+  if (entries.empty()) return;
+  if (boxed) {
+    const double w = legend_width(entries) + 4;
+    svg.rect(right - w, baseline - 12, w + 4, 17, "#ffffff", "#d0d0d0", 0.8);
+  }
+  double x = right;
+  TextStyle style;
+  style.size = kLegendFont;
+  style.color = "#444";
+  for (auto it = entries.rbegin(); it != entries.rend(); ++it) {
+    x -= text_width(it->label, style.size);
+    svg.text(x, baseline, it->label, style);
+    Stroke sample = it->stroke;
+    sample.width = std::max(sample.width, 1.6);
+    svg.line(x - 22, baseline - 3.5, x - 4, baseline - 3.5, sample);
+    x -= kLegendSample;
+  }
+}
+
+}  // namespace
+
+void thin_series(const std::vector<double>& x, const std::vector<double>& y, size_t max_points,
+                 std::vector<double>& ox, std::vector<double>& oy) {
+  ox.clear();
+  oy.clear();
+  const size_t n = std::min(x.size(), y.size());
+  if (n <= max_points || max_points < 4) {
+    ox.assign(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(n));
+    oy.assign(y.begin(), y.begin() + static_cast<std::ptrdiff_t>(n));
+    return;
+  }
+  const size_t buckets = max_points / 2;
+  for (size_t b = 0; b < buckets; ++b) {
+    const size_t begin = b * n / buckets, end = (b + 1) * n / buckets;
+    size_t lo = end, hi = end;
+    bool gap = false;
+    for (size_t i = begin; i < end; ++i) {
+      if (!std::isfinite(x[i]) || !std::isfinite(y[i])) {
+        gap = true;
+        continue;
+      }
+      if (lo == end || y[i] < y[lo]) lo = i;
+      if (hi == end || y[i] > y[hi]) hi = i;
+    }
+    if (lo == end) {
+      ox.push_back(std::numeric_limits<double>::quiet_NaN());
+      oy.push_back(std::numeric_limits<double>::quiet_NaN());
+      continue;
+    }
+    // In time order, so the line does not zig back.
+    const size_t first = std::min(lo, hi), second = std::max(lo, hi);
+    ox.push_back(x[first]);
+    oy.push_back(y[first]);
+    if (second != first) {
+      ox.push_back(x[second]);
+      oy.push_back(y[second]);
+    }
+    if (gap) {
+      ox.push_back(std::numeric_limits<double>::quiet_NaN());
+      oy.push_back(std::numeric_limits<double>::quiet_NaN());
+    }
+  }
+}
+
+void draw_panel(SvgWriter& svg, const Panel& p, const Box& box, const std::string& id,
+                size_t max_points) {
+  const double px = box.x + kLeft, py = box.y + kTop;
+  const double pw = std::max(box.w - kLeft - kRight, 10.0), ph = std::max(box.h - kTop - kBottom, 10.0);
+
+  Range rx, ry;
+  for (const Series& s : p.series) {
+    for (double v : s.x) rx.add(v);
+    for (double v : s.y) ry.add(v);
+  }
+  for (const LimitLine& l : p.limits) ry.add(l.y);
+
+  svg.rect(box.x, box.y, box.w, box.h, "#ffffff");
+  TextStyle title;
+  title.size = kFont + 1;
+  title.bold = true;
+  svg.text(px, box.y + 17, p.title, title);
+  const std::vector<LegendEntry> legend = legend_entries(p);
+  const bool legend_in_header =
+      text_width(p.title, title.size) * 1.1 + legend_width(legend) + 16 <= pw;
+  if (legend_in_header) draw_legend(svg, legend, px + pw, box.y + 17, false);
+
+  if (rx.empty() || ry.empty()) {
+    svg.rect(px, py, pw, ph, "#fafafa", "#bbbbbb");
+    TextStyle note;
+    note.anchor = Anchor::middle;
+    note.color = "#888";
+    svg.text(px + pw / 2, py + ph / 2, "no data", note);
+    return;
+  }
+
+  AxisScale sx, sy;
+  if (p.equal_aspect) {
+    // Same metres per pixel on both axes, so a circle stays round.
+    const double cx = 0.5 * (rx.lo + rx.hi), cy = 0.5 * (ry.lo + ry.hi);
+    const double per_px = std::max({(rx.hi - rx.lo) / pw, (ry.hi - ry.lo) / ph, 1e-9}) * 1.08;
+    sx = exact_scale(cx - per_px * pw / 2, cx + per_px * pw / 2);
+    sy = exact_scale(cy - per_px * ph / 2, cy + per_px * ph / 2);
+  } else {
+    // Time axes span exactly the data (a rounded-out start would waste the panel); value axes
+    // get a little headroom and round to whole ticks.
+    sx = exact_scale(rx.lo, rx.hi > rx.lo ? rx.hi : rx.lo + 1);
+    const double pad = 0.03 * (ry.hi - ry.lo);
+    sy = nice_scale(ry.lo - pad, ry.hi + pad, 5);
+  }
+  const auto to_x = [&](double v) { return px + (v - sx.lo) / (sx.hi - sx.lo) * pw; };
+  const auto to_y = [&](double v) { return py + ph - (v - sy.lo) / (sy.hi - sy.lo) * ph; };
+
+  svg.rect(px, py, pw, ph, "#fcfcfc");
+  const Stroke grid{"#e3e3e3", 1.0};
+  TextStyle tick;
+  tick.size = kFont - 1;
+  tick.color = "#555";
+  tick.anchor = Anchor::middle;
+  for (double t : sx.ticks) {
+    const double x = to_x(t);
+    svg.line(x, py, x, py + ph, grid);
+    svg.line(x, py + ph, x, py + ph + 4, Stroke{"#888", 1.0});
+    svg.text(x, py + ph + 15, tick_label(t, sx.step), tick);
+  }
+  tick.anchor = Anchor::end;
+  for (double t : sy.ticks) {
+    const double y = to_y(t);
+    svg.line(px, y, px + pw, y, grid);
+    svg.line(px - 4, y, px, y, Stroke{"#888", 1.0});
+    svg.text(px - 6, y + 3.5, tick_label(t, sy.step), tick);
+  }
+  TextStyle axis;
+  axis.size = kFont;
+  axis.color = "#333";
+  axis.anchor = Anchor::middle;
+  svg.text(px + pw / 2, py + ph + 32, p.x_label, axis);
+  axis.rotate = -90;
+  svg.text(box.x + 13, py + ph / 2, p.y_label, axis);
+
+  svg.begin_clip(id, px, py, pw, ph);
+  for (const LimitLine& l : p.limits) {
+    if (!std::isfinite(l.y)) continue;
+    const double y = to_y(l.y);
+    svg.line(px, y, px + pw, y, Stroke{kLimitColor, 1.2, "5 3", 0.9});
+  }
+  std::vector<double> tx, ty;
+  std::vector<Point> run;
+  for (const Series& s : p.series) {
+    thin_series(s.x, s.y, max_points, tx, ty);
+    run.clear();
+    for (size_t i = 0; i < tx.size(); ++i) {
+      if (!std::isfinite(tx[i]) || !std::isfinite(ty[i])) {
+        svg.polyline(run, s.stroke);
+        run.clear();
+        continue;
+      }
+      run.push_back({to_x(tx[i]), to_y(ty[i])});
+    }
+    svg.polyline(run, s.stroke);
+  }
+  svg.end_clip();
+  svg.rect(px, py, pw, ph, "none", "#9a9a9a", 1.0);
+  if (!legend_in_header) draw_legend(svg, legend, px + pw - 6, py + 16, true);
+}
+
+}  // namespace nrtrack::plot

@@ -1,0 +1,167 @@
+// svg_writer.cpp — SvgWriter.
+#include "svg_writer.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+namespace nrtrack::plot {
+
+std::string escape_xml(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      case '\'': out += "&#39;"; break;
+      default:
+        // Control characters are not allowed in XML 1.0 text; logs may hold anything.
+        if (static_cast<unsigned char>(c) < 0x20 && c != '\n' && c != '\t') out += ' ';
+        else out += c;
+    }
+  }
+  return out;
+}
+
+SvgWriter::SvgWriter(double width, double height) {
+  out_.reserve(1 << 18);
+  out_ += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"";
+  number(width);
+  out_ += "\" height=\"";
+  number(height);
+  out_ += "\" viewBox=\"0 0 ";
+  number(width);
+  out_ += ' ';
+  number(height);
+  out_ += "\" font-family=\"DejaVu Sans, Helvetica, Arial, sans-serif\">\n";
+}
+
+void SvgWriter::number(double v) {
+  // Two decimals are below a pixel's hundredth: enough, and it keeps files small.
+  char buf[32];
+  if (!std::isfinite(v)) v = 0;
+  int n = std::snprintf(buf, sizeof buf, "%.2f", v);
+  // Trim trailing zeros ("12.50" -> "12.5", "3.00" -> "3").
+  while (n > 0 && buf[n - 1] == '0') --n;
+  if (n > 0 && buf[n - 1] == '.') --n;
+  if (n == 2 && buf[0] == '-' && buf[1] == '0') {
+    buf[0] = '0';
+    n = 1;
+  }
+  out_.append(buf, static_cast<size_t>(n));
+}
+
+void SvgWriter::rect(double x, double y, double w, double h, const std::string& fill,
+                     const std::string& stroke, double stroke_width) {
+  out_ += "<rect x=\"";
+  number(x);
+  out_ += "\" y=\"";
+  number(y);
+  out_ += "\" width=\"";
+  number(w);
+  out_ += "\" height=\"";
+  number(h);
+  out_ += "\" fill=\"" + escape_xml(fill) + "\"";
+  if (!stroke.empty()) {
+    out_ += " stroke=\"" + escape_xml(stroke) + "\" stroke-width=\"";
+    number(stroke_width);
+    out_ += "\"";
+  }
+  out_ += "/>\n";
+}
+
+namespace {
+std::string stroke_attributes(const Stroke& s) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.2f", s.width);
+  std::string out = " fill=\"none\" stroke=\"" + escape_xml(s.color) + "\" stroke-width=\"" + buf + "\"";
+  if (!s.dash.empty()) out += " stroke-dasharray=\"" + escape_xml(s.dash) + "\"";
+  if (s.opacity < 1.0) {
+    std::snprintf(buf, sizeof buf, "%.2f", s.opacity);
+    out += std::string(" stroke-opacity=\"") + buf + "\"";
+  }
+  return out;
+}
+}  // namespace
+
+void SvgWriter::line(double x1, double y1, double x2, double y2, const Stroke& stroke) {
+  out_ += "<line x1=\"";
+  number(x1);
+  out_ += "\" y1=\"";
+  number(y1);
+  out_ += "\" x2=\"";
+  number(x2);
+  out_ += "\" y2=\"";
+  number(y2);
+  out_ += '"';
+  out_ += stroke_attributes(stroke);
+  out_ += "/>\n";
+}
+
+void SvgWriter::polyline(const std::vector<Point>& points, const Stroke& stroke) {
+  if (points.size() < 2) return;
+  out_ += "<polyline stroke-linejoin=\"round\" stroke-linecap=\"round\"";
+  out_ += stroke_attributes(stroke);
+  out_ += " points=\"";
+  for (size_t i = 0; i < points.size(); ++i) {
+    if (i) out_ += ' ';
+    number(points[i].x);
+    out_ += ',';
+    number(points[i].y);
+  }
+  out_ += "\"/>\n";
+}
+
+void SvgWriter::text(double x, double y, std::string_view content, const TextStyle& style) {
+  out_ += "<text x=\"";
+  number(x);
+  out_ += "\" y=\"";
+  number(y);
+  out_ += "\" font-size=\"";
+  number(style.size);
+  out_ += "\" fill=\"" + escape_xml(style.color) + "\"";
+  if (style.anchor == Anchor::middle) out_ += " text-anchor=\"middle\"";
+  if (style.anchor == Anchor::end) out_ += " text-anchor=\"end\"";
+  if (style.bold) out_ += " font-weight=\"bold\"";
+  if (style.rotate != 0) {
+    out_ += " transform=\"rotate(";
+    number(style.rotate);
+    out_ += ' ';
+    number(x);
+    out_ += ' ';
+    number(y);
+    out_ += ")\"";
+  }
+  out_ += '>';
+  out_ += escape_xml(content);
+  out_ += "</text>\n";
+}
+
+void SvgWriter::begin_clip(const std::string& id, double x, double y, double w, double h) {
+  out_ += "<clipPath id=\"" + escape_xml(id) + "\"><rect x=\"";
+  number(x);
+  out_ += "\" y=\"";
+  number(y);
+  out_ += "\" width=\"";
+  number(w);
+  out_ += "\" height=\"";
+  number(h);
+  out_ += "\"/></clipPath>\n<g clip-path=\"url(#" + escape_xml(id) + ")\">\n";
+}
+
+void SvgWriter::end_clip() { out_ += "</g>\n"; }
+
+void SvgWriter::comment(std::string_view text) {
+  std::string safe(text);
+  for (size_t p; (p = safe.find("--")) != std::string::npos;) safe.replace(p, 2, "- ");
+  out_ += "<!-- " + safe + " -->\n";
+}
+
+std::string SvgWriter::finish() {
+  out_ += "</svg>\n";
+  return std::move(out_);
+}
+
+}  // namespace nrtrack::plot

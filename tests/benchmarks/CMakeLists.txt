@@ -1,0 +1,32 @@
+# Google Benchmark micro-benchmarks. Run Release builds on a quiet machine, e.g.
+#   build/bin/nr_bench --benchmark_repetitions=10 --benchmark_report_aggregates_only=true
+if(NRTRACK_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+
+  # The nr controller: model f and jvp through the vehicle vtable, the 4 x 4 inverse, and whole
+  # NR steps on both vehicles (docs/nr.md, "Speed").
+  add_executable(nr_bench nr_bench.cpp)
+  target_include_directories(nr_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/nr)
+  target_link_libraries(nr_bench PRIVATE nrtrack_nr_core nrtrack_blimp_model
+                                         nrtrack_quadrotor_model benchmark::benchmark_main)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(nr_bench PRIVATE -Wno-maybe-uninitialized)
+  endif()
+endif()
+
+# fbl: per-tick time of the FBL + HOCBF controller on a recorded flight, the QP solver against
+# NLopt, and the FBL/NR ratio through the C ABI (docs/fbl.md).
+if(NRTRACK_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(fbl_bench fbl_bench.cpp)
+  target_link_libraries(fbl_bench PRIVATE benchmark::benchmark nrtrack_fbl_testbed NLopt::nlopt
+                        yaml-cpp ${CMAKE_DL_LIBS})
+  target_compile_definitions(fbl_bench PRIVATE
+    NRTRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    NRTRACK_PLUGIN_DIR="${NRTRACK_PLUGIN_OUTPUT_DIR}")
+  set_target_properties(fbl_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
+  add_dependencies(fbl_bench fbl)
+  if(TARGET nr)
+    add_dependencies(fbl_bench nr)
+  endif()
+endif()

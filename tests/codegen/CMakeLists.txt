@@ -1,0 +1,19 @@
+# Code generation: the tracer against the models, and the generated C compiled with the system
+# C compiler, run, and compared with the plugins (docs/codegen.md).
+
+# A vehicle without emit_c, in its own folder so it never shows up among the real plugins.
+set(_codegen_plugin_dir ${PROJECT_BINARY_DIR}/tests/codegen_plugins)
+add_library(codegen_no_emit_vehicle MODULE no_emit_vehicle.cpp)
+target_link_libraries(codegen_no_emit_vehicle PRIVATE nrtrack_sdk)
+set_target_properties(codegen_no_emit_vehicle PROPERTIES
+  PREFIX "lib" LIBRARY_OUTPUT_DIRECTORY ${_codegen_plugin_dir})
+
+nrtrack_add_test(codegen_test
+  SOURCES trace_test.cpp derivative_test.cpp all_ops_c_test.cpp generated_c_test.cpp
+          codegen_cli_test.cpp c_toolchain.cpp
+  LIBRARIES nrtrack_blimp_model nrtrack_quadrotor_model nrtrack_plugin_loader nrtrack_config
+            nrtrack_codegen)
+target_compile_definitions(codegen_test PRIVATE
+  NRTRACK_C_COMPILER="${CMAKE_C_COMPILER}"
+  NRTRACK_CODEGEN_TEST_PLUGIN_DIR="${_codegen_plugin_dir}")
+add_dependencies(codegen_test nrtrack blimp quadrotor nr codegen_no_emit_vehicle)

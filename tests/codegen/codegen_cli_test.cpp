@@ -1,0 +1,126 @@
+// `nrtrack codegen` as a user meets it: help, clear refusals, the model-only output, and the
+// generated folder building and running with its own Makefile and CMakeLists.txt.
+#include "c_toolchain.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+namespace {
+
+using namespace codegen_test;
+namespace fs = std::filesystem;
+
+CommandOutput nrtrack(const std::string& args) {
+  return run(std::string(NRTRACK_BINARY_DIR) + "/bin/nrtrack " + args);
+}
+
+bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+const char* const kBlimpConfig = R"(plugin: nr
+rate_hz: 30
+lookahead_s: 1.2
+predictor: rk4
+predictor_step_s: 0.01
+alpha: [30, 30, 30, 20]
+rate_term: true
+jacobian_regularization: 1.0e-4
+cbf: true
+cbf_lower: [-0.035, -0.035, -0.4, -0.001]
+cbf_upper: [0.035, 0.035, 0.4, 0.001]
+cbf_gamma: 1.0
+cbf_switch: 0
+)";
+
+TEST(CodegenCli, HelpNamesOptionsUnitsAndDefaults) {
+  const auto r = nrtrack("codegen --help");
+  ASSERT_EQ(r.code, 0) << r.text;
+  for (const char* part : {"--vehicle", "--controller", "--config", "--float", "--double",
+                           "--prefix", "--out", "default", "units", "docs/codegen.md"})
+    EXPECT_TRUE(contains(r.text, part)) << part << "\n" << r.text;
+}
+
+TEST(CodegenCli, UnknownVehicleListsTheAvailableOnes) {
+  const auto r = nrtrack("codegen --vehicle zeppelin --out " + fresh_folder("cli_unknown"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(contains(r.text, "unknown vehicle 'zeppelin'")) << r.text;
+  EXPECT_TRUE(contains(r.text, "blimp")) << r.text;
+}
+
+TEST(CodegenCli, VehicleWithoutEmitCIsRefused) {
+  const std::string out = fresh_folder("cli_no_emit");
+  const auto r = nrtrack(std::string("--plugin-dir ") + NRTRACK_CODEGEN_TEST_PLUGIN_DIR +
+                         " codegen --vehicle no_emit_vehicle --out " + out);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(contains(r.text, "vehicle 'no_emit_vehicle' cannot generate code")) << r.text;
+  EXPECT_TRUE(contains(r.text, "no emit_c")) << r.text;
+  EXPECT_TRUE(fs::is_empty(out));
+}
+
+TEST(CodegenCli, OnlyTheNrControllerIsGenerated) {
+  const auto r = nrtrack("codegen --vehicle blimp --controller nmpc --out " + fresh_folder("cli_nmpc"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(contains(r.text, "nr controller only")) << r.text;
+}
+
+TEST(CodegenCli, PrefixMustStartACIdentifier) {
+  const auto r = nrtrack("codegen --vehicle blimp --prefix 9lives --out " + fresh_folder("cli_prefix"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(contains(r.text, "not the start of a C identifier")) << r.text;
+}
+
+TEST(CodegenCli, FloatAndDoubleExcludeEachOther) {
+  const auto r = nrtrack("codegen --vehicle blimp --float --double --out " + fresh_folder("cli_both"));
+  EXPECT_NE(r.code, 0);
+  EXPECT_TRUE(contains(r.text, "excludes")) << r.text;
+}
+
+TEST(CodegenCli, BadControllerValueNamesFileAndLine) {
+  const std::string dir = fresh_folder("cli_bad_config");
+  write_text(dir + "/nr.yaml", std::string(kBlimpConfig) + "cbf_gamma: [1, 2]\n");
+  const auto r = nrtrack("codegen --vehicle blimp --config " + dir + "/nr.yaml --out " + dir + "/out");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(contains(r.text, "nr.yaml")) << r.text;
+  EXPECT_TRUE(contains(r.text, "cbf_gamma")) << r.text;
+}
+
+TEST(CodegenCli, ModelOnlyBuildsWithTheGeneratedCMakeLists) {
+  const std::string dir = fresh_folder("cli_model_only");
+  const auto r = nrtrack("codegen --vehicle quadrotor --float --prefix q_ --out " + dir);
+  ASSERT_EQ(r.code, 0) << r.text;
+  EXPECT_TRUE(contains(r.text, "q_model.c")) << r.text;
+  for (const char* f : {"q_model.h", "q_model.c", "main.c", "CMakeLists.txt", "Makefile"})
+    EXPECT_TRUE(fs::exists(dir + "/" + f)) << f;
+  EXPECT_FALSE(fs::exists(dir + "/q_nr.c"));
+  EXPECT_TRUE(contains(read_text(dir + "/q_model.h"), "typedef float q_real;"));
+  EXPECT_TRUE(contains(read_text(dir + "/q_model.c"), "sinf("));
+
+  const auto built = run("cmake -S " + dir + " -B " + dir + "/build -DCMAKE_C_FLAGS='-Wall -Wextra -Werror' >/dev/null && cmake --build " + dir + "/build");
+  ASSERT_EQ(built.code, 0) << built.text;
+  const auto ran = run(dir + "/build/q_example");
+  ASSERT_EQ(ran.code, 0) << ran.text;
+  EXPECT_TRUE(contains(ran.text, "non-zeros: A 16 of 81, B 10 of 36")) << ran.text;
+}
+
+TEST(CodegenCli, ClosedLoopExampleBuildsWithTheMakefileAndRuns) {
+  const std::string dir = fresh_folder("cli_example");
+  write_text(dir + "/nr.yaml", kBlimpConfig);
+  const std::string out = dir + "/out";
+  // Twice into the same folder: files are replaced, and no temporary file is left behind.
+  for (int i = 0; i < 2; ++i) {
+    const auto r = nrtrack("codegen --vehicle blimp --config " + dir + "/nr.yaml --out " + out);
+    ASSERT_EQ(r.code, 0) << r.text;
+  }
+  for (const auto& entry : fs::directory_iterator(out))
+    EXPECT_FALSE(contains(entry.path().filename().string(), ".tmp-")) << entry.path();
+  const auto built = run("make -s -C " + out + " CC=" + c_compiler() +
+                         " CFLAGS='-std=c99 -O2 -Wall -Wextra -Werror'");
+  ASSERT_EQ(built.code, 0) << built.text;
+  const auto ran = run(out + "/example");
+  ASSERT_EQ(ran.code, 0) << ran.text;
+  EXPECT_TRUE(contains(ran.text, "nr step:")) << ran.text;
+}
+
+}  // namespace

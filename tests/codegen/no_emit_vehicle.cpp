@@ -1,0 +1,47 @@
+// no_emit_vehicle.cpp — a vehicle plugin whose descriptor offers no emit_c, as one written
+// against the bare C ABI might: `nrtrack codegen` must refuse it with a clear message.
+#include <nrtrack/sdk/vehicle.hpp>
+
+namespace {
+
+struct Drifter {
+  static constexpr int nx = 4, nu = 4, ny = 4;
+  explicit Drifter(const nrtrack::sdk::Params&) {}
+  template <class S>
+  void f(const S* x, const S* u, S* xdot) const {
+    for (int i = 0; i < nx; ++i) xdot[i] = u[i] - 0.1 * x[i];
+  }
+  void f_ext(const double* x, const double* u, const double*, double* xdot) const { f(x, u, xdot); }
+  void equilibrium(const double* y, double* x, double* u) const {
+    for (int i = 0; i < nx; ++i) x[i] = y[i], u[i] = 0.1 * y[i];
+  }
+};
+
+using Adapter = nrtrack::sdk::VehicleAdapter<Drifter>;
+
+const double kUnused[] = {0.0};
+const nrtrack_param_spec kParams[] = {
+    {"unused", NRTRACK_PARAM_REAL, 1, kUnused, 1, -1.0, 1.0, nullptr, "", "nothing"}};
+const char* const kNames[] = {"x", "y", "z", "yaw"};
+const char* const kUnits[] = {"m", "m", "m", "rad"};
+const int kOutputs[] = {0, 1, 2, 3};
+const int kAngles[] = {0, 0, 0, 1};
+const double kLimits[] = {0, 0, 0, 0};
+const nrtrack_vehicle_info kInfo = {4, 4, 4, kNames, kUnits, kNames, kUnits,
+                                    kOutputs, kAngles, kLimits, "quadrotor"};
+const nrtrack_vehicle_vtable kVtable = {&Adapter::create,      &Adapter::destroy,
+                                        &Adapter::f,           &Adapter::jvp,
+                                        &Adapter::jacobian,    &Adapter::equilibrium,
+                                        &Adapter::f_ext,       nullptr};
+
+}  // namespace
+
+extern "C" NRTRACK_EXPORT const nrtrack_plugin* nrtrack_plugin_entry(void) {
+  Adapter::specs() = kParams;
+  Adapter::spec_count() = 1;
+  static const nrtrack_plugin plugin{NRTRACK_ABI_VERSION, sizeof(nrtrack_plugin),
+                                     NRTRACK_KIND_VEHICLE, "no_emit_vehicle", "0.0.1",
+                                     "a vehicle without code generation", kParams, 1, &kInfo,
+                                     &kVtable, nullptr, nullptr};
+  return &plugin;
+}

@@ -1,0 +1,236 @@
+// Parameters: schema defaults, the two paper config files, and create() failing with the key.
+#include "in_process_vehicle.hpp"
+#include "nr_controller.hpp"
+#include "nr_schema.hpp"
+#include "paper_configs.hpp"
+#include "schema_values.hpp"
+#include "test_reference.hpp"
+
+#include <nrtrack/config/param_set.hpp>
+
+#include <gtest/gtest.h>
+
+namespace nrtrack::nr {
+namespace {
+
+using testing::Blimp;
+using testing::Quadrotor;
+using testing::SchemaValues;
+using Adapter = sdk::ControllerAdapter<NrController>;
+
+const nrtrack_plugin& plugin_descriptor() {
+  Adapter::specs() = schema::kParams;
+  Adapter::spec_count() = schema::kParamCount;
+  static const nrtrack_plugin p{NRTRACK_ABI_VERSION,
+                                static_cast<uint32_t>(sizeof(nrtrack_plugin)),
+                                NRTRACK_KIND_CONTROLLER,
+                                "nr",
+                                "test",
+                                "",
+                                schema::kParams,
+                                schema::kParamCount,
+                                nullptr,
+                                nullptr,
+                                "*",
+                                Adapter::vtable()};
+  return p;
+}
+
+NrConfig from_values(SchemaValues& v) {
+  return config_from_params(sdk::Params(schema::kParams, schema::kParamCount, v.values()));
+}
+
+void expect_same(const NrConfig& a, const NrConfig& b) {
+  EXPECT_EQ(a.rate_hz, b.rate_hz);
+  EXPECT_EQ(a.lookahead_s, b.lookahead_s);
+  EXPECT_EQ(a.predictor, b.predictor);
+  EXPECT_EQ(a.predictor_step_s, b.predictor_step_s);
+  EXPECT_EQ(a.alpha, b.alpha);
+  EXPECT_EQ(a.alpha_on, b.alpha_on);
+  EXPECT_EQ(a.rate_term, b.rate_term);
+  EXPECT_EQ(a.jacobian, b.jacobian);
+  EXPECT_EQ(a.fd_step, b.fd_step);
+  EXPECT_EQ(a.singular_threshold, b.singular_threshold);
+  EXPECT_EQ(a.pinv_damping, b.pinv_damping);
+  EXPECT_EQ(a.jacobian_regularization, b.jacobian_regularization);
+  EXPECT_EQ(a.cbf, b.cbf);
+  EXPECT_EQ(a.cbf_lower, b.cbf_lower);
+  EXPECT_EQ(a.cbf_upper, b.cbf_upper);
+  EXPECT_EQ(a.cbf_gamma, b.cbf_gamma);
+  EXPECT_EQ(a.cbf_switch, b.cbf_switch);
+  EXPECT_EQ(a.cbf_both_bounds, b.cbf_both_bounds);
+  EXPECT_EQ(a.initial_input, b.initial_input);
+  EXPECT_EQ(a.paper_lookahead_truncation, b.paper_lookahead_truncation);
+}
+
+TEST(NrConfig, StructDefaultsEqualSchemaDefaults) {
+  SchemaValues v;
+  expect_same(from_values(v), NrConfig{});
+}
+
+TEST(NrConfig, SchemaKeysHaveUnitsAndHelp) {
+  for (int i = 0; i < schema::kParamCount; ++i) {
+    ASSERT_NE(schema::kParams[i].unit, nullptr) << schema::kParams[i].key;
+    ASSERT_NE(schema::kParams[i].help, nullptr) << schema::kParams[i].key;
+    EXPECT_GT(std::strlen(schema::kParams[i].help), 10u) << schema::kParams[i].key;
+  }
+}
+
+NrConfig load_config_file(const std::string& name) {
+  config::ParamSet set(plugin_descriptor());
+  const auto file = config::ConfigFile::load(std::string(NRTRACK_SOURCE_DIR) +
+                                             "/configs/controllers/" + name);
+  EXPECT_EQ(file.plugin(), "nr");
+  set.apply(file);
+  return config_from_params(
+      sdk::Params(schema::kParams, schema::kParamCount, set.values()));
+}
+
+TEST(NrConfig, BlimpConfigFileIsThePaperConfig) {
+  const NrConfig c = load_config_file("nr-blimp.yaml");
+  expect_same(c, testing::blimp_paper_config());
+  Blimp blimp;
+  NrController controller(c, blimp.vehicle());
+  EXPECT_EQ(controller.setup().horizon.steps, 120);
+  EXPECT_DOUBLE_EQ(controller.period(), 0.025);
+}
+
+TEST(NrConfig, QuadrotorConfigFileIsThePaperConfig) {
+  const NrConfig c = load_config_file("nr-quadrotor.yaml");
+  expect_same(c, testing::quadrotor_paper_config());
+  Quadrotor quad;
+  NrController controller(c, quad.vehicle());
+  EXPECT_EQ(controller.setup().horizon.steps, 8);
+  EXPECT_NEAR(controller.setup().flow.cbf->switch_value(0), 13.75, 1e-12);
+  EXPECT_EQ(controller.setup().flow.cbf->switch_value(1), 0.0);
+}
+
+// create() through the C vtable, as the host calls it; returns the error (key empty = success).
+nrtrack_error create_with(SchemaValues& v, const nrtrack_vehicle_model& model) {
+  const nrtrack_controller_vtable* vt = plugin_descriptor().controller_vt;
+  nrtrack_error err{};
+  void* c = vt->create(v.values(), &model, &err);
+  if (c) vt->destroy(c);
+  else EXPECT_NE(err.message[0], '\0');
+  return err;
+}
+
+SchemaValues valid_blimp_values() {
+  SchemaValues v;
+  v.set("alpha", {30, 30, 30, 20})
+      .set("cbf_lower", {-0.035, -0.035, -0.4, -0.001})
+      .set("cbf_upper", {0.035, 0.035, 0.4, 0.001});
+  return v;
+}
+
+TEST(NrCreate, SucceedsWithValidValues) {
+  Blimp blimp;
+  SchemaValues v = valid_blimp_values();
+  const nrtrack_error err = create_with(v, blimp.handle());
+  EXPECT_STREQ(err.key, "");
+  EXPECT_STREQ(err.message, "");
+}
+
+TEST(NrCreate, BadValuesNameTheKey) {
+  Blimp blimp;
+  struct Bad {
+    const char* key;
+    std::vector<double> value;
+    const char* expected_key;
+  };
+  const Bad cases[] = {
+      {"alpha", {30, 30, 30}, "alpha"},
+      {"alpha", {}, "alpha"},
+      {"cbf_lower", {-0.035, -0.035, 0.5, -0.001}, "cbf_lower"},  // lower > upper
+      {"cbf_upper", {0.035, 0.035, 0.4}, "cbf_upper"},
+      {"cbf_gamma", {1, 1}, "cbf_gamma"},
+      {"cbf_switch", {0, 0, 0}, "cbf_switch"},
+      {"initial_input", {0, 0}, "initial_input"},
+      {"predictor_step_s", {2.0}, "predictor_step_s"},  // longer than the 0.8 s lookahead
+  };
+  for (const Bad& bad : cases) {
+    SchemaValues v = valid_blimp_values();
+    v.set(bad.key, bad.value);
+    const nrtrack_error err = create_with(v, blimp.handle());
+    EXPECT_STREQ(err.key, bad.expected_key) << bad.key << ": " << err.message;
+  }
+  SchemaValues no_bounds;
+  no_bounds.set("alpha", {1.0});  // cbf is on by default and needs bounds
+  EXPECT_STREQ(create_with(no_bounds, blimp.handle()).key, "cbf_lower");
+}
+
+TEST(NrCreate, SingleValuesApplyToEveryChannel) {
+  Quadrotor quad;
+  NrConfig c = testing::quadrotor_paper_config();
+  c.alpha = {25.0};
+  c.cbf_gamma = {2.0};
+  NrController controller(c, quad.vehicle());
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_EQ(controller.setup().flow.alpha(i), 25.0);
+    EXPECT_EQ(controller.setup().flow.cbf->gamma(i), 2.0);
+  }
+}
+
+TEST(NrSetup, StepCountIsRoundedNotTruncated) {
+  Quadrotor quad;
+  NrConfig c = testing::quadrotor_paper_config();
+  c.lookahead_s = 1.2;
+  c.predictor_step_s = 0.05;  // 1.2 / 0.05 = 23.999999999999996
+  EXPECT_EQ(NrController(c, quad.vehicle()).setup().horizon.steps, 24);
+}
+
+TEST(NrSetup, ReferenceIsSampledAtTheLookaheadOrTheTruncatedIndex) {
+  Blimp blimp;
+  NrConfig c = testing::blimp_paper_config();
+  testing::TestReference ref(4, testing::circle_horz(0.8, 0.0));
+  double x[12] = {}, u[4];
+  x[6] = 0.8;
+  x[8] = -1.3;
+  {
+    NrController controller(c, blimp.vehicle());
+    controller.reset(2.0, x, nullptr);
+    controller.step(2.0, x, sdk::Reference(ref.c()), u);
+    EXPECT_NEAR(ref.last_time(), 3.2, 1e-12);
+  }
+  c.paper_lookahead_truncation = true;  // 40 Hz: int(1.2 / 0.025) = 47 ticks = 1.175 s
+  NrController controller(c, blimp.vehicle());
+  controller.reset(2.0, x, nullptr);
+  controller.step(2.0, x, sdk::Reference(ref.c()), u);
+  EXPECT_NEAR(ref.last_time(), 3.175, 1e-12);
+}
+
+TEST(NrReset, InitialInputThenHostInputThenEquilibrium) {
+  Quadrotor quad;
+  const double x[9] = {0.1, 0.2, -0.6, 0, 0, 0, 0, 0, 0.3};
+  const double host_u0[4] = {15.0, 0.1, 0.0, 0.0};
+  NrConfig c = testing::quadrotor_paper_config();
+  {
+    NrController controller(c, quad.vehicle());
+    controller.reset(0.0, x, nullptr);
+    EXPECT_NEAR(controller.held_input()(0), 1.5 * 9.806, 1e-12);  // hover thrust
+    controller.reset(0.0, x, host_u0);
+    EXPECT_EQ(controller.held_input()(0), 15.0);
+    EXPECT_EQ(controller.held_input()(1), 0.1);
+  }
+  c.initial_input = {14.0, 0.0, 0.0, 0.0};
+  NrController controller(c, quad.vehicle());
+  controller.reset(0.0, x, host_u0);
+  EXPECT_EQ(controller.held_input()(0), 14.0);
+}
+
+TEST(NrLimits, AreTheBarrierBoundsOrInfinite) {
+  Quadrotor quad;
+  NrConfig c = testing::quadrotor_paper_config();
+  double lo[4], hi[4];
+  NrController(c, quad.vehicle()).input_limits(lo, hi);
+  EXPECT_EQ(lo[0], 0.5);
+  EXPECT_EQ(hi[0], 27.0);
+  EXPECT_EQ(hi[3], 0.8);
+  c.cbf = false;
+  NrController(c, quad.vehicle()).input_limits(lo, hi);
+  EXPECT_TRUE(std::isinf(lo[0]) && lo[0] < 0);
+  EXPECT_TRUE(std::isinf(hi[2]) && hi[2] > 0);
+}
+
+}  // namespace
+}  // namespace nrtrack::nr
