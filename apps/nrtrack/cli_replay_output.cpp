@@ -35,8 +35,8 @@ void print_tracking(const flightlog::FlightLog& log, const flightlog::Report& r)
     std::printf("    (the logged reference leads by %.1f s: each reference is paired with the state "
                 "%.1f s later, %zu pairs)\n", log.reference_lead_s, log.reference_lead_s, r.tracking_rows);
   std::printf("    position RMSE      %10.5f m\n", m.rmse_position_m);
-  std::printf("    position RMSE      %10.5f m   (t in [%.2f, %.2f] s, hover segments clipped)\n",
-              m.rmse_position_clipped_m, r.clip_begin_s, r.clip_end_s);
+  std::printf("    position RMSE      %10.5f m   (t in [%.2f, %.2f] s%s)\n", m.rmse_position_clipped_m,
+              r.clip_begin_s, r.clip_end_s, log.vehicle == "quadrotor" ? ", hover segments clipped" : ", whole run");
   std::printf("    yaw RMSE           %10.5f rad\n", m.rmse_yaw_rad);
   std::printf("    combined RMSE      %10.5f     (x, y, z, yaw together, yaw unwrapped)\n", m.rmse_combined);
   std::printf("    max position error %10.5f m\n", m.max_position_error_m);

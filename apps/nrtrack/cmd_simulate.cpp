@@ -4,6 +4,7 @@
 #include "resolve.hpp"
 
 #include <nrtrack/metrics/metrics.hpp>
+#include <nrtrack/plot/run_plot.hpp>
 #include <nrtrack/runlog/run_log.hpp>
 #include <nrtrack/sim/simulator.hpp>
 
@@ -182,11 +183,20 @@ void run(const SimulateOptions& o, const Globals& g) {
       throw Failure(e.what(), kOutputFailed);
     }
   }
-#ifdef NRTRACK_HAVE_PLOT
-  if (!o.plot.empty()) write_run_plot(log, o.plot);
-#else
-  if (!o.plot.empty()) throw Failure("this build has no plotting support", kBadInput);
-#endif
+  if (!o.plot.empty()) {
+    plot::RunPlotOptions popt;
+    char line[160];
+    std::snprintf(line, sizeof line,
+                  "position RMSE %.4f m (clipped %.4f m), yaw RMSE %.4f rad, median step %.1f us",
+                  m.rmse_position_m, m.rmse_position_clipped_m, m.rmse_yaw_rad, c.median_us);
+    popt.notes.push_back(line);
+    if (res.diverged) popt.notes.push_back(res.message);
+    try {
+      plot::write_run_plot(log, o.plot, popt);
+    } catch (const runlog::LogError& e) {
+      throw Failure(e.what(), kOutputFailed);
+    }
+  }
 
   if (o.json) {
     JsonWriter j;

@@ -20,7 +20,7 @@ rate_states: [0, 1, 2, 5]    # quirk: body vx, vy, vz, wz against xdot_d, ydot_d
 wrap_yaw: false              # quirk
 input_lower: [-0.035, -0.035, -0.2, -0.001]
 input_upper: [0.035, 0.035, 0.2, 0.001]
-algorithm: slsqp
+algorithm: lbfgs
 max_evaluations: 1000        # IPOPT max_iter 1000 (§5.4)
 max_time_s: 0
 rti_iterations: 0

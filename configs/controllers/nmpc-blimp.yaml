@@ -21,7 +21,7 @@ rate_states: [-1]                         # fix: world-frame rates R(Theta) v, n
 wrap_yaw: true                            # fix: the code compared psi raw
 input_lower: [-0.035, -0.035, -0.2, -0.001]  # N, N, N, N m (§5.2 hard bounds)
 input_upper: [0.035, 0.035, 0.2, 0.001]
-algorithm: slsqp             # fastest to converge here (docs/nmpc.md, timings)
+algorithm: lbfgs             # fastest by measurement (docs/nmpc.md, "Timings")
 max_evaluations: 200         # safety budget per solve; hits are counted
 max_time_s: 0                # s, none: deterministic runs; set ~0.02 on a real deadline
 rti_iterations: 0            # full solves (the code ran IPOPT to convergence)

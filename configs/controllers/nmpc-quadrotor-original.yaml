@@ -19,7 +19,7 @@ rate_states: [-1]
 wrap_yaw: false                            # quirk
 input_lower: [0, -0.8, -0.8, -0.8]
 input_upper: [27, 0.8, 0.8, 0.8]
-algorithm: slsqp
+algorithm: lbfgs
 max_evaluations: 200
 max_time_s: 0
 rti_iterations: 0

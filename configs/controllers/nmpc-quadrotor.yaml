@@ -19,10 +19,10 @@ rate_states: [-1]
 wrap_yaw: true                             # fix: the code compared psi raw
 input_lower: [0, -0.8, -0.8, -0.8]         # N, rad/s (idxbu, lbu)
 input_upper: [27, 0.8, 0.8, 0.8]           # N, rad/s (ubu)
-algorithm: slsqp             # fastest to converge here (docs/nmpc.md, timings)
-max_evaluations: 200         # safety budget per solve; hits are counted
+algorithm: lbfgs             # fastest by measurement (docs/nmpc.md, "Timings")
+max_evaluations: 100         # budget per solve: keeps the p99 inside 10 ms; hits are counted
 max_time_s: 0                # s, none: deterministic runs; set ~0.008 on a real 10 ms deadline
 rti_iterations: 0            # full solves, like the acados 'SQP' (not SQP_RTI) of the logs
-ftol_rel: 1e-6
+ftol_rel: 1e-5               # tighter changes no RMSE digit, looser costs 2% (docs/nmpc.md)
 xtol_rel: 1e-6
 warm_start: true             # acados warm-starts from its previous iterate too

@@ -11,5 +11,3 @@ target_include_directories(nrtrack_plot PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(nrtrack_plot PUBLIC nrtrack::runlog PRIVATE nrtrack::metrics)
 target_compile_features(nrtrack_plot PUBLIC cxx_std_20)
-# Lets code that optionally draws (simulate --plot) know the library is there.
-target_compile_definitions(nrtrack_plot PUBLIC NRTRACK_HAVE_PLOT=1)

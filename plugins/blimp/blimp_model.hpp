@@ -61,39 +61,57 @@ class BlimpModel {
     using std::sin;
     using std::tan;
     const S vx = x[0], vy = x[1], vz = x[2], wx = x[3], wy = x[4], wz = x[5];
+    const S fx = u[0], fy = u[1], fz = u[2], tau_z = u[3];
     S sphi, cphi, sth, cth, spsi, cpsi;
     sincos(x[9], sphi, cphi);
     sincos(x[10], sth, cth);
     sincos(x[11], spsi, cpsi);
 
-    // Kinematics: p' = R v with R = Rz(psi) Ry(theta) Rx(phi), Theta' = T(phi, theta) w.
-    xdot[6] = cpsi * cth * vx + (cpsi * sth * sphi - spsi * cphi) * vy +
-              (cpsi * sth * cphi + spsi * sphi) * vz;
-    xdot[7] = spsi * cth * vx + (spsi * sth * sphi + cpsi * cphi) * vy +
-              (spsi * sth * cphi - cpsi * sphi) * vz;
-    xdot[8] = -sth * vx + cth * sphi * vy + cth * cphi * vz;
+    // The expression structure below is chosen for S = Dual<K>, where every S * S product costs
+    // 2K + 1 flops: about 40 such products instead of 60 in the textbook form (which gives the
+    // same values to rounding).
+
+    // Kinematics: p' = R v with R = Rz(psi) Ry(theta) Rx(phi), applied one axis at a time.
+    const S v1y = cphi * vy - sphi * vz;  // Rx(phi) v
+    const S v1z = sphi * vy + cphi * vz;
+    const S v2x = cth * vx + sth * v1z;   // Ry(theta) Rx(phi) v
+    xdot[6] = cpsi * v2x - spsi * v1y;    // Rz(psi) Ry(theta) Rx(phi) v
+    xdot[7] = spsi * v2x + cpsi * v1y;
+    xdot[8] = cth * v1z - sth * vx;
+    // Theta' = T(phi, theta) w; the yaw and roll rows share sphi wy + cphi wz.
     const S inv_cth = 1.0 / cth;
     const S tth = sth * inv_cth;
-    xdot[9] = wx + sphi * tth * wy + cphi * tth * wz;
+    const S q = sphi * wy + cphi * wz;
+    xdot[9] = wx + tth * q;
     xdot[10] = cphi * wy - sphi * wz;
-    xdot[11] = (sphi * wy + cphi * wz) * inv_cth;
+    xdot[11] = q * inv_cth;
 
-    // Kinetics. a = M nu splits into a1 (linear) and a2 (angular); C(nu) nu = [w x a1;
-    // v x a1 + w x a2] (Fossen, built from the full M).
-    const S nu[6] = {vx, vy, vz, wx, wy, wz};
-    S a[6];
-    for (int i = 0; i < 6; ++i) a[i] = sparse_row(m_[i], nu);
-    S rhs[6];
-    // tau(u) - C(nu) nu - D nu - g(Theta)
-    rhs[0] = u[0] - (wy * a[2] - wz * a[1]) - p_.damping[0] * vx;
-    rhs[1] = u[1] - (wz * a[0] - wx * a[2]) - p_.damping[1] * vy;
-    rhs[2] = u[2] - (wx * a[1] - wy * a[0]) - p_.damping[2] * vz;
-    rhs[3] = -p_.thrust_lever * u[1] - ((vy * a[2] - vz * a[1]) + (wy * a[5] - wz * a[4])) -
-             p_.damping[3] * wx - restoring_ * cth * sphi;
-    rhs[4] = p_.thrust_lever * u[0] - ((vz * a[0] - vx * a[2]) + (wz * a[3] - wx * a[5])) -
-             p_.damping[4] * wy - restoring_ * sth;
-    rhs[5] = u[3] - ((vx * a[1] - vy * a[0]) + (wx * a[4] - wy * a[3])) - p_.damping[5] * wz;
-    for (int i = 0; i < 6; ++i) xdot[i] = sparse_row(minv_[i], rhs);
+    // Kinetics. a = M nu = [a1; a2] (linear; angular). With the CG on the body z axis and a
+    // diagonal M_A, M couples only (vx, wy) and (vy, wx), and M^-1 has the same pattern, so
+    // both products are written out over their 10 non-zeros.
+    const S a1x = m_[0][0] * vx + m_[0][4] * wy;
+    const S a1y = m_[1][1] * vy + m_[1][3] * wx;
+    const S a1z = m_[2][2] * vz;
+    const S a2x = m_[3][1] * vy + m_[3][3] * wx;
+    const S a2y = m_[4][0] * vx + m_[4][4] * wy;
+    const S a2z = m_[5][5] * wz;
+    // tau(u) - C(nu) nu - D nu - g(Theta), with C(nu) nu = [w x a1; v x a1 + w x a2] (Fossen,
+    // built from the full M).
+    const S rx = fx - (wy * a1z - wz * a1y) - p_.damping[0] * vx;
+    const S ry = fy - (wz * a1x - wx * a1z) - p_.damping[1] * vy;
+    const S rz = fz - (wx * a1y - wy * a1x) - p_.damping[2] * vz;
+    const S kx = -p_.thrust_lever * fy - ((vy * a1z - vz * a1y) + (wy * a2z - wz * a2y)) -
+                 p_.damping[3] * wx - restoring_ * cth * sphi;
+    const S ky = p_.thrust_lever * fx - ((vz * a1x - vx * a1z) + (wz * a2x - wx * a2z)) -
+                 p_.damping[4] * wy - restoring_ * sth;
+    const S kz = tau_z - ((vx * a1y - vy * a1x) + (wx * a2y - wy * a2x)) - p_.damping[5] * wz;
+    // nu' = M^-1 (...)
+    xdot[0] = minv_[0][0] * rx + minv_[0][4] * ky;
+    xdot[1] = minv_[1][1] * ry + minv_[1][3] * kx;
+    xdot[2] = minv_[2][2] * rz;
+    xdot[3] = minv_[3][1] * ry + minv_[3][3] * kx;
+    xdot[4] = minv_[4][0] * rx + minv_[4][4] * ky;
+    xdot[5] = minv_[5][5] * kz;
   }
 
   // f with an external world-frame force at the CB (wind): rotated into the body frame and
@@ -126,8 +144,8 @@ class BlimpModel {
   }
 
  private:
-  // Row of a constant matrix times a vector, skipping the structural zeros: M and M^-1 have
-  // 10 non-zeros out of 36, which matters when S carries 16 tangent lanes.
+  // Row of a constant matrix times a vector, skipping the structural zeros (M^-1 has 10
+  // non-zeros out of 36); f_ext only, f writes the pattern out branch-free.
   template <class S>
   static S sparse_row(const double (&row)[6], const S (&v)[6]) {
     S acc(0.0);
@@ -162,7 +180,7 @@ class BlimpModel {
         }
       }
     }
-    // Exact structural zeros keep sparse_row's skipping effective.
+    // Exact structural zeros: f relies on this pattern and sparse_row skips them.
     for (int i = 0; i < 6; ++i)
       for (int j = 0; j < 6; ++j)
         if (std::fabs(inv[i][j]) < 1e-12) inv[i][j] = 0.0;

@@ -1,7 +1,7 @@
 // fbl_config.cpp — typed view of the fbl parameters, plus the checks the schema cannot express.
 #include "fbl_config.hpp"
 
-#include <string>
+#include <cstdio>
 
 namespace nrtrack::fbl {
 
@@ -33,12 +33,14 @@ void check_config(const FblConfig& c) {
     throw sdk::ParamError("slack_weight", "slack_weight must be positive");
   // An empty box would make even the relaxed QP infeasible, so refuse it up front rather than
   // fail at the first tick.
-  if (c.input_box)
-    for (int i = 0; i < kOutputs; ++i)
-      if (!(c.input_lower[i] <= c.input_upper[i]))
-        throw sdk::ParamError("input_lower", "input_lower[" + std::to_string(i) +
-                                                 "] exceeds input_upper[" + std::to_string(i) +
-                                                 "]: the input box is empty");
+  if (!c.input_box) return;
+  for (int i = 0; i < kOutputs; ++i)
+    if (!(c.input_lower[i] <= c.input_upper[i])) {
+      char message[96];
+      std::snprintf(message, sizeof message,
+                    "input_lower[%d] exceeds input_upper[%d]: the input box is empty", i, i);
+      throw sdk::ParamError("input_lower", message);
+    }
 }
 
 }  // namespace nrtrack::fbl

@@ -6,9 +6,9 @@
 #include <Eigen/LU>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
-#include <string>
 
 namespace nrtrack::fbl {
 namespace {
@@ -46,11 +46,10 @@ FblController::FblController(const FblConfig& config, const sdk::Vehicle& vehicl
 
 void FblController::reset(double, const double*, const double* u0) {
   u_last_ = Eigen::Map<const Eigen::Vector4d>(u0);
-  ticks_ = barrier_active_ = qp_relaxed_ = max_violation_ = held_command_ = 0.0;
+  barrier_active_ = qp_relaxed_ = max_violation_ = held_command_ = 0.0;
 }
 
 void FblController::step(double t, const double* x, const sdk::Reference& ref, double* u) {
-  ++ticks_;
   // The lead's derivation: the output and angle rows of f do not depend on u, so df/dx at u = 0
   // is exact for them at any u, and f(x, 0), df/du are the affine split (vehicle_structure).
   vehicle_.jacobian(x, zero_input_.data(), f0_.data(), jx_.data(), g_.data());
@@ -58,9 +57,11 @@ void FblController::step(double t, const double* x, const sdk::Reference& ref, d
   decouple_outputs(m, structure_.output_state, decoupling_);
 
   double r[kOutputs], rdot[kOutputs], rddot[kOutputs];
-  if (!ref.sample(t, r, rdot, rddot))
-    throw std::runtime_error("fbl: the reference could not be sampled at t = " +
-                             std::to_string(t) + " s");
+  if (!ref.sample(t, r, rdot, rddot)) {
+    char message[96];
+    std::snprintf(message, sizeof message, "fbl: the reference could not be sampled at t = %g s", t);
+    throw std::runtime_error(message);
+  }
 
   Eigen::Vector4d q;
   for (int i = 0; i < kOutputs; ++i) {

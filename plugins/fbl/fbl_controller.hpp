@@ -55,7 +55,7 @@ class FblController {
   BarrierQpSolution solution_;
 
   // Event counters (see counters()).
-  double ticks_ = 0, barrier_active_ = 0, qp_relaxed_ = 0, max_violation_ = 0, held_command_ = 0;
+  double barrier_active_ = 0, qp_relaxed_ = 0, max_violation_ = 0, held_command_ = 0;
 };
 
 }  // namespace nrtrack::fbl

@@ -3,7 +3,7 @@
 // dependence hidden by symmetry at rest still shows).
 #include "vehicle_structure.hpp"
 
-#include <Eigen/Dense>
+#include <Eigen/LU>
 
 #include <cmath>
 #include <cstring>
@@ -126,9 +126,7 @@ VehicleStructure inspect_vehicle(const sdk::Vehicle& v, bool need_attitude_state
     for (int k = 0; k < kOutputs; ++k)
       for (int j = 0; j < s.nx; ++j)
         B(i, k) += d.Jx[j * s.nx + s.output_state[i]] * d.G[k * s.nx + j];
-  const double smallest = B.jacobiSvd().singularValues().minCoeff();
-  const double largest = B.jacobiSvd().singularValues().maxCoeff();
-  if (!(smallest > 1e-10 * largest))
+  if (!(Eigen::PartialPivLU<Eigen::Matrix4d>(B).rcond() > 1e-10))
     throw std::invalid_argument("fbl needs an invertible decoupling matrix B(x) at the vehicle's "
                                 "equilibrium; this vehicle's is singular, so its outputs do not "
                                 "all have relative degree 2");

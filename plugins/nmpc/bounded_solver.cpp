@@ -45,6 +45,11 @@ BoundedSolver::~BoundedSolver() {
 
 double BoundedSolver::trampoline(unsigned n, const double* z, double* grad, void* data) {
   auto* self = static_cast<BoundedSolver*>(data);
+  if (self->capped_ || self->non_finite_) {
+    // Stopped already; some algorithms ask once more before they notice. Spend nothing.
+    if (grad) std::fill(grad, grad + n, 0.0);
+    return HUGE_VAL;
+  }
   ++self->evaluations_;
   const double J = self->objective_(z, grad, self->ctx_);
   bool finite = std::isfinite(J);
@@ -61,6 +66,12 @@ double BoundedSolver::trampoline(unsigned n, const double* z, double* grad, void
     self->best_cost_ = J;
     std::copy(z, z + n, self->best_.begin());
   }
+  // NLopt checks maxeval between iterations, and some algorithms (LBFGS's line search) may
+  // overshoot it; the cap must be exact for real-time iteration and the budget.
+  if (self->evaluations_ >= self->cap_) {
+    self->capped_ = true;
+    nlopt_force_stop(self->opt_);
+  }
   return J;
 }
 
@@ -68,8 +79,9 @@ SolveResult BoundedSolver::solve(double* z, int max_evaluations, double max_time
                                  bool iteration_cap, Objective objective, void* ctx) {
   objective_ = objective;
   ctx_ = ctx;
-  have_best_ = non_finite_ = false;
+  have_best_ = non_finite_ = capped_ = false;
   evaluations_ = 0;
+  cap_ = max_evaluations;
   for (int k = 0; k < n_; ++k) z[k] = std::clamp(z[k], lower_[k], upper_[k]);
   nlopt_set_maxeval(opt_, max_evaluations);
   nlopt_set_maxtime(opt_, max_time_s > 0 ? max_time_s : 0.0);
@@ -84,7 +96,7 @@ SolveResult BoundedSolver::solve(double* z, int max_evaluations, double max_time
     for (int k = 0; k < n_; ++k) z[k] = std::clamp(best_[k], lower_[k], upper_[k]);
   }
   if (non_finite_) r.outcome = SolveOutcome::kNonFinite;
-  else if (code == NLOPT_MAXEVAL_REACHED)
+  else if (code == NLOPT_MAXEVAL_REACHED || capped_)
     r.outcome = iteration_cap ? SolveOutcome::kIterationLimit : SolveOutcome::kBudget;
   else if (code == NLOPT_MAXTIME_REACHED) r.outcome = SolveOutcome::kBudget;
   else if (code == NLOPT_ROUNDOFF_LIMITED) r.outcome = SolveOutcome::kRoundoff;

@@ -60,8 +60,8 @@ class BoundedSolver {
   Objective objective_ = nullptr;
   void* ctx_ = nullptr;
   double best_cost_ = 0.0;
-  bool have_best_ = false, non_finite_ = false;
-  int evaluations_ = 0;
+  bool have_best_ = false, non_finite_ = false, capped_ = false;
+  int evaluations_ = 0, cap_ = 0;
 };
 
 }  // namespace nrtrack::nmpc

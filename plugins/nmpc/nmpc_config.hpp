@@ -54,7 +54,7 @@ struct NmpcConfig {
 
   std::vector<double> input_lower, input_upper;  // nu each; +-inf where unbounded
 
-  Algorithm algorithm = Algorithm::kSlsqp;
+  Algorithm algorithm = Algorithm::kLbfgs;
   Scaling scaling = Scaling::kCurvature;
   int max_evaluations = 200;  // safety budget per solve; reaching it counts a budget hit
   double max_time_s = 0.0;    // wall-clock budget per solve, 0 = none (keeps runs deterministic)

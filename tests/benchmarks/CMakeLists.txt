@@ -30,3 +30,22 @@ if(NRTRACK_BUILD_BENCHMARKS)
     add_dependencies(fbl_bench nr)
   endif()
 endif()
+
+# nmpc: closed-loop solve times per NLopt algorithm on both paper configs (wall and thread CPU),
+# and one objective+gradient evaluation (docs/nmpc.md, "Timings").
+if(NRTRACK_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(nmpc_bench nmpc_bench.cpp)
+  target_include_directories(nmpc_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/nmpc)
+  target_link_libraries(nmpc_bench PRIVATE benchmark::benchmark nrtrack_nmpc_core
+                        nrtrack_blimp_model nrtrack_quadrotor_model nrtrack_config nrtrack_sim
+                        nrtrack_metrics nrtrack_trajectory nrtrack_plugin_loader)
+  target_compile_definitions(nmpc_bench PRIVATE
+    NRTRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    NRTRACK_PLUGIN_DIR="${NRTRACK_PLUGIN_OUTPUT_DIR}")
+  set_target_properties(nmpc_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
+  add_dependencies(nmpc_bench nmpc blimp quadrotor)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(nmpc_bench PRIVATE -Wno-maybe-uninitialized)
+  endif()
+endif()

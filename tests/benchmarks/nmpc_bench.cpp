@@ -2,9 +2,9 @@
 // they matter: every tick of a closed-loop flight of the paper trajectory (warm starts, the
 // hover-to-trajectory step, saturation), through the real plugins and simulator.
 //
-// One benchmark iteration is one flight; the reported time is the median solve, and the
-// counters give median, p99 and max solve time (us), evaluations per solve, budget hits and the
-// flight's RMSE. Run e.g.
+// One benchmark iteration is one flight; the reported time is the median solve (wall), and the
+// counters give median, p99 and max solve time (us, wall and thread CPU), evaluations per solve,
+// budget hits and the flight's RMSE. Run e.g.
 //   nmpc_bench --benchmark_filter='blimp' --benchmark_counters_tabular=true
 #include "closed_loop.hpp"
 #include "config_loading.hpp"
@@ -15,6 +15,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -30,19 +31,42 @@ struct Case {
 const Case kBlimp{"blimp", "nmpc-blimp", "circle_horz", 53.0};
 const Case kQuadrotor{"quadrotor", "nmpc-quadrotor", "circle_horz", 20.0};
 
+// NMPC_BENCH_SET="key=value;key=value" adds overrides to every flight (quick experiments).
+std::vector<std::string> env_overrides() {
+  std::vector<std::string> out;
+  const char* env = std::getenv("NMPC_BENCH_SET");
+  std::string item;
+  for (const char* p = env ? env : ""; ; ++p) {
+    if (*p == ';' || *p == '\0') {
+      if (!item.empty()) out.push_back(item);
+      item.clear();
+      if (*p == '\0') break;
+    } else {
+      item += *p;
+    }
+  }
+  return out;
+}
+
 void fly_case(benchmark::State& state, const Case& c, const std::string& algorithm,
               std::vector<std::string> extra) {
   extra.push_back("algorithm=" + algorithm);
-  nrtrack::sim::Options o;
-  o.duration_s = c.duration_s;
+  for (const auto& o : env_overrides()) extra.push_back(o);
+  nrtrack::test::FlightOptions o;
+  o.sim.duration_s = c.duration_s;
+  o.cpu_timing = true;
   nrtrack::test::Flight f;
   for (auto _ : state) {
     f = nrtrack::test::fly(c.vehicle, c.trajectory, c.config, extra, o);
     state.SetIterationTime(1e-6 * f.compute.median_us);
   }
+  // Wall clock as `nrtrack simulate` sees it, and thread CPU time (robust to a busy machine).
   state.counters["median_us"] = f.compute.median_us;
   state.counters["p99_us"] = f.compute.p99_us;
   state.counters["max_us"] = f.compute.max_us;
+  state.counters["cpu_median_us"] = f.compute_cpu.median_us;
+  state.counters["cpu_p99_us"] = f.compute_cpu.p99_us;
+  state.counters["cpu_max_us"] = f.compute_cpu.max_us;
   state.counters["evals"] = f.counters.at("evaluations_per_solve");
   state.counters["budget_hits"] = f.counters.at("budget_hits");
   state.counters["fallbacks"] = f.counters.at("fallbacks");
@@ -94,6 +118,19 @@ void register_all() {
       benchmark::RegisterBenchmark(name.c_str(),
                                    [c, algorithm](benchmark::State& s) {
                                      fly_case(s, *c, algorithm, {});
+                                   })
+          ->UseManualTime()
+          ->Iterations(1)
+          ->Unit(benchmark::kMicrosecond);
+    }
+  // Budget and real-time-iteration sweeps with the default algorithm: what the tail costs.
+  for (const Case* c : {&kBlimp, &kQuadrotor})
+    for (const char* variant : {"max_evaluations=50", "max_evaluations=100", "rti_iterations=3",
+                                "rti_iterations=10"}) {
+      const std::string name = std::string(c->config) + "/lbfgs/" + variant;
+      benchmark::RegisterBenchmark(name.c_str(),
+                                   [c, variant](benchmark::State& s) {
+                                     fly_case(s, *c, "lbfgs", {variant});
                                    })
           ->UseManualTime()
           ->Iterations(1)

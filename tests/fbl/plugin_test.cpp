@@ -64,7 +64,9 @@ TEST(FblPlugin, PaperConfigFitsTheSchemaAndHasThePaperValues) {
     const nrtrack_param_spec* s = find_spec(*p, key);
     ASSERT_NE(s, nullptr) << "unknown key " << key;
     const auto v = testing::yaml_param(kv.second, *s);
-    if (s->count > 0) EXPECT_EQ(static_cast<int>(v.size()), s->count) << key;
+    if (s->count > 0) {
+      EXPECT_EQ(static_cast<int>(v.size()), s->count) << key;
+    }
     for (double x : v) {
       EXPECT_GE(x, s->min) << key;
       EXPECT_LE(x, s->max) << key;

@@ -3,6 +3,8 @@
 // does, minus the command line.
 #pragma once
 
+#include "cpu_timed_nmpc.hpp"
+
 #include <nrtrack/config/param_set.hpp>
 #include <nrtrack/metrics/metrics.hpp>
 #include <nrtrack/plugin_loader/instances.hpp>
@@ -20,8 +22,14 @@ namespace nrtrack::test {
 struct Flight {
   sim::Result result;
   metrics::Tracking tracking;
-  metrics::Compute compute;
+  metrics::Compute compute;      // wall clock, as the simulator measured it
+  metrics::Compute compute_cpu;  // thread CPU time (FlightOptions::cpu_timing only)
   std::map<std::string, double> counters;
+};
+
+struct FlightOptions {
+  sim::Options sim;
+  bool cpu_timing = false;  // run the in-process CPU-timed controller instead of the plugin
 };
 
 inline plugins::Registry& plugin_registry() {
@@ -37,13 +45,14 @@ inline plugins::Registry& plugin_registry() {
 // configs/controllers without .yaml; overrides are "key=value".
 inline Flight fly(const std::string& vehicle, const std::string& trajectory,
                   const std::string& config, const std::vector<std::string>& overrides = {},
-                  sim::Options options = {}) {
+                  const FlightOptions& options = {}) {
   auto& reg = plugin_registry();
   const auto& vp = reg.find(NRTRACK_KIND_VEHICLE, vehicle);
   config::ParamSet vparams(*vp.desc);
   plugins::Vehicle plant(vp, vparams.values());
   plugins::Vehicle model(vp, vparams.values());
-  const auto& cp = reg.find(NRTRACK_KIND_CONTROLLER, "nmpc");
+  const auto& cp =
+      options.cpu_timing ? cpu_timed_nmpc_plugin() : reg.find(NRTRACK_KIND_CONTROLLER, "nmpc");
   config::ParamSet cparams(*cp.desc);
   cparams.apply(config::ConfigFile::load(std::string(NRTRACK_SOURCE_DIR) +
                                          "/configs/controllers/" + config + ".yaml"));
@@ -51,7 +60,10 @@ inline Flight fly(const std::string& vehicle, const std::string& trajectory,
   plugins::Controller controller(cp, cparams.values(), model);
   const auto ref = trajectory::make(vehicle, trajectory);
   Flight f;
-  f.result = sim::simulate(plant, controller, *ref, options);
+  cpu_times_us().clear();
+  if (options.cpu_timing) cpu_times_us().reserve(1000000);
+  f.result = sim::simulate(plant, controller, *ref, options.sim);
+  f.compute_cpu = metrics::compute(cpu_times_us(), 1e6 * controller.period());
   f.tracking = metrics::tracking(f.result.log, ref->track_begin(), ref->track_end());
   f.compute = metrics::compute(metrics::solve_times_us(f.result.log), 1e6 * controller.period());
   for (const auto& c : f.result.counters) f.counters[c.name] = c.value;

@@ -61,8 +61,8 @@ TEST(NmpcClosedLoop, QuadrotorTracksYawingHelixB) {
 // achieves the lowest tracking error". 3 s here is 30 nodes of 0.1 s (the reference is sampled
 // on the nodes, so a step longer than the period is exact), solved to convergence.
 TEST(NmpcClosedLoop, LongHorizonTracksTheBlimpBetterThanThePaperHorizon) {
-  sim::Options o;
-  o.duration_s = 30.0;
+  FlightOptions o;
+  o.sim.duration_s = 30.0;
   const Flight paper = fly("blimp", "circle_horz", "nmpc-blimp", {}, o);
   const Flight longer = fly("blimp", "circle_horz", "nmpc-blimp",
                             {"horizon_steps=30", "step_s=0.1", "max_evaluations=2000"}, o);
@@ -75,12 +75,12 @@ TEST(NmpcClosedLoop, LongHorizonTracksTheBlimpBetterThanThePaperHorizon) {
 // The deadline story: scale the measured solve time until it overruns the 40 ms period. The
 // simulator then skips ticks while the "slow CPU" computes and applies each command late.
 TEST(NmpcClosedLoop, OverrunningThePeriodMissesDeadlinesAndTracksWorse) {
-  sim::Options o;
-  o.duration_s = 30.0;
+  FlightOptions o;
+  o.sim.duration_s = 30.0;
   const Flight fast = fly("blimp", "circle_horz", "nmpc-blimp", {}, o);
   const double period_us = 40000.0;
-  o.latency.mode = sim::Latency::Mode::kMeasured;
-  o.latency.cpu_scale = 3.0 * period_us / std::max(fast.compute.median_us, 1.0);
+  o.sim.latency.mode = sim::Latency::Mode::kMeasured;
+  o.sim.latency.cpu_scale = 3.0 * period_us / std::max(fast.compute.median_us, 1.0);
   const Flight slow = fly("blimp", "circle_horz", "nmpc-blimp", {}, o);
   report("blimp circle_horz, real time", fast);
   report("blimp circle_horz, CPU scaled past the period", slow);

@@ -62,27 +62,29 @@ std::vector<uint8_t> synthetic_log() {
   return w.bytes();
 }
 
-void time_parse(const std::string& label, const std::vector<uint8_t>& bytes) {
+// `path` (optional) also times load_log(path): file read included, samples not copied.
+void time_parse(const std::string& label, const std::vector<uint8_t>& bytes,
+                const std::string& path = {}) {
   DataHandler ignore_all;
   const double framing = median_ms(kRuns, [&] { Reader(ignore_all).parse(bytes); });
-  const double one_pass = median_ms(kRuns, [&] {
-    LogContainer log;
-    Reader(log).parse(bytes);
-  });
-  const double full = median_ms(kRuns, [&] { (void)load_log(bytes); });
+  const double from_memory = median_ms(kRuns, [&] { (void)load_log(bytes); });
+  const double from_file = path.empty() ? 0.0 : median_ms(kRuns, [&] { (void)load_log(path); });
   std::printf(
       "[ parse time ] %s (%.2f MB), median of %d: reader alone %.2f ms, "
-      "Reader into LogContainer %.2f ms, load_log %.2f ms\n",
-      label.c_str(), static_cast<double>(bytes.size()) / 1e6, kRuns, framing, one_pass, full);
-  ::testing::Test::RecordProperty(label + "_ms", std::to_string(full));
+      "load_log(bytes) %.2f ms",
+      label.c_str(), static_cast<double>(bytes.size()) / 1e6, kRuns, framing, from_memory);
+  if (!path.empty()) std::printf(", load_log(path) %.2f ms", from_file);
+  std::printf("\n");
+  ::testing::Test::RecordProperty(label + "_ms", std::to_string(from_memory));
   if (kTimed) {
-    EXPECT_LT(full, 100.0) << label;
+    EXPECT_LT(from_memory, 100.0) << label;
+    EXPECT_LT(from_file, 100.0) << label;
   }
 }
 
 TEST(ParseTime, SampleLog) {
-  time_parse("sample_log_small.ulg",
-             read_file_bytes(std::string(NRTRACK_TEST_DATA_DIR) + "/ulog/sample_log_small.ulg"));
+  const std::string path = std::string(NRTRACK_TEST_DATA_DIR) + "/ulog/sample_log_small.ulg";
+  time_parse("sample_log_small.ulg", read_file_bytes(path), path);
 }
 
 TEST(ParseTime, SyntheticFourMegabyteLog) {

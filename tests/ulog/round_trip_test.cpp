@@ -216,6 +216,22 @@ TEST(RoundTrip, StreamingCallbacksComeInFileOrder) {
   EXPECT_EQ(summary.file_bytes, file.size());
 }
 
+TEST(RoundTrip, FormatWithoutFields) {
+  // A struct of only padding keeps zero bytes per sample; its samples still count.
+  TestLogWriter w;
+  w.format("empty_s:uint8_t[4] _padding0;");
+  w.add_subscription(0, 1, "empty_s");
+  w.data(1, {});
+  w.data(1, {0, 0, 0, 0});
+  const LogContainer log = load_log(w.bytes());
+  EXPECT_TRUE(log.errors().empty());
+  const Topic& t = *log.topic("empty_s");
+  EXPECT_EQ(t.size(), 2u);
+  EXPECT_EQ(t.message_size(), 0u);
+  EXPECT_TRUE(t.raw(1).empty());
+  EXPECT_TRUE(t.timestamps().empty());
+}
+
 TEST(RoundTrip, HeaderCompletesWithoutDataSection) {
   TestLogWriter w;
   w.info_string("sys_name", "x");

@@ -1,6 +1,7 @@
 // sample_logs_test.cpp — the pyulog sample logs read exactly as pyulog's own tools print them.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -138,6 +139,23 @@ TEST(SampleLogs, SmallLogTopicsDecode) {
   }
   const std::vector<double> ts = attitude->column("timestamp");
   EXPECT_DOUBLE_EQ(ts.front(), static_cast<double>(attitude->timestamps().front()));
+}
+
+TEST(SampleLogs, FileAndMemoryLoadsAgreeAndSurviveAMove) {
+  // load_log(path) keeps the file and points into it; load_log(bytes) copies the samples.
+  LogContainer from_file = load_log(kDir + "sample_log_small.ulg");
+  std::vector<uint8_t> bytes = read_file_bytes(kDir + "sample_log_small.ulg");
+  const LogContainer from_memory = load_log(bytes);
+  std::fill(bytes.begin(), bytes.end(), uint8_t{0});  // the copy must not depend on the buffer
+  const LogContainer moved = std::move(from_file);
+  ASSERT_EQ(moved.topics().size(), from_memory.topics().size());
+  for (const TopicSummary& t : moved.topics()) {
+    const Topic& a = *moved.topic(t.name, t.multi_id);
+    const Topic& b = *from_memory.topic(t.name, t.multi_id);
+    ASSERT_EQ(a.size(), b.size());
+    for (size_t i = 0; i < a.size(); ++i)
+      ASSERT_TRUE(std::equal(a.raw(i).begin(), a.raw(i).end(), b.raw(i).begin())) << t.name;
+  }
 }
 
 }  // namespace

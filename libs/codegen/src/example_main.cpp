@@ -66,7 +66,7 @@ int main(void) {
     busy += (double)(clock() - start);
     for (i = 0; i < substeps; ++i) plant_step(x, u, h);
     if (n % ticks_per_second == 0) {
-      printf("%6.1f", n * @M@NR_PERIOD_S);
+      printf("%6.2f", n * @M@NR_PERIOD_S);
       for (i = 0; i < @M@NY; ++i) printf(" %11.4g", (double)x[output_state[i]]);
       for (i = 0; i < @M@NU; ++i) printf(" %11.4g", (double)u[i]);
       printf("\n");

@@ -236,6 +236,15 @@ FlightLog read_ulog_flight(const std::string& path, std::string_view bytes, cons
     run.solve_ns.push_back(-1);  // PX4 logs hold no controller compute time
     run.flags.push_back(0);
   }
+  if (reference) {
+    bool any = false;
+    for (size_t r = 0; r < rows && !any; ++r) any = std::isfinite(run.ref[r * 4]);
+    if (!any)
+      out.no_reference = "the log's " + setpoint.topic->name() + " (" + std::to_string(setpoint.topic->size()) +
+                         (setpoint.topic->size() == 1 ? " sample" : " samples") +
+                         ") gives no local position setpoint during the logged flight: there is no "
+                         "reference to track against";
+  }
   out.period_s = 0;
   if (!out.vehicle.empty()) run.metadata["vehicle"] = out.vehicle;
   run.metadata["controller"] = out.controller;

@@ -53,10 +53,18 @@ struct LegendEntry {
   Stroke stroke;
 };
 
+bool has_finite_point(const Series& s) {
+  const size_t n = std::min(s.x.size(), s.y.size());
+  for (size_t i = 0; i < n; ++i)
+    if (std::isfinite(s.x[i]) && std::isfinite(s.y[i])) return true;
+  return false;
+}
+
+// Only series with something to draw: a log without a reference gets no "reference" entry.
 std::vector<LegendEntry> legend_entries(const Panel& p) {
   std::vector<LegendEntry> entries;
   for (const Series& s : p.series)
-    if (!s.label.empty()) entries.push_back({s.label, s.stroke});
+    if (!s.label.empty() && has_finite_point(s)) entries.push_back({s.label, s.stroke});
   if (!p.limits.empty()) entries.push_back({"limit", Stroke{kLimitColor, 1.2, "5 3"}});
   return entries;
 }
@@ -173,7 +181,11 @@ void draw_panel(SvgWriter& svg, const Panel& p, const Box& box, const std::strin
   if (p.equal_aspect) {
     // Same metres per pixel on both axes, so a circle stays round.
     const double cx = 0.5 * (rx.lo + rx.hi), cy = 0.5 * (ry.lo + ry.hi);
-    const double per_px = std::max({(rx.hi - rx.lo) / pw, (ry.hi - ry.lo) / ph, 1e-9}) * 1.08;
+    double per_px = std::max((rx.hi - rx.lo) / pw, (ry.hi - ry.lo) / ph) * 1.08;
+    // A path that never moves (a hover, an estimator without xy) still gets a readable 1-unit
+    // window instead of one scaled to rounding noise.
+    const double magnitude = std::max({std::fabs(cx), std::fabs(cy), 1.0});
+    if (!(per_px * std::max(pw, ph) > 1e-9 * magnitude)) per_px = 1.0 / std::min(pw, ph);
     sx = exact_scale(cx - per_px * pw / 2, cx + per_px * pw / 2);
     sy = exact_scale(cy - per_px * ph / 2, cy + per_px * ph / 2);
   } else {

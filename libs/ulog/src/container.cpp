@@ -2,6 +2,7 @@
 #include "nrtrack/ulog/container.hpp"
 
 #include <algorithm>
+#include <cstring>
 
 #include "nrtrack/ulog/reader.hpp"
 
@@ -96,8 +97,6 @@ void LogContainer::on_add_subscription(const AddSubscriptionMessage& message) {
   }
   topics_.push_back(std::make_unique<Topic>(name, message.multi_id, message.msg_id,
                                             formats_.find(name)->second, std::move(*layout)));
-  if (message.msg_id < expected_bytes_.size())
-    topics_.back()->reserve_bytes(expected_bytes_[message.msg_id]);
   slot = static_cast<int32_t>(topics_.size() - 1);
 }
 
@@ -116,7 +115,7 @@ void LogContainer::on_data(const DataMessage& message) {
     return;
   }
   Topic& topic = *topics_[static_cast<size_t>(slot)];
-  if (!topic.append(message.payload)) {
+  if (!topic.fits(message.payload.size())) {
     ++dropped_samples_;
     record(message.offset, ErrorKind::DataSizeMismatch,
            "data for '" + topic.name() + "' has " + std::to_string(message.payload.size()) +
@@ -124,10 +123,33 @@ void LogContainer::on_data(const DataMessage& message) {
                std::to_string(topic.full_size()));
     return;
   }
+  topic.add_sample(stable_sample(message.payload.first(topic.message_size())));
   if (const FlatField* t = topic.timestamp_field()) {
     const uint64_t timestamp = decode_uint64(t->type, message.payload.data() + t->offset);
     last_timestamp_ = std::max(last_timestamp_, timestamp);
   }
+}
+
+const uint8_t* LogContainer::stable_sample(std::span<const uint8_t> payload) {
+  if (file_) {
+    // Compared as integers: relational operators on pointers into different arrays are
+    // unspecified.
+    const auto p = reinterpret_cast<uintptr_t>(payload.data());
+    const auto begin = reinterpret_cast<uintptr_t>(file_->data());
+    if (p >= begin && p - begin <= file_->size() && payload.size() <= file_->size() - (p - begin))
+      return payload.data();
+  }
+  // 64 KiB holds the largest payload a message can carry (65533 bytes) and stays below glibc's
+  // mmap threshold, so chunks come from (and go back to) the heap rather than fresh pages.
+  constexpr size_t kChunk = size_t{64} << 10;
+  if (arena_.empty() || payload.size() > arena_free_) {
+    arena_.push_back(std::make_unique_for_overwrite<uint8_t[]>(kChunk));
+    arena_free_ = kChunk;
+  }
+  uint8_t* copy = arena_.back().get() + (kChunk - arena_free_);
+  if (!payload.empty()) std::memcpy(copy, payload.data(), payload.size());
+  arena_free_ -= payload.size();
+  return copy;
 }
 
 void LogContainer::on_logged_string(const LoggedStringMessage& message) {
@@ -188,31 +210,18 @@ DropoutStats LogContainer::dropout_stats() const {
   return stats;
 }
 
-namespace {
-
-// Sums data payload bytes per msg_id; everything else (errors too) is left to the real pass.
-class DataByteCount : public DataHandler {
- public:
-  void on_data(const DataMessage& message) override {
-    if (bytes.size() <= message.msg_id) bytes.resize(message.msg_id + 1u, 0);
-    bytes[message.msg_id] += message.payload.size();
-  }
-  std::vector<size_t> bytes;
-};
-
-}  // namespace
-
 LogContainer load_log(std::span<const uint8_t> file, std::string source_name) {
-  DataByteCount count;
-  Reader(count, source_name).parse(file);  // a fatal error throws here already
-  LogContainer log;
-  log.expect_data_bytes(std::move(count.bytes));
+  LogContainer log;  // samples are copied: the caller owns `file`
   Reader(log, std::move(source_name)).parse(file);
   return log;
 }
 
 LogContainer load_log(const std::filesystem::path& path) {
-  return load_log(read_file_bytes(path), path.string());
+  auto file = std::make_shared<const std::vector<uint8_t>>(read_file_bytes(path));
+  LogContainer log;
+  log.keep_file(file);
+  Reader(log, path.string()).parse(*file);
+  return log;
 }
 
 }  // namespace nrtrack::ulog

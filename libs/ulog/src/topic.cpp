@@ -19,10 +19,10 @@ Topic::Topic(std::string name, uint8_t multi_id, uint16_t msg_id, MessageFormat 
 }
 
 std::span<const uint8_t> Topic::raw(size_t index) const {
-  if (index >= count_)
-    throw std::out_of_range("topic '" + name_ + "' has " + std::to_string(count_) +
+  if (index >= samples_.size())
+    throw std::out_of_range("topic '" + name_ + "' has " + std::to_string(samples_.size()) +
                             " samples, no sample " + std::to_string(index));
-  return {bytes_.data() + index * layout_.size, layout_.size};
+  return {samples_[index], layout_.size};
 }
 
 const FlatField* Topic::find_field(std::string_view path) const {
@@ -44,9 +44,9 @@ double Topic::value(size_t index, std::string_view path) const { return value(in
 
 std::vector<double> Topic::column(std::string_view path) const {
   const FlatField& f = field(path);
-  std::vector<double> out(count_);
-  const uint8_t* p = bytes_.data() + f.offset;
-  for (size_t i = 0; i < count_; ++i, p += layout_.size) out[i] = decode_double(f.type, p);
+  std::vector<double> out(samples_.size());
+  for (size_t i = 0; i < samples_.size(); ++i)
+    out[i] = decode_double(f.type, samples_[i] + f.offset);
   return out;
 }
 
@@ -66,17 +66,10 @@ std::vector<uint64_t> Topic::timestamps() const {
   std::vector<uint64_t> out;
   const FlatField* t = timestamp_field();
   if (!t) return out;
-  out.resize(count_);
-  const uint8_t* p = bytes_.data() + t->offset;
-  for (size_t i = 0; i < count_; ++i, p += layout_.size) out[i] = decode_uint64(t->type, p);
+  out.resize(samples_.size());
+  for (size_t i = 0; i < samples_.size(); ++i)
+    out[i] = decode_uint64(t->type, samples_[i] + t->offset);
   return out;
-}
-
-bool Topic::append(std::span<const uint8_t> payload) {
-  if (payload.size() < layout_.size || payload.size() > layout_.full_size) return false;
-  bytes_.insert(bytes_.end(), payload.begin(), payload.begin() + layout_.size);
-  ++count_;
-  return true;
 }
 
 }  // namespace nrtrack::ulog

@@ -9,9 +9,11 @@
 // same source also works with the code-generation tracer.
 //
 // Speed matters here: the NR controller evaluates f<Dual<5>> 480 times per tick. Hence
-//  - the tangents are GCC/Clang vector-extension registers (4 lanes, then a 1-, 2- or 4-lane
-//    tail), so every tangent operation is one or two SIMD instructions whatever N is, instead
+//  - the tangents are GCC/Clang vector-extension registers (4-wide, then a 2-wide and/or a
+//    scalar tail), so a tangent operation is a few SIMD instructions (two for Dual<5>) instead
 //    of a loop the compiler may or may not vectorise;
+//  - Dual() leaves the number uninitialised, as double does, so the jvp adapter's arrays of
+//    duals cost no memset (Dual(0.0) is zero);
 //  - every operation is forced inline: with N = 5..16 GCC otherwise stops inlining operator*=
 //    half-way through a model and passes 100-byte temporaries through memory;
 //  - sin and cos of a Dual come from one inline polynomial (nrtrack::dual_sincos) that the
@@ -21,7 +23,6 @@
 
 #include <cmath>
 #include <cstdint>
-#include <type_traits>
 
 #define NRTRACK_DUAL_INLINE __attribute__((always_inline)) inline
 
@@ -29,26 +30,62 @@ namespace nrtrack {
 
 namespace dual_detail {
 
-// may_alias: Lanes hands out double& into these (operator[] below), like Intel's __m256d.
-typedef double Vec4 __attribute__((vector_size(32), __may_alias__));
-typedef double Vec2 __attribute__((vector_size(16), __may_alias__));
-typedef double Vec1 __attribute__((vector_size(8), __may_alias__));
+// aligned(8): a Dual<5> is then 48 contiguous bytes {v, 4 lanes, 1 lane}. With the vectors'
+// natural 32-byte alignment it had holes, and GCC copied it through memory instead of keeping
+// it in registers (jvp with 5 tangents took 3x as long as with 4).
+typedef double Vec4 __attribute__((vector_size(32), aligned(8)));
+typedef double Vec2 __attribute__((vector_size(16), aligned(8)));
 
+// Exactly N tangent values, no padding lanes: 4-wide vectors, then a 2-wide one and/or a plain
+// double for the rest (GCC handles 1-element vectors poorly: the 5th lane of Dual<5> cost more
+// than the first four). Trivially constructible (uninitialised) like double; value-initialise
+// (Lanes{} or Lanes()) for zeros.
 template <int N>
-using SmallVec = std::conditional_t<(N <= 1), Vec1, std::conditional_t<(N <= 2), Vec2, Vec4>>;
+struct Storage;
+template <>
+struct Storage<1> {
+  typedef double type;
+};
+template <>
+struct Storage<2> {
+  typedef Vec2 type;
+};
+template <>
+struct Storage<4> {
+  typedef Vec4 type;
+};
 
-// N tangent values, zero-initialised; lanes past N (padding) stay zero.
-template <int N, bool Small = (N <= 4)>
+// d[i] = x and double(d[i]) without taking the address of a vector element (which Clang
+// refuses, and which would need may_alias types that slow every model down).
+template <class L>
+struct LaneRef {
+  L& lanes;
+  int i;
+  NRTRACK_DUAL_INLINE operator double() const { return lanes.get(i); }
+  NRTRACK_DUAL_INLINE LaneRef& operator=(double x) {
+    lanes.set(i, x);
+    return *this;
+  }
+};
+
+template <int N, bool Single = (N == 1 || N == 2 || N == 4)>
 struct Lanes;
 
+// One register: 1, 2 or 4 lanes.
 template <int N>
 struct Lanes<N, true> {
-  SmallVec<N> a{};
+  typename Storage<N>::type a;
 
-  NRTRACK_DUAL_INLINE double& operator[](int i) { return reinterpret_cast<double*>(&a)[i]; }
-  NRTRACK_DUAL_INLINE double operator[](int i) const {
-    return reinterpret_cast<const double*>(&a)[i];
+  NRTRACK_DUAL_INLINE double get(int i) const {
+    if constexpr (N == 1) return a;
+    else return a[i];
   }
+  NRTRACK_DUAL_INLINE void set(int i, double x) {
+    if constexpr (N == 1) a = x;
+    else a[i] = x;
+  }
+  NRTRACK_DUAL_INLINE LaneRef<Lanes> operator[](int i) { return {*this, i}; }
+  NRTRACK_DUAL_INLINE double operator[](int i) const { return get(i); }
   NRTRACK_DUAL_INLINE Lanes& operator+=(const Lanes& o) { a += o.a; return *this; }
   NRTRACK_DUAL_INLINE Lanes& operator-=(const Lanes& o) { a -= o.a; return *this; }
   NRTRACK_DUAL_INLINE Lanes& operator*=(double s) { a *= s; return *this; }
@@ -57,15 +94,20 @@ struct Lanes<N, true> {
   NRTRACK_DUAL_INLINE void negate() { a = -a; }
 };
 
+// A head of H = 4 lanes (2 for N = 3) and the N - H others.
 template <int N>
 struct Lanes<N, false> {
-  Vec4 a{};
-  Lanes<N - 4> rest{};
+  static constexpr int H = N > 4 ? 4 : 2;
+  typename Storage<H>::type a;
+  Lanes<N - H> rest;
 
-  NRTRACK_DUAL_INLINE double& operator[](int i) { return reinterpret_cast<double*>(&a)[i]; }
-  NRTRACK_DUAL_INLINE double operator[](int i) const {
-    return reinterpret_cast<const double*>(&a)[i];
+  NRTRACK_DUAL_INLINE double get(int i) const { return i < H ? a[i] : rest.get(i - H); }
+  NRTRACK_DUAL_INLINE void set(int i, double x) {
+    if (i < H) a[i] = x;
+    else rest.set(i - H, x);
   }
+  NRTRACK_DUAL_INLINE LaneRef<Lanes> operator[](int i) { return {*this, i}; }
+  NRTRACK_DUAL_INLINE double operator[](int i) const { return get(i); }
   NRTRACK_DUAL_INLINE Lanes& operator+=(const Lanes& o) { a += o.a; rest += o.rest; return *this; }
   NRTRACK_DUAL_INLINE Lanes& operator-=(const Lanes& o) { a -= o.a; rest -= o.rest; return *this; }
   NRTRACK_DUAL_INLINE Lanes& operator*=(double s) { a *= s; rest *= s; return *this; }
@@ -122,11 +164,14 @@ struct Dual {
   static_assert(N >= 1, "a dual number needs at least one tangent lane");
   using Tangents = dual_detail::Lanes<N>;
 
-  double v = 0.0;
-  Tangents d{};  // d[i], i < N: the tangent lanes
+  double v;
+  Tangents d;  // d[i], i < N: the tangent lanes
 
+  // Uninitialised, like double: `S x;` in a model is as undefined for Dual as for double, and
+  // arrays of duals cost no memset. Dual(0.0) is zero.
   Dual() = default;
-  Dual(double value) : v(value) {}  // NOLINT: constants mix freely with duals
+  Dual(double value) : v(value), d() {}  // NOLINT: constants mix freely with duals
+
 
   NRTRACK_DUAL_INLINE Dual& operator+=(const Dual& o) {
     v += o.v;
@@ -152,7 +197,8 @@ struct Dual {
 
   // Chain rule for a scalar function with value fv and derivative dfv at v.
   NRTRACK_DUAL_INLINE Dual chain(double fv, double dfv) const {
-    Dual r(fv);
+    Dual r;
+    r.v = fv;
     r.d = d;
     r.d *= dfv;
     return r;
@@ -175,7 +221,8 @@ struct Dual {
   friend NRTRACK_DUAL_INLINE Dual operator/(const Dual& a, double s) { return a * (1.0 / s); }
   friend NRTRACK_DUAL_INLINE Dual operator/(const Dual& a, const Dual& b) {
     const double ib = 1.0 / b.v;
-    Dual r(a.v * ib);
+    Dual r;
+    r.v = a.v * ib;
     r.d = a.d;
     r.d.scale_add(ib, b.d, -r.v * ib);  // (a' - (a/b) b') / b
     return r;
@@ -217,7 +264,8 @@ struct Dual {
   friend NRTRACK_DUAL_INLINE Dual log(const Dual& a) { return a.chain(std::log(a.v), 1.0 / a.v); }
   friend NRTRACK_DUAL_INLINE Dual atan2(const Dual& y, const Dual& x) {
     const double ir2 = 1.0 / (x.v * x.v + y.v * y.v);
-    Dual r(std::atan2(y.v, x.v));
+    Dual r;
+    r.v = std::atan2(y.v, x.v);
     r.d = y.d;
     r.d.scale_add(x.v * ir2, x.d, -y.v * ir2);  // (x y' - y x') / r^2
     return r;

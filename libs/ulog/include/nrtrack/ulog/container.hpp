@@ -73,13 +73,10 @@ class LogContainer : public DataHandler {
   // file can produce one per message.
   static constexpr size_t kMaxStoredErrors = 1000;
 
-  // Optional: the data payload bytes to expect per msg_id, so that each topic's sample buffer
-  // is allocated once instead of growing (growth copies were most of the parse time). load_log()
-  // sums them in a first, framing-only pass, which costs a few percent. Bytes, not counts: the
-  // total is bounded by the file size whatever the formats claim.
-  void expect_data_bytes(std::vector<size_t> bytes_by_msg_id) {
-    expected_bytes_ = std::move(bytes_by_msg_id);
-  }
+  // Hands the container the buffer about to be parsed: samples inside it are then referenced
+  // rather than copied, and the container keeps the buffer alive. Without it (or for payloads
+  // outside it) samples are copied into the container's own storage. load_log(path) does this.
+  void keep_file(std::shared_ptr<const std::vector<uint8_t>> file) { file_ = std::move(file); }
 
   // --- DataHandler
   void on_file_header(const FileHeader& header) override;
@@ -137,6 +134,8 @@ class LogContainer : public DataHandler {
 
  private:
   void record(uint64_t offset, ErrorKind kind, std::string detail);
+  // Where a sample's bytes will stay valid: inside file_, or a copy in the arena.
+  const uint8_t* stable_sample(std::span<const uint8_t> payload);
 
   FileHeader header_;
   FlagBits flags_;
@@ -159,7 +158,10 @@ class LogContainer : public DataHandler {
   std::vector<ParseError> errors_;
   size_t error_count_ = 0;
   size_t dropped_samples_ = 0;
-  std::vector<size_t> expected_bytes_;
+  std::shared_ptr<const std::vector<uint8_t>> file_;
+  // Copies of samples that are not in file_: fixed-size chunks that never move.
+  std::vector<std::unique_ptr<uint8_t[]>> arena_;
+  size_t arena_free_ = 0;  // bytes left at the end of arena_.back()
 };
 
 // Reads and parses a whole file into a container; throws UlogError on a fatal error.

@@ -1,8 +1,10 @@
 // nrtrack/ulog/topic.hpp — one subscription (topic name + multi id) and all its samples.
 //
-// Samples are stored back to back in one byte buffer, message_size() bytes each (the logger may
-// drop a struct's trailing padding, so that is what is kept). Fields are read by flattened path,
-// as pyulog names them: "timestamp", "x", "q[0]", "accel.x".
+// A topic keeps a pointer per sample, not a copy: the samples stay where they are in the file
+// buffer the LogContainer holds (copying them doubled the memory a parse touches, and fresh
+// pages were most of the load time). Each sample is message_size() bytes: the logger may drop a
+// struct's trailing padding, so that is all that is read. Fields are read by flattened path, as
+// pyulog names them: "timestamp", "x", "q[0]", "accel.x".
 #pragma once
 
 #include <cstdint>
@@ -28,8 +30,8 @@ class Topic {
   uint32_t message_size() const { return layout_.size; }    // bytes kept per sample
   uint32_t full_size() const { return layout_.full_size; }  // with trailing padding
 
-  size_t size() const { return count_; }  // number of samples
-  bool empty() const { return count_ == 0; }
+  size_t size() const { return samples_.size(); }  // number of samples
+  bool empty() const { return samples_.empty(); }
 
   // The stored bytes of sample `index`; std::out_of_range past the end.
   std::span<const uint8_t> raw(size_t index) const;
@@ -53,11 +55,12 @@ class Topic {
     return timestamp_index_ < 0 ? nullptr : &layout_.fields[static_cast<size_t>(timestamp_index_)];
   }
 
-  // Stores one data payload. Accepts message_size() <= size <= full_size() (the logger may or
-  // may not write trailing padding) and keeps the first message_size() bytes; false otherwise.
-  bool append(std::span<const uint8_t> payload);
-  // Makes room for `bytes` of samples in one allocation.
-  void reserve_bytes(size_t bytes) { bytes_.reserve(bytes); }
+  // Whether a data payload of `size` bytes fits the format: message_size() <= size <=
+  // full_size(), as the logger may or may not write trailing padding.
+  bool fits(size_t size) const { return size >= layout_.size && size <= layout_.full_size; }
+  // Adds a sample that fits(). Only its pointer is kept: the bytes must outlive the Topic
+  // (LogContainer keeps the file buffer or a copy for as long as it lives).
+  void add_sample(const uint8_t* sample) { samples_.push_back(sample); }
 
  private:
   std::string name_;
@@ -66,8 +69,7 @@ class Topic {
   MessageFormat format_;
   Layout layout_;
   int32_t timestamp_index_ = -1;  // into layout_.fields; -1: no integer "timestamp" field
-  std::vector<uint8_t> bytes_;
-  size_t count_ = 0;
+  std::vector<const uint8_t*> samples_;
 };
 
 }  // namespace nrtrack::ulog
