@@ -3,7 +3,7 @@ plugin: nmpc
 # [T] CtrlCasadi.py, hardware dT), with the original's bugs fixed. nmpc-blimp-original.yaml
 # switches the quirks back on. Weights are the code's Q and 0.1 R, diagonal, mapped onto
 # q_output / q_output_rate (docs/nmpc.md, "Paper formulations").
-rate_hz: 25                  # Hz: dT 0.04 s on hardware (the paper's missed 25 ms figure is NR's 40 Hz)
+rate_hz: 25                  # Hz: the NMPC's dT 0.04 s on hardware (§2.2; NR and FBL ran at 40 Hz)
 horizon_steps: 13            # N = 13 (§5.1): 0.52 s of look-ahead
 step_s: 0.04                 # s, shooting step = controller dT (§5.1)
 integrator: euler            # X+ = X + dT f(X, U) (§5.2)

@@ -1,6 +1,7 @@
 // jacobian_inverse.cpp — see jacobian_inverse.hpp.
 #include "jacobian_inverse.hpp"
 
+#include <Eigen/LU>
 #include <Eigen/SVD>
 
 #include <algorithm>
@@ -32,7 +33,7 @@ bool JacobianInverse::apply(const ChannelMatrix& J, const ChannelVector& b, Chan
     const int n = static_cast<int>(J.rows());
     const double norm1 = one_norm(a_);
     const ChannelMatrix regularized = a_;  // LU overwrites a_; the damped path needs it back
-    if (factor_and_invert(n)) {
+    if (n == 4 ? invert4() : factor_and_invert(n)) {
       const double inverse_norm1 = one_norm(inverse_);
       rcond_ = (norm1 > 0.0 && inverse_norm1 > 0.0) ? 1.0 / (norm1 * inverse_norm1) : 0.0;
       if (std::isfinite(rcond_) && rcond_ >= s_.singular_threshold) {
@@ -50,8 +51,21 @@ bool JacobianInverse::apply(const ChannelMatrix& J, const ChannelVector& b, Chan
   return true;
 }
 
+// Both vehicles have 4 inputs: Eigen's closed-form 4 x 4 inverse (cofactors, SIMD) takes ~20 ns
+// where the general LU below takes several times that. Its accuracy is of the order of
+// cond(J) eps, like LU's, and anything near singular goes to the SVD path anyway.
+bool JacobianInverse::invert4() {
+  const Eigen::Matrix4d a = a_.topLeftCorner<4, 4>();
+  const double det = a.determinant();
+  if (det == 0.0 || !std::isfinite(det)) return false;
+  inverse_.resize(4, 4);
+  inverse_ = a.inverse();
+  return inverse_.allFinite();
+}
+
 bool JacobianInverse::factor_and_invert(int n) {
   pivot_.resize(n);
+  inverse_pivot_.resize(n);
   for (int c = 0; c < n; ++c) {
     int p = c;
     for (int r = c + 1; r < n; ++r)
@@ -60,6 +74,7 @@ bool JacobianInverse::factor_and_invert(int n) {
     if (a_(p, c) == 0.0 || !std::isfinite(a_(p, c))) return false;
     if (p != c) a_.row(p).swap(a_.row(c));
     const double inv_pivot = 1.0 / a_(c, c);
+    inverse_pivot_(c) = inv_pivot;
     for (int r = c + 1; r < n; ++r) {
       const double l = a_(r, c) * inv_pivot;
       a_(r, c) = l;
@@ -80,7 +95,7 @@ bool JacobianInverse::factor_and_invert(int n) {
     for (int r = n - 1; r >= 0; --r) {
       double s = inverse_(r, j);
       for (int k = r + 1; k < n; ++k) s -= a_(r, k) * inverse_(k, j);
-      inverse_(r, j) = s / a_(r, r);
+      inverse_(r, j) = s * inverse_pivot_(r);
     }
   }
   return true;

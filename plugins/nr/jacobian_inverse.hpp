@@ -1,7 +1,7 @@
 // jacobian_inverse.hpp — phi = J^-1 b for the Newton-Raphson direction, robust near singularity.
 //
-// Well-conditioned square J (the normal case): LU with partial pivoting, about a hundred flops
-// for 4 x 4. Its inverse is formed anyway to get the exact 1-norm condition number
+// Well-conditioned square J (the normal case): the closed-form inverse for 4 x 4, LU with
+// partial pivoting for other sizes. The inverse is formed to get the exact 1-norm condition number
 // kappa_1 = |J|_1 |J^-1|_1; 1/kappa_1 is within a factor n of sigma_min/sigma_max, and it is
 // what LAPACK's rcond reports.
 // Near-singular J (1/kappa_1 < singular_threshold, or a zero pivot) or a non-square J: damped
@@ -33,13 +33,16 @@ class JacobianInverse {
   double last_reciprocal_condition() const { return rcond_; }
 
  private:
-  // LU of a_ in place; false on a zero pivot. Fills inverse_ and rcond_ on success.
+  // inverse_ = a_^-1 (n x n); false if singular. invert4 keeps a_, factor_and_invert (any n,
+  // LU with partial pivoting) overwrites it with its factors.
+  bool invert4();
   bool factor_and_invert(int n);
   void damped_least_squares(const ChannelVector& b, ChannelVector& phi) const;
 
   JacobianInverseSettings s_;
   ChannelMatrix a_, inverse_;
   Eigen::Matrix<int, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxChannels, 1> pivot_;
+  ChannelVector inverse_pivot_;
   double rcond_ = 0.0;
 };
 

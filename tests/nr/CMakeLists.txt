@@ -5,6 +5,7 @@ nrtrack_add_test(nr_test
   SOURCES
     blimp_first_step_test.cpp
     quadrotor_prediction_test.cpp
+    jacobian_inverse_test.cpp
     sensitivity_test.cpp
     newton_flow_test.cpp
     integral_cbf_test.cpp

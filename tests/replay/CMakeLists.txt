@@ -3,11 +3,14 @@ nrtrack_add_test(replay_paper_test
   LIBRARIES nrtrack::flightlog)
 nrtrack_add_test(flightlog_test
   SOURCES readers_test.cpp bad_logs_test.cpp mapping_test.cpp csv_records_test.cpp
+          replay_speed_test.cpp
   LIBRARIES nrtrack::flightlog)
 nrtrack_add_test(replay_cli_test
   SOURCES cli_test.cpp
   LIBRARIES nrtrack::flightlog)
 # The end-to-end tests run the binary and, for --model-fit and --controller, its plugins.
-if(TARGET nrtrack)
-  add_dependencies(replay_cli_test nrtrack)
-endif()
+foreach(target IN ITEMS nrtrack blimp quadrotor nr)
+  if(TARGET ${target})
+    add_dependencies(replay_cli_test ${target})
+  endif()
+endforeach()

@@ -15,11 +15,11 @@ const char* const kHeader = R"(/* @p@nr.h: Newton-Raphson flow tracking for the 
  * Every @period@ s, @p@nr_step predicts the tracked outputs @lookahead@ s ahead from the
  * measured state with the held input (@integrator@, @steps@ steps of @step@ s), together with
  * their exact sensitivities to that input, and moves the input one period along the
- * Newton-Raphson flow@barrier_words@.
+ * Newton-Raphson flow.@barrier_words@
  *
  * Embedded contract
- *  - No dynamic memory and no mutable global state: an @p@nr_state is the controller's whole
- *    memory (several controllers can run side by side), and every parameter is compiled in.
+ *  - No dynamic memory and no mutable global state: the caller's @p@nr_state is the
+ *    controller's whole memory (several can run side by side); parameters are compiled in.
  *  - One step costs @jvp_calls@ calls of @p@jvp with @nt@ directions@f_call@, one
  *    @ny@ x @nu@ solve, and about @stack@ bytes of stack for the prediction.
  *  - @real@ is @type@; all arithmetic is in that precision.
@@ -84,8 +84,8 @@ GeneratedFile nr_header(const NrSettings& s, const CodeNames& n) {
   const int real_size = n.precision.single ? 4 : 8;
   std::vector<std::string> outputs, inputs;
   for (int i = 0; i < s.ny; ++i)
-    outputs.push_back(s.output_names[i] + " (" + std::to_string(s.output_state[i]) + ")" +
-                      (s.output_is_angle[i] ? ", wrapped" : ""));
+    outputs.push_back(s.output_names[i] + " (" + std::to_string(s.output_state[i]) +
+                      (s.output_is_angle[i] ? ", wrapped" : "") + ")");
   for (int j = 0; j < s.nu; ++j)
     inputs.push_back(s.input_names[j] + (s.input_units[j].empty() ? "" : " [" + s.input_units[j] + "]"));
 
@@ -99,8 +99,8 @@ GeneratedFile nr_header(const NrSettings& s, const CodeNames& n) {
   }
   std::string barrier_words;
   if (s.cbf)
-    barrier_words = std::string(",\n * filtered by an integral control barrier function keeping each input in its bounds") +
-                    (s.cbf_both_bounds ? " (both bounds watched)" : "");
+    barrier_words = std::string("\n * An integral control barrier function keeps each input within its bounds") +
+                    (s.cbf_both_bounds ? " (both watched)." : ".");
 
   const Substitutions subs = {
       {"p", n.prefix},

@@ -51,7 +51,7 @@ inline std::string model_f(const ModelTrace& t, const ModelNames& n) {
   for (int id : t.f) w.need(id);
   std::string body = w.temporaries("  ");
   for (int i = 0; i < t.nx; ++i)
-    body += "  xdot[" + std::to_string(i) + "] = " + w.ref(t.f[i]) + ";\n";
+    body += concat("  ", indexed("xdot", i), " = ", w.ref(t.f[i]), ";\n");
   return "void " + n.prefix + "f(" + n.real_ptr() + " x, " + n.real_ptr() + " u, " + n.real +
          "* xdot) {\n" + unused_guard(w) + body + "}\n";
 }
@@ -66,7 +66,7 @@ inline std::string model_jacobian(const ModelTrace& t, const std::vector<int>& J
   std::string body = w.temporaries("  ");
   body += "  if (xdot) {\n";
   for (int i = 0; i < nx; ++i)
-    body += "    xdot[" + std::to_string(i) + "] = " + w.ref(t.f[i]) + ";\n";
+    body += concat("    ", indexed("xdot", i), " = ", w.ref(t.f[i]), ";\n");
   body += "  }\n";
   // Zero-fill first, then the non-zeros: the caller gets dense matrices whatever it passed in.
   body += "  for (i = 0; i < " + n.macro + "NX * " + n.macro + "NX; ++i) A[i] = " +
@@ -79,9 +79,9 @@ inline std::string model_jacobian(const ModelTrace& t, const std::vector<int>& J
       if (t.graph.is_constant(id, 0.0)) continue;
       const bool is_x = j < nx;
       const int col = is_x ? j : j - nx;
-      body += std::string("  ") + (is_x ? "A[" : "B[") + std::to_string(col * nx + i) + "] = " +
-              w.ref(id) + ";  /* d xdot[" + std::to_string(i) + "] / d " + (is_x ? "x[" : "u[") +
-              std::to_string(col) + "] */\n";
+      body += concat("  ", indexed(is_x ? "A" : "B", col * nx + i), " = ", w.ref(id),
+                     ";  /* d ", indexed("xdot", i), " / d ", indexed(is_x ? "x" : "u", col),
+                     " */\n");
     }
   return "void " + n.prefix + "jacobian(" + n.real_ptr() + " x, " + n.real_ptr() + " u, " +
          n.real + "* xdot, " + n.real + "* A, " + n.real + "* B) {\n  int i;\n" +
@@ -104,7 +104,7 @@ inline std::string model_jvp(const ModelTrace& t, const std::vector<int>& J, con
   std::string body = w.temporaries("  ");
   body += "  if (xdot) {\n";
   for (int i = 0; i < nx; ++i)
-    body += "    xdot[" + std::to_string(i) + "] = " + w.ref(t.f[i]) + ";\n";
+    body += concat("    ", indexed("xdot", i), " = ", w.ref(t.f[i]), ";\n");
   body += "  }\n";
   body += "  for (c = 0; c < k; ++c) {\n";
   body += "    const " + n.real + "* dxc = dx + " + n.macro + "NX * c;\n";
@@ -117,19 +117,19 @@ inline std::string model_jvp(const ModelTrace& t, const std::vector<int>& J, con
       const int id = J[static_cast<std::size_t>(j * nx + i)];
       if (t.graph.is_constant(id, 0.0)) continue;
       state_terms += (state_terms.empty() ? "" : " + ") +
-                     scaled(w, t.graph, id, "dxc[" + std::to_string(j) + "]");
+                     scaled(w, t.graph, id, indexed("dxc", j));
     }
     for (int j = 0; j < nu; ++j) {
       const int id = J[static_cast<std::size_t>((nx + j) * nx + i)];
       if (t.graph.is_constant(id, 0.0)) continue;
       input_terms += (input_terms.empty() ? "" : " + ") +
-                     scaled(w, t.graph, id, "duc[" + std::to_string(j) + "]");
+                     scaled(w, t.graph, id, indexed("duc", j));
     }
     any_state_term = any_state_term || !state_terms.empty();
-    body += "    o[" + std::to_string(i) + "] = " +
-            (state_terms.empty() ? n.precision.literal(0.0) : state_terms) + ";\n";
+    body += concat("    ", indexed("o", i), " = ",
+                   state_terms.empty() ? n.precision.literal(0.0) : state_terms, ";\n");
     if (!input_terms.empty())
-      input_part += "      o[" + std::to_string(i) + "] += " + input_terms + ";\n";
+      input_part += concat("      ", indexed("o", i), " += ", input_terms, ";\n");
   }
   if (!any_state_term) body += "    (void)dxc;\n";
   if (!input_part.empty()) {
@@ -167,13 +167,14 @@ inline std::string model_header(const ModelTrace& t, const std::vector<int>& J,
        std::string(n.precision.type()) + " (" + n.precision.fn("sin") + ", " +
        n.precision.fn("cos") + ", ...).\n */\n";
   h += "#ifndef " + guard + "\n#define " + guard + "\n\n";
-  h += "#define " + n.macro + "NX " + std::to_string(t.nx) + "  /* states */\n";
-  h += "#define " + n.macro + "NU " + std::to_string(t.nu) + "  /* inputs */\n";
-  h += "#define " + n.macro + "NY " + std::to_string(t.ny) + "  /* tracked outputs */\n";
-  h += "#define " + n.macro + "A_NONZEROS " +
-       std::to_string(count_nonzeros(t.graph, J, 0, a_size)) + "  /* of NX * NX */\n";
-  h += "#define " + n.macro + "B_NONZEROS " +
-       std::to_string(count_nonzeros(t.graph, J, a_size, J.size())) + "  /* of NX * NU */\n\n";
+  h += concat("#define ", n.macro, "NX ", std::to_string(t.nx), "  /* states */\n");
+  h += concat("#define ", n.macro, "NU ", std::to_string(t.nu), "  /* inputs */\n");
+  h += concat("#define ", n.macro, "NY ", std::to_string(t.ny), "  /* tracked outputs */\n");
+  h += concat("#define ", n.macro, "A_NONZEROS ",
+              std::to_string(count_nonzeros(t.graph, J, 0, a_size)), "  /* of NX * NX */\n");
+  h += concat("#define ", n.macro, "B_NONZEROS ",
+              std::to_string(count_nonzeros(t.graph, J, a_size, J.size())),
+              "  /* of NX * NU */\n\n");
   h += "typedef " + std::string(n.precision.type()) + " " + r + ";\n\n";
   h += "#ifdef __cplusplus\nextern \"C\" {\n#endif\n\n";
   h += "/* xdot = f(x, u). x: NX values, u: NU, xdot: NX. */\n";

@@ -16,6 +16,18 @@
 
 namespace nrtrack::codegen {
 
+// The parts appended in order. Preferred over `"literal" + std::to_string(i)`, which GCC 12
+// reports with a false -Wrestrict at -O3 in every plugin that includes this header.
+template <class... Parts>
+std::string concat(const Parts&... parts) {
+  std::string s;
+  ((s += parts), ...);
+  return s;
+}
+
+// `name[i]`
+inline std::string indexed(const char* name, int i) { return concat(name, "[", std::to_string(i), "]"); }
+
 // Which C floating type the generated code computes in, and how it spells that.
 struct CPrecision {
   bool single = false;
@@ -102,7 +114,7 @@ class CExpressionWriter {
         continue;
       const std::string value = expression(n);
       name_[id] = temporaries_++;
-      out += indent + "const " + real_ + " t" + std::to_string(name_[id]) + " = " + value + ";\n";
+      out += concat(indent, "const ", real_, " t", std::to_string(name_[id]), " = ", value, ";\n");
     }
     return out;
   }
@@ -114,13 +126,13 @@ class CExpressionWriter {
     if (n.op == Op::kVariable) {
       if (n.a < nx_) {
         uses_x_ = true;
-        return "x[" + std::to_string(n.a) + "]";
+        return indexed("x", n.a);
       }
       uses_u_ = true;
-      return "u[" + std::to_string(n.a - nx_) + "]";
+      return indexed("u", n.a - nx_);
     }
     if (name_[id] < 0) throw std::logic_error("CExpressionWriter: node used before it is written");
-    return "t" + std::to_string(name_[id]);
+    return concat("t", std::to_string(name_[id]));
   }
 
   int temporary_count() const { return temporaries_; }
