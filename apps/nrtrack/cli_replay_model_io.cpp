@@ -37,6 +37,11 @@ ModelIo model_io(const flightlog::FlightLog& log, const plugins::Vehicle& vehicl
       io.thrust_map = flightlog::thrust_map_named(thrust_map_name);
       if (!io.thrust_map)
         throw Failure("--thrust-map '" + thrust_map_name + "': unknown; known: holybro_x500v2, iris_sitl, gz_x500_sitl");
+    } else if (log.format == "ulog") {
+      // Any PX4 vehicle: the paper's curves are for its Holybro and iris only.
+      io.why_not = "a PX4 log's throttle needs the vehicle's throttle-to-thrust curve: give --thrust-map "
+                   "holybro_x500v2|iris_sitl|gz_x500_sitl";
+      return io;
     } else {
       io.thrust_map = flightlog::thrust_map_for_platform(log.platform);
       if (!io.thrust_map) {

@@ -68,7 +68,7 @@ void print_paper(const flightlog::Report& r) {
     std::printf("\n  the paper's analysis (blimp_spec.md 7.2, Tables I and II)\n");
     std::printf("    RMSE               %10.5f     (x, y, z, psi combined over every row)\n", *p.rmse_blimp);
   } else {
-    std::printf("\n  the paper's analysis (quad_spec.md 6.3(b), Tables III and IV)\n");
+    std::printf("\n  the paper's analysis (quad_spec.md 6.3(b), the rule behind Tables III and IV)\n");
     std::printf("    lookahead pairing  %.1f s, yaw weight %.2f, yaw %s where yaw_ref = 0\n", p.quad_rule.lookahead_s,
                 p.quad_rule.yaw_weight, p.quad_rule.zero_yaw_where_ref_zero ? "zeroed" : "kept");
     for (const auto* q : {&p.quad_clipped, &p.quad_with_transients}) {

@@ -118,8 +118,8 @@ const Registration reg{"codegen", 60, [](CLI::App& parent, Globals& g) {
   cmd->footer(
       "Writes <prefix>model.h/.c (f, jacobian, jvp), with --controller nr also <prefix>nr.h/.c "
       "(one NR step, parameters compiled in, state in a caller-owned struct), plus main.c, "
-      "CMakeLists.txt and a Makefile. Units are the vehicle's SI units (see `nrtrack plugins "
-      "--params`); the generated headers list them. See docs/codegen.md.");
+      "CMakeLists.txt and a Makefile. States and inputs keep the vehicle's order and SI units "
+      "(docs/models.md; <prefix>nr.h lists them). See docs/codegen.md.");
   cmd->add_option("--vehicle", o->vehicle, "Vehicle plugin, installed config name or YAML file")
       ->required();
   cmd->add_option("--vehicle-set", o->vehicle_sets,

@@ -68,8 +68,8 @@ class BlimpModel {
     sincos(x[11], spsi, cpsi);
 
     // The expression structure below is chosen for S = Dual<K>, where every S * S product costs
-    // 2K + 1 flops: about 40 such products instead of 60 in the textbook form (which gives the
-    // same values to rounding).
+    // 2K + 1 flops: 37 such products instead of about 60 in the textbook form (same values to
+    // rounding).
 
     // Kinematics: p' = R v with R = Rz(psi) Ry(theta) Rx(phi), applied one axis at a time.
     const S v1y = cphi * vy - sphi * vz;  // Rx(phi) v
@@ -78,13 +78,11 @@ class BlimpModel {
     xdot[6] = cpsi * v2x - spsi * v1y;    // Rz(psi) Ry(theta) Rx(phi) v
     xdot[7] = spsi * v2x + cpsi * v1y;
     xdot[8] = cth * v1z - sth * vx;
-    // Theta' = T(phi, theta) w; the yaw and roll rows share sphi wy + cphi wz.
-    const S inv_cth = 1.0 / cth;
-    const S tth = sth * inv_cth;
-    const S q = sphi * wy + cphi * wz;
-    xdot[9] = wx + tth * q;
+    // Theta' = T(phi, theta) w: psi' = (sphi wy + cphi wz) / cth and phi' = wx + sth psi'.
+    const S psi_rate = (sphi * wy + cphi * wz) * (1.0 / cth);
+    xdot[9] = wx + sth * psi_rate;
     xdot[10] = cphi * wy - sphi * wz;
-    xdot[11] = q * inv_cth;
+    xdot[11] = psi_rate;
 
     // Kinetics. a = M nu = [a1; a2] (linear; angular). With the CG on the body z axis and a
     // diagonal M_A, M couples only (vx, wy) and (vy, wx), and M^-1 has the same pattern, so

@@ -71,21 +71,33 @@ class ForwardSensitivity final : public Predictor {
   }
 
   // Classical RK4 applied to state and tangents alike (which is what differentiating the RK4
-  // update gives, because the tangent equation is linear in the tangents).
+  // update gives, because the tangent equation is linear in the tangents). Each stage's
+  // accumulation and next stage point are formed in one pass over the block.
   void rk4_step(const double* u) {
     const double h = horizon_.step_s, half = 0.5 * h;
     derivative(z_, u, k_);
-    sum_ = k_;
-    stage_ = z_ + half * k_;
+    combine<true>(1.0, half);
     derivative(stage_, u, k_);
-    sum_ += 2.0 * k_;
-    stage_ = z_ + half * k_;
+    combine<false>(2.0, half);
     derivative(stage_, u, k_);
-    sum_ += 2.0 * k_;
-    stage_ = z_ + h * k_;
+    combine<false>(2.0, h);
     derivative(stage_, u, k_);
-    sum_ += k_;
-    z_ += (h / 6.0) * sum_;
+    const int n = static_cast<int>(z_.size());
+    double* z = z_.data();
+    const double *k = k_.data(), *sum = sum_.data();
+    for (int i = 0; i < n; ++i) z[i] += (h / 6.0) * (sum[i] + k[i]);
+  }
+
+  // sum = (First ? 0 : sum) + weight * k and stage = z + step * k, elementwise.
+  template <bool First>
+  void combine(double weight, double step) {
+    const int n = static_cast<int>(z_.size());
+    const double *z = z_.data(), *k = k_.data();
+    double *sum = sum_.data(), *stage = stage_.data();
+    for (int i = 0; i < n; ++i) {
+      sum[i] = (First ? 0.0 : sum[i]) + weight * k[i];
+      stage[i] = z[i] + step * k[i];
+    }
   }
 
   sdk::Vehicle vehicle_;

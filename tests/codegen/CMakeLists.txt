@@ -8,6 +8,14 @@ target_link_libraries(codegen_no_emit_vehicle PRIVATE nrtrack_sdk)
 set_target_properties(codegen_no_emit_vehicle PROPERTIES
   PREFIX "lib" LIBRARY_OUTPUT_DIRECTORY ${_codegen_plugin_dir})
 
+# The out-of-tree example vehicle, built as a user would (C++17, the SDK only): it gets code
+# generation without a line of its own.
+add_library(codegen_point_mass_vehicle MODULE
+  ${PROJECT_SOURCE_DIR}/tests/out_of_tree/point_mass/point_mass_plugin.cpp)
+target_link_libraries(codegen_point_mass_vehicle PRIVATE nrtrack_sdk)
+set_target_properties(codegen_point_mass_vehicle PROPERTIES
+  PREFIX "lib" CXX_STANDARD 17 LIBRARY_OUTPUT_DIRECTORY ${_codegen_plugin_dir})
+
 nrtrack_add_test(codegen_test
   SOURCES trace_test.cpp derivative_test.cpp all_ops_c_test.cpp generated_c_test.cpp
           codegen_cli_test.cpp c_toolchain.cpp
@@ -16,4 +24,5 @@ nrtrack_add_test(codegen_test
 target_compile_definitions(codegen_test PRIVATE
   NRTRACK_C_COMPILER="${CMAKE_C_COMPILER}"
   NRTRACK_CODEGEN_TEST_PLUGIN_DIR="${_codegen_plugin_dir}")
-add_dependencies(codegen_test nrtrack blimp quadrotor nr codegen_no_emit_vehicle)
+add_dependencies(codegen_test nrtrack blimp quadrotor nr codegen_no_emit_vehicle
+                 codegen_point_mass_vehicle)

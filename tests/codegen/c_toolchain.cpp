@@ -2,6 +2,7 @@
 #include "c_toolchain.hpp"
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
@@ -49,10 +50,12 @@ std::string c_compiler() {
 
 bool sanitizers_work() {
   static const bool works = [] {
-    const std::string dir = fresh_folder("sanitizer_probe");
+    // One folder per process: ctest runs the tests of this binary in parallel processes.
+    const std::string dir = fresh_folder("sanitizer_probe_" + std::to_string(::getpid()));
     write_text(dir + "/probe.c", "int main(void) { return 0; }\n");
     const auto r = run(c_compiler() + " -fsanitize=address,undefined -o " + dir + "/probe " + dir +
                        "/probe.c && " + dir + "/probe");
+    std::filesystem::remove_all(dir);
     return r.code == 0;
   }();
   return works;

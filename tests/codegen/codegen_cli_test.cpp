@@ -59,6 +59,22 @@ TEST(CodegenCli, VehicleWithoutEmitCIsRefused) {
   EXPECT_TRUE(fs::is_empty(out));
 }
 
+TEST(CodegenCli, OutOfTreeVehicleGeneratesCodeWithoutCodeOfItsOwn) {
+  const std::string dir = fresh_folder("cli_point_mass");
+  const auto r = nrtrack(std::string("--plugin-dir ") + NRTRACK_CODEGEN_TEST_PLUGIN_DIR +
+                         " codegen --vehicle point_mass --vehicle-set drag=0.25 --out " + dir);
+  ASSERT_EQ(r.code, 0) << r.text;
+  ASSERT_EQ(compile_objects(dir, {"point_mass_model.c"}, false), "");
+  // xdot[4] = u[0] - drag x[4], with the overridden drag baked in.
+  EXPECT_TRUE(contains(read_text(dir + "/point_mass_model.c"), "0.25")) << read_text(dir + "/point_mass_model.c");
+  const auto built = run("make -s -C " + dir + " CC=" + c_compiler() +
+                         " CFLAGS='-std=c99 -O2 -Wall -Wextra -Werror'");
+  ASSERT_EQ(built.code, 0) << built.text;
+  const auto ran = run(dir + "/example");
+  ASSERT_EQ(ran.code, 0) << ran.text;
+  EXPECT_TRUE(contains(ran.text, "non-zeros: A 6 of 49, B 4 of 28")) << ran.text;
+}
+
 TEST(CodegenCli, OnlyTheNrControllerIsGenerated) {
   const auto r = nrtrack("codegen --vehicle blimp --controller nmpc --out " + fresh_folder("cli_nmpc"));
   EXPECT_EQ(r.code, 2);

@@ -12,6 +12,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 
 namespace {
@@ -166,6 +168,7 @@ int main(void) {
     @jvp(x, u, 2, dx, du, NULL, jv);
     print("jvp", k, jv, @NX * 2);
     @nr_reset(&s, u0);
+    print("held", k, s.u, @NU);
     for (tick = 0; tick < TICKS; ++tick) {
       const int rc = @nr_step(&s, x, r, rdot, cmd);
       printf("rc%d_%d %d\n", k, tick, rc);
@@ -198,6 +201,7 @@ int main(void) {
 // The C++ side of one point: model values from the vehicle plugin, steps from the nr plugin.
 struct Expected {
   std::vector<double> f, A, B, jvp;
+  std::vector<double> held;             // the input reset() holds
   std::vector<std::vector<double>> u;  // per tick
   double damped = 0, cbf = 0;
 };
@@ -244,6 +248,7 @@ Expected expected(const Case& c, const Point& p, const std::string& config_path)
   ConstantReference ref{p.r, p.rdot};
   const nrtrack_reference abi_ref{&ref, v.ny(), &ConstantReference::sample};
   controller.reset(0.0, p.x.data(), p.u0.data());
+  e.held = cparams.get("initial_input").empty() ? p.u0 : cparams.get("initial_input");
   for (int tick = 0; tick < kTicks; ++tick) {
     std::vector<double> u(nu);
     std::string error;
@@ -273,6 +278,9 @@ void expect_close(const std::vector<double>& c, const std::vector<double>& cpp, 
   double worst = 0;
   for (size_t i = 0; i < c.size(); ++i) worst = std::max(worst, std::abs(c[i] - cpp[i]));
   EXPECT_LE(worst, tol * scale) << what << ": worst difference " << worst << " at scale " << scale;
+  // NRTRACK_CODEGEN_REPORT=1 prints the agreement reached, for docs/codegen.md.
+  if (std::getenv("NRTRACK_CODEGEN_REPORT"))
+    std::printf("agreement %-36s %.2e\n", what.c_str(), worst / scale);
 }
 
 void run_case(const Case& c, bool single) {
@@ -309,14 +317,28 @@ void run_case(const Case& c, bool single) {
     const std::string key = std::to_string(k);
     SCOPED_TRACE(c.name + (single ? " float" : " double") + ", point " + key);
     const Expected e = expected(c, c.points[k], config);
-    expect_close(out.at("f" + key), e.f, model_tol, 1.0, "f");
-    expect_close(out.at("A" + key), e.A, model_tol, 1.0, "A");
-    expect_close(out.at("B" + key), e.B, model_tol, 1.0, "B");
-    expect_close(out.at("jvp" + key), e.jvp, model_tol, 1.0, "jvp");
+    const std::string label = c.name + (single ? " float " : " double ") + key + " ";
+    expect_close(out.at("f" + key), e.f, model_tol, 1.0, label + "f");
+    expect_close(out.at("A" + key), e.A, model_tol, 1.0, label + "A");
+    expect_close(out.at("B" + key), e.B, model_tol, 1.0, label + "B");
+    expect_close(out.at("jvp" + key), e.jvp, model_tol, 1.0, label + "jvp");
+    expect_close(out.at("held" + key), e.held, single ? 1e-7 : 0.0, 1.0, label + "held input");
     for (int tick = 0; tick < kTicks; ++tick) {
       const std::string t = key + "_" + std::to_string(tick);
       ASSERT_EQ(out.at("rc" + t), std::vector<double>{0.0});
-      expect_close(out.at("u" + t), e.u[tick], nr_tol, 1e-3, "u after tick " + std::to_string(tick));
+      const auto& c_u = out.at("u" + t);
+      expect_close(c_u, e.u[tick], nr_tol, 1e-3, label + "u tick " + std::to_string(tick));
+      // The update itself, dt u', against its own size: u can be large next to its change
+      // (hover thrust), which would hide an error in the flow.
+      const auto& c_before = tick ? out.at("u" + key + "_" + std::to_string(tick - 1)) : out.at("held" + key);
+      const auto& cpp_before = tick ? e.u[tick - 1] : e.held;
+      std::vector<double> c_step(c_u.size()), cpp_step(c_u.size());
+      for (size_t j = 0; j < c_u.size(); ++j) {
+        c_step[j] = c_u[j] - c_before[j];
+        cpp_step[j] = e.u[tick][j] - cpp_before[j];
+      }
+      expect_close(c_step, cpp_step, single ? 1e-4 : 1e-12, 1e-6,
+                   label + "du tick " + std::to_string(tick));
     }
     if (!single) {
       EXPECT_EQ(out.at("damped" + key)[0], e.damped);

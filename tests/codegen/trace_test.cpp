@@ -61,11 +61,16 @@ TEST(Trace, QuadrotorGraphEqualsTheModelAndItsDualJacobian) {
 TEST(Trace, ConfiguredParametersAreBakedIn) {
   nrtrack::vehicles::QuadrotorParams p;
   p.mass = 1.75;
-  ModelTrace t = trace_model(nrtrack::vehicles::QuadrotorModel(p));
+  const nrtrack::vehicles::QuadrotorModel configured(p), standard;
+  ModelTrace t = trace_model(configured);
   std::vector<double> v(13, 0.0);
   v[9] = 20.0;  // thrust
   const auto values = t.graph.evaluate(v.data());
-  EXPECT_DOUBLE_EQ(values[t.f[5]], 9.806 - 20.0 / 1.75);
+  double xdot[9], standard_xdot[9];
+  configured.f(v.data(), v.data() + 9, xdot);
+  standard.f(v.data(), v.data() + 9, standard_xdot);
+  EXPECT_EQ(values[t.f[5]], xdot[5]);  // the vertical acceleration g - F/m
+  EXPECT_NE(values[t.f[5]], standard_xdot[5]);
 }
 
 TEST(Trace, ConstantsFoldWithoutAGraph) {
@@ -118,7 +123,9 @@ TEST(Trace, StructuralZerosLeaveTheJacobian) {
     for (int i = 0; i < t.nx; ++i) {
       const bool zero = t.graph.is_constant(J[j * t.nx + i], 0.0);
       b_nonzeros += zero ? 0 : 1;
-      if (i >= 6) EXPECT_TRUE(zero) << "kinematic row " << i << " depends on u" << (j - t.nx);
+      if (i >= 6) {
+        EXPECT_TRUE(zero) << "kinematic row " << i << " depends on u" << (j - t.nx);
+      }
     }
   EXPECT_LE(b_nonzeros, 10);
   EXPECT_GT(b_nonzeros, 0);

@@ -14,6 +14,7 @@ nrtrack_add_test(fbl_test
     closed_loop_test.cpp
     vehicle_support_test.cpp
     plugin_test.cpp
+    step_allocation_test.cpp
   LIBRARIES nrtrack_fbl_testbed NLopt::nlopt yaml-cpp ${CMAKE_DL_LIBS})
 target_compile_definitions(fbl_test PRIVATE
   NRTRACK_FBL_PLUGIN="$<TARGET_FILE:fbl>"

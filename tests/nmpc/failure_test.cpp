@@ -33,7 +33,7 @@ std::map<std::string, double> counter_map(const nmpc::NmpcController& c) {
   return m;
 }
 
-struct QuadFixture : ::testing::Test {
+struct NmpcFailureQuad : ::testing::Test {
   InProcessVehicle<Quadrotor> v = make_quadrotor();
   std::vector<double> x = std::vector<double>(9, 0.0);
   double u[4] = {};
@@ -48,7 +48,7 @@ struct QuadFixture : ::testing::Test {
   }
 };
 
-TEST_F(QuadFixture, CountersAreListedByName) {
+TEST_F(NmpcFailureQuad, CountersAreListedByName) {
   nmpc::NmpcController c(load_nmpc_config("nmpc-quadrotor", v.vehicle()), v.vehicle());
   const auto m = counter_map(c);
   for (const char* name : {"solves", "budget_hits", "failures", "nan", "fallbacks",
@@ -56,7 +56,7 @@ TEST_F(QuadFixture, CountersAreListedByName) {
     EXPECT_TRUE(m.count(name)) << name;
 }
 
-TEST_F(QuadFixture, NanStateAppliesTheShiftedPlan) {
+TEST_F(NmpcFailureQuad, NanStateAppliesTheShiftedPlan) {
   nmpc::NmpcController c(load_nmpc_config("nmpc-quadrotor", v.vehicle()), v.vehicle());
   c.reset(0.0, x.data(), u0);
   FunctionReference ref(&hover_target);
@@ -74,7 +74,7 @@ TEST_F(QuadFixture, NanStateAppliesTheShiftedPlan) {
   for (int k = 0; k < 4; ++k) EXPECT_NEAR(u[k], (1 - w) * before[k] + w * before[4 + k], 1e-9);
 }
 
-TEST_F(QuadFixture, RefusedReferenceIsAFailureNotACrash) {
+TEST_F(NmpcFailureQuad, RefusedReferenceIsAFailureNotACrash) {
   nmpc::NmpcController c(load_nmpc_config("nmpc-quadrotor", v.vehicle()), v.vehicle());
   c.reset(0.0, x.data(), u0);
   FunctionReference ref(&refusing);
@@ -86,7 +86,7 @@ TEST_F(QuadFixture, RefusedReferenceIsAFailureNotACrash) {
   EXPECT_EQ(m.at("fallbacks"), 1);
 }
 
-TEST_F(QuadFixture, BudgetHitIsCountedAndStillImproves) {
+TEST_F(NmpcFailureQuad, BudgetHitIsCountedAndStillImproves) {
   nmpc::NmpcController c(load_nmpc_config("nmpc-quadrotor", v.vehicle(), {"max_evaluations=3"}),
                          v.vehicle());
   c.reset(0.0, x.data(), u0);
@@ -99,7 +99,7 @@ TEST_F(QuadFixture, BudgetHitIsCountedAndStillImproves) {
   EXPECT_TRUE(c.last_solve().have_point);
 }
 
-TEST_F(QuadFixture, TimeBudgetIsCounted) {
+TEST_F(NmpcFailureQuad, TimeBudgetIsCounted) {
   nmpc::NmpcController c(load_nmpc_config("nmpc-quadrotor", v.vehicle(),
                                           {"max_time_s=1e-6", "ftol_rel=0", "xtol_rel=0"}),
                          v.vehicle());
@@ -110,7 +110,7 @@ TEST_F(QuadFixture, TimeBudgetIsCounted) {
   EXPECT_EQ(counter_map(c).at("budget_hits"), 1);
 }
 
-TEST_F(QuadFixture, RealTimeIterationStopsEarlyWithoutABudgetHit) {
+TEST_F(NmpcFailureQuad, RealTimeIterationStopsEarlyWithoutABudgetHit) {
   nmpc::NmpcController c(load_nmpc_config("nmpc-quadrotor", v.vehicle(), {"rti_iterations=2"}),
                          v.vehicle());
   c.reset(0.0, x.data(), u0);

@@ -14,3 +14,9 @@ foreach(target IN ITEMS nrtrack blimp quadrotor nr)
     add_dependencies(replay_cli_test ${target})
   endif()
 endforeach()
+# PX4 ULog as a FlightLog, on files made with the ULog tests' writer.
+if(TARGET nrtrack_ulog)
+  nrtrack_add_test(ulog_flight_test
+    SOURCES ulog_flight_test.cpp ${PROJECT_SOURCE_DIR}/tests/ulog/test_log_writer.cpp
+    LIBRARIES nrtrack::flightlog)
+endif()

@@ -24,8 +24,9 @@ const char* const kHeader = R"(/* @p@nr.h: Newton-Raphson flow tracking for the 
  *    @ny@ x @nu@ solve, and about @stack@ bytes of stack for the prediction.
  *  - @real@ is @type@; all arithmetic is in that precision.
  *
- * Tracked outputs y (state index): @outputs@.
+ * State x: @states@.
  * Inputs u: @inputs@.
+ * Tracked outputs y (state index): @outputs@.
  */
 #ifndef @M@NR_H
 #define @M@NR_H
@@ -76,13 +77,36 @@ std::string joined(const std::vector<std::string>& items) {
   return out;
 }
 
+// Breaks a long list into comment lines of at most ~90 characters.
+std::string wrapped(const std::string& list) {
+  std::string out;
+  std::size_t column = 12;
+  std::size_t start = 0;
+  while (start < list.size()) {
+    std::size_t end = list.find(", ", start);
+    end = end == std::string::npos ? list.size() : end + 2;
+    const std::string item = list.substr(start, end - start);
+    if (column + item.size() > 92) {
+      while (!out.empty() && out.back() == ' ') out.pop_back();
+      out += "\n *   ";
+      column = 6;
+    }
+    out += item;
+    column += item.size();
+    start = end;
+  }
+  return out;
+}
+
 }  // namespace
 
 GeneratedFile nr_header(const NrSettings& s, const CodeNames& n) {
   const int nt = s.nu + (s.rate_term ? 1 : 0);
   const int arrays = s.rk4 ? 4 : 2;  // z, k (+ stage, sum) in predict
   const int real_size = n.precision.single ? 4 : 8;
-  std::vector<std::string> outputs, inputs;
+  std::vector<std::string> states, outputs, inputs;
+  for (int i = 0; i < s.nx; ++i)
+    states.push_back(s.state_names[i] + (s.state_units[i].empty() ? "" : " [" + s.state_units[i] + "]"));
   for (int i = 0; i < s.ny; ++i)
     outputs.push_back(s.output_names[i] + " (" + std::to_string(s.output_state[i]) +
                       (s.output_is_angle[i] ? ", wrapped" : "") + ")");
@@ -124,6 +148,7 @@ GeneratedFile nr_header(const NrSettings& s, const CodeNames& n) {
       {"stack", std::to_string(arrays * s.nx * (1 + nt) * real_size)},
       {"outputs", comment_safe(joined(outputs))},
       {"inputs", comment_safe(joined(inputs))},
+      {"states", comment_safe(wrapped(joined(states)))},
       {"uses_rate", s.rate_term ? "1" : "0"},
       {"reset_rule", reset_rule},
   };

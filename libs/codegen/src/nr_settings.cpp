@@ -77,6 +77,10 @@ NrSettings nr_settings(const config::ParamSet& p, const nrtrack_vehicle_info& v,
     s.output_is_angle.push_back(v.output_is_angle[i] ? 1 : 0);
     s.output_names.push_back(v.state_names ? v.state_names[v.output_state[i]] : "");
   }
+  for (int i = 0; i < v.nx; ++i) {
+    s.state_names.push_back(v.state_names ? v.state_names[i] : "x" + std::to_string(i));
+    s.state_units.push_back(v.state_units ? v.state_units[i] : "");
+  }
   for (int j = 0; j < v.nu; ++j) {
     s.input_names.push_back(v.input_names ? v.input_names[j] : "");
     s.input_units.push_back(v.input_units ? v.input_units[j] : "");

@@ -28,12 +28,13 @@ const std::vector<double>& CsvTable::column(std::string_view name) const {
 namespace {
 std::vector<std::string> header_of(const std::string& path, CsvRecords& records) {
   std::vector<std::string_view> cells;
+  bool any = false;
   try {
-    if (!records.next(cells)) throw LogError(path + ": empty file");
+    any = records.next(cells);
   } catch (const std::runtime_error& e) {
-    if (dynamic_cast<const LogError*>(&e)) throw;
     throw LogError(path + ": " + e.what());
   }
+  if (!any) throw LogError(path + ": empty file");
   std::vector<std::string> header;
   header.reserve(cells.size());
   for (std::string_view cell : cells) header.emplace_back(runlog::trimmed(cell));

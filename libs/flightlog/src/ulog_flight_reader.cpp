@@ -116,8 +116,12 @@ FlightLog read_ulog_flight(const std::string& path, std::string_view bytes, cons
       out.warnings.push_back("byte " + std::to_string(e.offset) + ": " + std::string(ulog::to_string(e.kind)) +
                              ": " + e.detail);
   }
-  for (const auto& [key, value] : log.info_strings())
+  const auto info = log.info_strings();
+  for (const auto& [key, value] : info)
     if (key.rfind("perf_", 0) != 0 && key.size() < 40 && value.size() < 200) out.log.metadata["ulog." + key] = value;
+  // PX4's simulation builds name their board "PX4_SITL" (ver_hw).
+  if (const auto hw = info.find("ver_hw"); hw != info.end() && hw->second.find("SITL") != std::string::npos)
+    out.platform = "sim";
 
   const ulog::Topic* position = with_samples(log, "vehicle_local_position");
   if (!position || !has_fields(*position, {"x", "y", "z"}))

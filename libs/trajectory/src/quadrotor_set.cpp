@@ -44,7 +44,14 @@ class CushionedTrajectory final : public Trajectory {
  public:
   CushionedTrajectory(const char* name, Path path, double cushion_s)
       : name_(name), path_(std::move(path)), cushion_s_(cushion_s), begin_(cushion_s),
-        end_(cushion_s + kFlightS) {}
+        end_(cushion_s + kFlightS) {
+    // The final hover faces the paper's heading 0, counted in whole turns from where a yawing
+    // path ended, so the continuous yaw does not jump back by 4 pi (same heading, no unwinding).
+    Sample s;
+    path_.eval(kFlightS, s);
+    end_hover_ = kHover;
+    end_hover_[3] = kTwoPi * std::round(s.r[3] / kTwoPi);
+  }
 
   void sample(double t, double* r, double* rdot, double* rddot) const override {
     if (t > begin_ && t < end_) {
@@ -52,7 +59,7 @@ class CushionedTrajectory final : public Trajectory {
       path_.eval(t - begin_, s);
       store(s, r, rdot, rddot);
     } else {
-      store_rest(kHover, r, rdot, rddot);
+      store_rest(t <= begin_ ? kHover : end_hover_, r, rdot, rddot);
     }
   }
   double duration() const override { return end_ + cushion_s_; }
@@ -65,6 +72,7 @@ class CushionedTrajectory final : public Trajectory {
   const char* name_;
   Path path_;
   double cushion_s_, begin_, end_;
+  Vec4 end_hover_;
 };
 
 double cushion(const Options& o) { return o.cushion_s.value_or(kCushionS); }

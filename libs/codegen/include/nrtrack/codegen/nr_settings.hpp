@@ -24,7 +24,7 @@ struct NrSettings {
   int nx = 0, nu = 0, ny = 0;
   std::vector<int> output_state;     // ny
   std::vector<int> output_is_angle;  // ny, 0 or 1
-  std::vector<std::string> output_names, input_names, input_units;
+  std::vector<std::string> state_names, state_units, output_names, input_names, input_units;
   std::vector<double> rest_state, rest_input;  // the vehicle's equilibrium at outputs 0
 
   // Timing and prediction.
