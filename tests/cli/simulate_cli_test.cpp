@@ -130,8 +130,6 @@ TEST(Simulate, DivergenceStopsWithTimeAndState) {
 }
 
 TEST(Simulate, ControllerMustSupportTheVehicle) {
-  const auto list = nrtrack("plugins --json");
-  if (list.out.find("\"name\":\"fbl\"") == std::string::npos) GTEST_SKIP() << "fbl not built";
   const auto r = nrtrack("simulate --vehicle quadrotor --controller fbl");
   EXPECT_EQ(r.code, 2);
   EXPECT_CONTAINS(r.err, "controller 'fbl' does not support vehicle 'quadrotor'");

@@ -6,6 +6,7 @@ nrtrack_add_test(nr_test
     blimp_first_step_test.cpp
     quadrotor_prediction_test.cpp
     jacobian_inverse_test.cpp
+    dual_lanes_test.cpp
     sensitivity_test.cpp
     newton_flow_test.cpp
     integral_cbf_test.cpp

@@ -2,6 +2,7 @@
 // nr_config.cpp) on the host's copy of the values; the plugin has already accepted them.
 #include <nrtrack/codegen/generated_file.hpp>
 #include <nrtrack/codegen/nr_settings.hpp>
+#include <nrtrack/sdk/codegen_c_text.hpp>
 
 #include <cmath>
 #include <cstring>
@@ -78,7 +79,7 @@ NrSettings nr_settings(const config::ParamSet& p, const nrtrack_vehicle_info& v,
     s.output_names.push_back(v.state_names ? v.state_names[v.output_state[i]] : "");
   }
   for (int i = 0; i < v.nx; ++i) {
-    s.state_names.push_back(v.state_names ? v.state_names[i] : "x" + std::to_string(i));
+    s.state_names.push_back(v.state_names ? std::string(v.state_names[i]) : indexed("x", i));
     s.state_units.push_back(v.state_units ? v.state_units[i] : "");
   }
   for (int j = 0; j < v.nu; ++j) {

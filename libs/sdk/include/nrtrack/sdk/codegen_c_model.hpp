@@ -36,112 +36,137 @@ namespace detail {
 struct ModelNames {
   std::string prefix, macro, real;
   CPrecision precision;
-  std::string real_ptr() const { return "const " + real + "*"; }
 };
 
-inline std::string unused_guard(const CExpressionWriter& w) {
-  std::string out;
-  if (!w.uses_x()) out += "  (void)x;\n";
-  if (!w.uses_u()) out += "  (void)u;\n";
-  return out;
+// "(const real* x, const real* u, " and the like: the parameter lists are spelled once here.
+inline void signature(CText& out, const ModelNames& n, const char* name, const char* rest) {
+  out << "void " << n.prefix << name << "(const " << n.real << "* x, const " << n.real
+      << "* u" << rest;
 }
 
-inline std::string model_f(const ModelTrace& t, const ModelNames& n) {
+inline void unused_guard(CText& out, const CExpressionWriter& w) {
+  if (!w.uses_x()) out << "  (void)x;\n";
+  if (!w.uses_u()) out << "  (void)u;\n";
+}
+
+inline void assign_xdot(CText& out, CExpressionWriter& w, const ModelTrace& t, const char* indent) {
+  for (int i = 0; i < t.nx; ++i) {
+    out << indent << "xdot[" << i << "] = ";
+    w.ref(out, t.f[i]);
+    out << ";\n";
+  }
+}
+
+inline void model_f(CText& out, const ModelTrace& t, const ModelNames& n) {
   CExpressionWriter w(t.graph, t.nx, n.precision, n.real);
   for (int id : t.f) w.need(id);
-  std::string body = w.temporaries("  ");
-  for (int i = 0; i < t.nx; ++i)
-    body += concat("  ", indexed("xdot", i), " = ", w.ref(t.f[i]), ";\n");
-  return "void " + n.prefix + "f(" + n.real_ptr() + " x, " + n.real_ptr() + " u, " + n.real +
-         "* xdot) {\n" + unused_guard(w) + body + "}\n";
+  CText body;
+  w.temporaries(body, "  ");
+  assign_xdot(body, w, t, "  ");
+  signature(out, n, "f", (", " + n.real + "* xdot) {\n").c_str());
+  unused_guard(out, w);
+  out << body.str() << "}\n";
 }
 
-inline std::string model_jacobian(const ModelTrace& t, const std::vector<int>& J,
-                                  const ModelNames& n) {
+inline void model_jacobian(CText& out, const ModelTrace& t, const std::vector<int>& J,
+                           const ModelNames& n) {
   CExpressionWriter w(t.graph, t.nx, n.precision, n.real);
   const int nx = t.nx, nv = t.nx + t.nu;
   for (int id : t.f) w.need(id);
   for (int id : J)
     if (!t.graph.is_constant(id, 0.0)) w.need(id);
-  std::string body = w.temporaries("  ");
-  body += "  if (xdot) {\n";
-  for (int i = 0; i < nx; ++i)
-    body += concat("    ", indexed("xdot", i), " = ", w.ref(t.f[i]), ";\n");
-  body += "  }\n";
+  CText body;
+  w.temporaries(body, "  ");
+  body << "  if (xdot) {\n";
+  assign_xdot(body, w, t, "    ");
+  body << "  }\n";
   // Zero-fill first, then the non-zeros: the caller gets dense matrices whatever it passed in.
-  body += "  for (i = 0; i < " + n.macro + "NX * " + n.macro + "NX; ++i) A[i] = " +
-          n.precision.literal(0.0) + ";\n";
-  body += "  for (i = 0; i < " + n.macro + "NX * " + n.macro + "NU; ++i) B[i] = " +
-          n.precision.literal(0.0) + ";\n";
+  const std::string zero = n.precision.literal(0.0);
+  body << "  for (i = 0; i < " << n.macro << "NX * " << n.macro << "NX; ++i) A[i] = " << zero
+       << ";\n";
+  body << "  for (i = 0; i < " << n.macro << "NX * " << n.macro << "NU; ++i) B[i] = " << zero
+       << ";\n";
   for (int j = 0; j < nv; ++j)
     for (int i = 0; i < nx; ++i) {
       const int id = J[static_cast<std::size_t>(j * nx + i)];
       if (t.graph.is_constant(id, 0.0)) continue;
       const bool is_x = j < nx;
       const int col = is_x ? j : j - nx;
-      body += concat("  ", indexed(is_x ? "A" : "B", col * nx + i), " = ", w.ref(id),
-                     ";  /* d ", indexed("xdot", i), " / d ", indexed(is_x ? "x" : "u", col),
-                     " */\n");
+      body << "  " << (is_x ? "A[" : "B[") << col * nx + i << "] = ";
+      w.ref(body, id);
+      body << ";  /* d xdot[" << i << "] / d " << (is_x ? "x[" : "u[") << col << "] */\n";
     }
-  return "void " + n.prefix + "jacobian(" + n.real_ptr() + " x, " + n.real_ptr() + " u, " +
-         n.real + "* xdot, " + n.real + "* A, " + n.real + "* B) {\n  int i;\n" +
-         unused_guard(w) + body + "}\n";
+  signature(out, n, "jacobian",
+            (", " + n.real + "* xdot, " + n.real + "* A, " + n.real + "* B) {\n  int i;\n").c_str());
+  unused_guard(out, w);
+  out << body.str() << "}\n";
 }
 
-// "c * v[j]" with the coefficients 1 and -1 written as what they are.
-inline std::string scaled(CExpressionWriter& w, const Graph& g, int id, const std::string& v) {
-  if (g.is_constant(id, 1.0)) return v;
-  if (g.is_constant(id, -1.0)) return "-" + v;
-  return w.ref(id) + " * " + v;
+// One term "c * v[j]" of a product, with the coefficients 1 and -1 written as what they are.
+inline void term(CText& out, CExpressionWriter& w, const Graph& g, int id, const char* v, int j,
+                 bool first) {
+  const bool negative = g.is_constant(id, -1.0);
+  out << (first ? "" : negative ? " - " : " + ") << (first && negative ? "-" : "");
+  if (!g.is_constant(id, 1.0) && !negative) {
+    w.ref(out, id);
+    out << " * ";
+  }
+  out << v << "[" << j << "]";
 }
 
-inline std::string model_jvp(const ModelTrace& t, const std::vector<int>& J, const ModelNames& n) {
+inline void model_jvp(CText& out, const ModelTrace& t, const std::vector<int>& J,
+                      const ModelNames& n) {
   CExpressionWriter w(t.graph, t.nx, n.precision, n.real);
   const int nx = t.nx, nu = t.nu;
   for (int id : t.f) w.need(id);
   for (int id : J)
     if (!t.graph.is_constant(id, 0.0)) w.need(id);
-  std::string body = w.temporaries("  ");
-  body += "  if (xdot) {\n";
-  for (int i = 0; i < nx; ++i)
-    body += concat("    ", indexed("xdot", i), " = ", w.ref(t.f[i]), ";\n");
-  body += "  }\n";
-  body += "  for (c = 0; c < k; ++c) {\n";
-  body += "    const " + n.real + "* dxc = dx + " + n.macro + "NX * c;\n";
-  body += "    " + n.real + "* o = dxdot + " + n.macro + "NX * c;\n";
-  std::string input_part;
+  CText body, input_part;
+  w.temporaries(body, "  ");
+  body << "  if (xdot) {\n";
+  assign_xdot(body, w, t, "    ");
+  body << "  }\n";
+  body << "  for (c = 0; c < k; ++c) {\n";
+  body << "    const " << n.real << "* dxc = dx + " << n.macro << "NX * c;\n";
+  body << "    " << n.real << "* o = dxdot + " << n.macro << "NX * c;\n";
   bool any_state_term = false;
   for (int i = 0; i < nx; ++i) {
-    std::string state_terms, input_terms;
+    body << "    o[" << i << "] = ";
+    bool first = true;
     for (int j = 0; j < nx; ++j) {
       const int id = J[static_cast<std::size_t>(j * nx + i)];
       if (t.graph.is_constant(id, 0.0)) continue;
-      state_terms += (state_terms.empty() ? "" : " + ") +
-                     scaled(w, t.graph, id, indexed("dxc", j));
+      term(body, w, t.graph, id, "dxc", j, first);
+      first = false;
     }
+    if (first) body << n.precision.literal(0.0);
+    any_state_term = any_state_term || !first;
+    body << ";\n";
+    bool first_input = true;
     for (int j = 0; j < nu; ++j) {
       const int id = J[static_cast<std::size_t>((nx + j) * nx + i)];
       if (t.graph.is_constant(id, 0.0)) continue;
-      input_terms += (input_terms.empty() ? "" : " + ") +
-                     scaled(w, t.graph, id, indexed("duc", j));
+      if (first_input) input_part << "      o[" << i << "] += ";
+      term(input_part, w, t.graph, id, "duc", j, first_input);
+      first_input = false;
     }
-    any_state_term = any_state_term || !state_terms.empty();
-    body += concat("    ", indexed("o", i), " = ",
-                   state_terms.empty() ? n.precision.literal(0.0) : state_terms, ";\n");
-    if (!input_terms.empty())
-      input_part += concat("      ", indexed("o", i), " += ", input_terms, ";\n");
+    if (!first_input) input_part << ";\n";
   }
-  if (!any_state_term) body += "    (void)dxc;\n";
-  if (!input_part.empty()) {
-    body += "    if (du) {\n";
-    body += "      const " + n.real + "* duc = du + " + n.macro + "NU * c;\n";
-    body += input_part + "    }\n";
+  if (!any_state_term) body << "    (void)dxc;\n";
+  const bool has_inputs = !input_part.str().empty();
+  if (has_inputs) {
+    body << "    if (du) {\n";
+    body << "      const " << n.real << "* duc = du + " << n.macro << "NU * c;\n";
+    body << input_part.str() << "    }\n";
   }
-  body += "  }\n";
-  return "void " + n.prefix + "jvp(" + n.real_ptr() + " x, " + n.real_ptr() + " u, int k, " +
-         n.real_ptr() + " dx, " + n.real_ptr() + " du, " + n.real + "* xdot, " + n.real +
-         "* dxdot) {\n  int c;\n" + unused_guard(w) + (input_part.empty() ? "  (void)du;\n" : "") +
-         body + "}\n";
+  body << "  }\n";
+  signature(out, n, "jvp",
+            (", int k, const " + n.real + "* dx, const " + n.real + "* du, " + n.real +
+             "* xdot, " + n.real + "* dxdot) {\n  int c;\n")
+                .c_str());
+  unused_guard(out, w);
+  if (!has_inputs) out << "  (void)du;\n";
+  out << body.str() << "}\n";
 }
 
 inline int count_nonzeros(const Graph& g, const std::vector<int>& J, std::size_t begin,
@@ -151,47 +176,45 @@ inline int count_nonzeros(const Graph& g, const std::vector<int>& J, std::size_t
   return count;
 }
 
-inline std::string model_header(const ModelTrace& t, const std::vector<int>& J,
-                                const ModelNames& n) {
+inline void model_header(CText& h, const ModelTrace& t, const std::vector<int>& J,
+                         const ModelNames& n) {
   const std::string guard = n.macro + "MODEL_H";
   const std::size_t a_size = static_cast<std::size_t>(t.nx * t.nx);
-  const std::string p = n.prefix, r = n.real, cr = n.real_ptr();
-  std::string h;
-  h += "/* " + p + "model.h: the vehicle model x' = f(x, u) and its exact Jacobians, in C99.\n";
-  h += " *\n";
-  h += " * Generated by `nrtrack codegen` from the model's own templated definition (traced,\n";
-  h += " * simplified and differentiated symbolically). Do not edit: regenerate instead.\n";
-  h += " *\n";
-  h += " * Embedded contract: no dynamic memory, no global state, only <math.h>; every array is\n";
-  h += " * owned by the caller. Matrices are column-major. Computes in " +
-       std::string(n.precision.type()) + " (" + n.precision.fn("sin") + ", " +
-       n.precision.fn("cos") + ", ...).\n */\n";
-  h += "#ifndef " + guard + "\n#define " + guard + "\n\n";
-  h += concat("#define ", n.macro, "NX ", std::to_string(t.nx), "  /* states */\n");
-  h += concat("#define ", n.macro, "NU ", std::to_string(t.nu), "  /* inputs */\n");
-  h += concat("#define ", n.macro, "NY ", std::to_string(t.ny), "  /* tracked outputs */\n");
-  h += concat("#define ", n.macro, "A_NONZEROS ",
-              std::to_string(count_nonzeros(t.graph, J, 0, a_size)), "  /* of NX * NX */\n");
-  h += concat("#define ", n.macro, "B_NONZEROS ",
-              std::to_string(count_nonzeros(t.graph, J, a_size, J.size())),
-              "  /* of NX * NU */\n\n");
-  h += "typedef " + std::string(n.precision.type()) + " " + r + ";\n\n";
-  h += "#ifdef __cplusplus\nextern \"C\" {\n#endif\n\n";
-  h += "/* xdot = f(x, u). x: NX values, u: NU, xdot: NX. */\n";
-  h += "void " + p + "f(" + cr + " x, " + cr + " u, " + r + "* xdot);\n\n";
-  h += "/* A = df/dx (NX x NX) and B = df/du (NX x NU), column-major:\n";
-  h += " *   A[i + NX * j] = d xdot[i] / d x[j],   B[i + NX * j] = d xdot[i] / d u[j].\n";
-  h += " * Every entry is written, structural zeros included. xdot = f(x, u) unless NULL. */\n";
-  h += "void " + p + "jacobian(" + cr + " x, " + cr + " u, " + r + "* xdot, " + r + "* A, " + r +
-       "* B);\n\n";
-  h += "/* k directional derivatives in one call: dxdot_c = A dx_c + B du_c for c = 0 .. k-1,\n";
-  h += " * with dx (NX x k), du (NU x k) and dxdot (NX x k) column-major; du == NULL means zero\n";
-  h += " * input directions. Only the non-zeros of A and B are multiplied, so this is cheaper than\n";
-  h += " * jacobian() and a product. xdot = f(x, u) unless NULL. */\n";
-  h += "void " + p + "jvp(" + cr + " x, " + cr + " u, int k, " + cr + " dx, " + cr + " du, " + r +
-       "* xdot, " + r + "* dxdot);\n\n";
-  h += "#ifdef __cplusplus\n}\n#endif\n\n#endif /* " + guard + " */\n";
-  return h;
+  const std::string& p = n.prefix;
+  const std::string& r = n.real;
+  h << "/* " << p << "model.h: the vehicle model x' = f(x, u) and its exact Jacobians, in C99.\n"
+    << " *\n"
+    << " * Generated by `nrtrack codegen` from the model's own templated definition (traced,\n"
+    << " * simplified and differentiated symbolically). Do not edit: regenerate instead.\n"
+    << " *\n"
+    << " * Embedded contract: no dynamic memory, no global state, only <math.h>; every array is\n"
+    << " * owned by the caller. Matrices are column-major. Computes in " << n.precision.type()
+    << " (" << n.precision.fn("sin") << ", " << n.precision.fn("cos") << ", ...).\n */\n"
+    << "#ifndef " << guard << "\n#define " << guard << "\n\n"
+    << "#define " << n.macro << "NX " << t.nx << "  /* states */\n"
+    << "#define " << n.macro << "NU " << t.nu << "  /* inputs */\n"
+    << "#define " << n.macro << "NY " << t.ny << "  /* tracked outputs */\n"
+    << "#define " << n.macro << "A_NONZEROS " << count_nonzeros(t.graph, J, 0, a_size)
+    << "  /* of NX * NX */\n"
+    << "#define " << n.macro << "B_NONZEROS " << count_nonzeros(t.graph, J, a_size, J.size())
+    << "  /* of NX * NU */\n\n"
+    << "typedef " << n.precision.type() << " " << r << ";\n\n"
+    << "#ifdef __cplusplus\nextern \"C\" {\n#endif\n\n"
+    << "/* xdot = f(x, u). x: NX values, u: NU, xdot: NX. */\n";
+  signature(h, n, "f", (", " + r + "* xdot);\n\n").c_str());
+  h << "/* A = df/dx (NX x NX) and B = df/du (NX x NU), column-major:\n"
+    << " *   A[i + NX * j] = d xdot[i] / d x[j],   B[i + NX * j] = d xdot[i] / d u[j].\n"
+    << " * Every entry is written, structural zeros included. xdot = f(x, u) unless NULL. */\n";
+  signature(h, n, "jacobian", (", " + r + "* xdot, " + r + "* A, " + r + "* B);\n\n").c_str());
+  h << "/* k directional derivatives in one call: dxdot_c = A dx_c + B du_c for c = 0 .. k-1,\n"
+    << " * with dx (NX x k), du (NU x k) and dxdot (NX x k) column-major; du == NULL means zero\n"
+    << " * input directions. Only the non-zeros of A and B are multiplied, so this is cheaper\n"
+    << " * than jacobian() and a product. xdot = f(x, u) unless NULL. */\n";
+  signature(h, n, "jvp",
+            (", int k, const " + r + "* dx, const " + r + "* du, " + r + "* xdot, " + r +
+             "* dxdot);\n\n")
+                .c_str());
+  h << "#ifdef __cplusplus\n}\n#endif\n\n#endif /* " << guard << " */\n";
 }
 
 }  // namespace detail
@@ -207,15 +230,19 @@ inline std::string model_c_bundle(ModelTrace& t, const nrtrack_codegen_request& 
   n.precision.single = request.single_precision != 0;
 
   const std::vector<int> J = jacobian_nodes(t.graph, t.f, t.nx + t.nu);
-  std::string c;
-  c += "/* " + n.prefix + "model.c: generated by `nrtrack codegen`; see " + n.prefix +
-       "model.h. Do not edit. */\n";
-  c += "#include \"" + n.prefix + "model.h\"\n\n#include <math.h>\n\n";
-  c += detail::model_f(t, n) + "\n" + detail::model_jacobian(t, J, n) + "\n" +
-       detail::model_jvp(t, J, n);
-
-  return std::string(kBundleFileMarker) + n.prefix + "model.h\n" + detail::model_header(t, J, n) +
-         kBundleFileMarker + n.prefix + "model.c\n" + c;
+  CText out;
+  out << kBundleFileMarker << n.prefix << "model.h\n";
+  detail::model_header(out, t, J, n);
+  out << kBundleFileMarker << n.prefix << "model.c\n"
+      << "/* " << n.prefix << "model.c: generated by `nrtrack codegen`; see " << n.prefix
+      << "model.h. Do not edit. */\n"
+      << "#include \"" << n.prefix << "model.h\"\n\n#include <math.h>\n\n";
+  detail::model_f(out, t, n);
+  out << "\n";
+  detail::model_jacobian(out, t, J, n);
+  out << "\n";
+  detail::model_jvp(out, t, J, n);
+  return out.take();
 }
 
 // Traces model.f<Sym> once: the glue the SDK's vehicle adapter uses for emit_c.

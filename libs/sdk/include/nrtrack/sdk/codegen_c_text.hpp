@@ -10,23 +10,42 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace nrtrack::codegen {
 
-// The parts appended in order. Preferred over `"literal" + std::to_string(i)`, which GCC 12
-// reports with a false -Wrestrict at -O3 in every plugin that includes this header.
-template <class... Parts>
-std::string concat(const Parts&... parts) {
-  std::string s;
-  ((s += parts), ...);
-  return s;
-}
+// Text built by appending pieces: `text << "x[" << i << "]"`. Every piece is one small call,
+// so the plugins that include this header compile little string code (operator+ chains cost
+// seconds per plugin at -O3, and GCC 12 flags some of them with a false -Wrestrict).
+class CText {
+ public:
+  CText& operator<<(std::string_view s) {
+    text_.append(s.data(), s.size());
+    return *this;
+  }
+  CText& operator<<(int v) {
+    char buf[16];
+    const int n = std::snprintf(buf, sizeof buf, "%d", v);
+    text_.append(buf, static_cast<std::size_t>(n));
+    return *this;
+  }
+  const std::string& str() const { return text_; }
+  std::string take() { return std::move(text_); }
+
+ private:
+  std::string text_;
+};
 
 // `name[i]`
-inline std::string indexed(const char* name, int i) { return concat(name, "[", std::to_string(i), "]"); }
+inline std::string indexed(const char* name, int i) {
+  CText t;
+  t << name << "[" << i << "]";
+  return t.take();
+}
 
 // Which C floating type the generated code computes in, and how it spells that.
 struct CPrecision {
@@ -34,7 +53,11 @@ struct CPrecision {
 
   const char* type() const { return single ? "float" : "double"; }
   // The <math.h> function for a double-named one: "sin" -> "sinf" in single precision.
-  std::string fn(const char* name) const { return single ? std::string(name) + "f" : name; }
+  std::string fn(const char* name) const {
+    CText t;
+    t << name << (single ? "f" : "");
+    return t.take();
+  }
 
   // The shortest literal that reads back as exactly v (in the generated type), parenthesised
   // when negative so it can stand anywhere in an expression.
@@ -54,10 +77,12 @@ struct CPrecision {
         if (std::strtod(buf, nullptr) == v) break;
       }
     }
-    std::string s = buf;
-    if (s.find_first_of(".e") == std::string::npos) s += ".0";
-    if (single) s += "f";
-    return s[0] == '-' ? "(" + s + ")" : s;
+    CText t;
+    const bool negative = buf[0] == '-';
+    t << (negative ? "(" : "") << buf;
+    if (!std::strpbrk(buf, ".e")) t << ".0";
+    t << (single ? "f" : "") << (negative ? ")" : "");
+    return t.take();
   }
 };
 
@@ -75,9 +100,11 @@ inline void check_prefix(const std::string& prefix) {
     const char c = prefix[i];
     const bool letter = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_';
     const bool digit = c >= '0' && c <= '9';
-    if (!letter && !(digit && i > 0))
-      throw std::invalid_argument("prefix '" + prefix +
-                                  "' is not the start of a C identifier ([A-Za-z_][A-Za-z0-9_]*)");
+    if (!letter && !(digit && i > 0)) {
+      CText t;
+      t << "prefix '" << prefix << "' is not the start of a C identifier ([A-Za-z_][A-Za-z0-9_]*)";
+      throw std::invalid_argument(t.str());
+    }
   }
 }
 
@@ -106,33 +133,30 @@ class CExpressionWriter {
   }
 
   // The temporaries for every needed operation not written yet, one per line.
-  std::string temporaries(const std::string& indent) {
-    std::string out;
+  void temporaries(CText& out, std::string_view indent) {
     for (int id = 0; id < g_.size(); ++id) {
       const Node& n = g_[id];
       if (!needed_[id] || name_[id] >= 0 || n.op == Op::kConstant || n.op == Op::kVariable)
         continue;
-      const std::string value = expression(n);
+      out << indent << "const " << real_ << " t" << temporaries_ << " = ";
+      expression(out, n);
+      out << ";\n";
       name_[id] = temporaries_++;
-      out += concat(indent, "const ", real_, " t", std::to_string(name_[id]), " = ", value, ";\n");
     }
-    return out;
   }
 
   // How C code names a node: a literal, x[i], u[j] or a temporary written before.
-  std::string ref(int id) {
+  void ref(CText& out, int id) {
     const Node& n = g_[id];
-    if (n.op == Op::kConstant) return p_.literal(n.value);
-    if (n.op == Op::kVariable) {
-      if (n.a < nx_) {
-        uses_x_ = true;
-        return indexed("x", n.a);
-      }
-      uses_u_ = true;
-      return indexed("u", n.a - nx_);
+    if (n.op == Op::kConstant) {
+      out << p_.literal(n.value);
+    } else if (n.op == Op::kVariable) {
+      (n.a < nx_ ? uses_x_ : uses_u_) = true;
+      out << (n.a < nx_ ? "x[" : "u[") << (n.a < nx_ ? n.a : n.a - nx_) << "]";
+    } else {
+      if (name_[id] < 0) throw std::logic_error("CExpressionWriter: node used before written");
+      out << "t" << name_[id];
     }
-    if (name_[id] < 0) throw std::logic_error("CExpressionWriter: node used before it is written");
-    return concat("t", std::to_string(name_[id]));
   }
 
   int temporary_count() const { return temporaries_; }
@@ -140,26 +164,44 @@ class CExpressionWriter {
   bool uses_u() const { return uses_u_; }
 
  private:
-  std::string expression(const Node& n) {
-    const std::string a = ref(n.a);
-    switch (n.op) {
-      case Op::kAdd: return a + " + " + ref(n.b);
-      case Op::kSub: return a + " - " + ref(n.b);
-      case Op::kMul: return a + " * " + ref(n.b);
-      case Op::kDiv: return a + " / " + ref(n.b);
-      case Op::kNeg: return "-" + a;
-      case Op::kSquare: return a + " * " + a;
-      case Op::kAtan2: return p_.fn("atan2") + "(" + a + ", " + ref(n.b) + ")";
-      case Op::kSin: return p_.fn("sin") + "(" + a + ")";
-      case Op::kCos: return p_.fn("cos") + "(" + a + ")";
-      case Op::kTan: return p_.fn("tan") + "(" + a + ")";
-      case Op::kSqrt: return p_.fn("sqrt") + "(" + a + ")";
-      case Op::kExp: return p_.fn("exp") + "(" + a + ")";
-      case Op::kLog: return p_.fn("log") + "(" + a + ")";
-      case Op::kConstant:
-      case Op::kVariable: break;
+  void expression(CText& out, const Node& n) {
+    const char* infix = n.op == Op::kAdd   ? " + "
+                        : n.op == Op::kSub ? " - "
+                        : n.op == Op::kMul || n.op == Op::kSquare ? " * "
+                        : n.op == Op::kDiv ? " / "
+                                           : nullptr;
+    if (infix) {
+      ref(out, n.a);
+      out << infix;
+      ref(out, n.op == Op::kSquare ? n.a : n.b);
+      return;
     }
-    throw std::logic_error("CExpressionWriter: not an operation");
+    if (n.op == Op::kNeg) {
+      out << "-";
+      ref(out, n.a);
+      return;
+    }
+    out << function_name(n.op) << (p_.single ? "f(" : "(");
+    ref(out, n.a);
+    if (n.op == Op::kAtan2) {
+      out << ", ";
+      ref(out, n.b);
+    }
+    out << ")";
+  }
+
+  static const char* function_name(Op op) {
+    switch (op) {
+      case Op::kSin: return "sin";
+      case Op::kCos: return "cos";
+      case Op::kTan: return "tan";
+      case Op::kSqrt: return "sqrt";
+      case Op::kExp: return "exp";
+      case Op::kLog: return "log";
+      case Op::kAtan2: return "atan2";
+      default: break;
+    }
+    throw std::logic_error("CExpressionWriter: not a function");
   }
 
   const Graph& g_;
