@@ -39,7 +39,8 @@ TEST(Cli, ModelEvalJson) {
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_CONTAINS(r.out, "{\"xdot\":[0,0,-8.19899");
   EXPECT_CONTAINS(r.out, "\"dfdx\":[[");
-  EXPECT_CONTAINS(r.out, "\"dfdu\":[[6.055423");  // d(vx')/d(fx) = M^-1(1,1)
+  // d(vx')/d(fx) = M^-1(1,1) + M^-1(1,5) l = 6.05542358 - 6.16575555 * 0.245 (thrust lever)
+  EXPECT_CONTAINS(r.out, "\"dfdu\":[[4.544813");
 }
 
 TEST(Cli, ModelEvalOnAnInstalledConfigName) {

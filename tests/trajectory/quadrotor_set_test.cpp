@@ -41,7 +41,10 @@ Options speed(double s) {
 void expect_hover(const Trajectory& tr, double t) {
   const Point p = at(tr, t);
   for (int i = 0; i < kOutputs; ++i) {
-    EXPECT_EQ(p.r[i], kHover[i]) << tr.name() << " t = " << t;
+    // After a yawing flight the hover faces heading 0 in whole turns (4 pi after two turns),
+    // so the continuous yaw does not jump back.
+    const double turns = i == 3 ? std::round(p.r[i] / (2 * M_PI)) : 0.0;
+    EXPECT_NEAR(p.r[i] - 2 * M_PI * turns, kHover[i], 1e-12) << tr.name() << " t = " << t;
     EXPECT_EQ(p.v[i], 0.0) << tr.name() << " t = " << t;
     EXPECT_EQ(p.a[i], 0.0) << tr.name() << " t = " << t;
   }
