@@ -6,17 +6,17 @@
 namespace nrtrack::nr {
 
 FiniteDifferencePredictor::FiniteDifferencePredictor(const sdk::Vehicle& vehicle,
-                                                     const Horizon& horizon, bool rate_term,
+                                                     const Horizon& horizon, RateTerm rate,
                                                      double step)
     : vehicle_(vehicle),
       horizon_(horizon),
       nx_(vehicle.nx()),
       nu_(vehicle.nu()),
       ny_(vehicle.ny()),
-      rate_term_(rate_term),
+      rate_(rate),
       step_(step) {
   for (int i = 0; i < ny_; ++i) outputs_[i] = vehicle.output_state(i);
-  for (StateVector* v : {&state_, &stage_, &k_, &sum_, &shifted_}) v->setZero(nx_);
+  for (StateVector* v : {&state_, &stage_, &k_, &sum_, &shifted_, &end_state_}) v->setZero(nx_);
   perturbed_u_.setZero(nu_);
   y_plus_.setZero(ny_);
   y_minus_.setZero(ny_);
@@ -51,6 +51,7 @@ void FiniteDifferencePredictor::outputs_after_lookahead(const double* x, const d
 
 void FiniteDifferencePredictor::predict(const double* x, const double* u, Prediction& out) {
   outputs_after_lookahead(x, u, out.y.data());
+  end_state_ = state_;
 
   for (int j = 0; j < nu_; ++j) {
     perturbed_u_ = Eigen::Map<const Eigen::VectorXd>(u, nu_);
@@ -62,7 +63,12 @@ void FiniteDifferencePredictor::predict(const double* x, const double* u, Predic
   }
 
   out.rate.setZero();
-  if (!rate_term_) return;
+  if (rate_ == RateTerm::kOff) return;
+  if (rate_ == RateTerm::kEndState) {
+    vehicle_.f(end_state_.data(), u, k_.data());
+    for (int i = 0; i < ny_; ++i) out.rate(i) = k_(outputs_[i]);
+    return;
+  }
   // (dy/dx) f along the unit direction of f, scaled back by |f|: the perturbation stays
   // `step` long whatever the speed.
   vehicle_.f(x, u, k_.data());

@@ -1,6 +1,6 @@
 // finite_difference_predictor.hpp — the `jacobian: finite_difference` option: the same lookahead
 // integration, differentiated by central differences of whole predictions instead of forward
-// mode. Slower (2 nu + 1 predictions, + 2 for the rate term) and only accurate to about
+// mode. Slower (2 nu + 1 predictions, + 2 for the rate term by sensitivity) and only accurate to about
 // fd_step^2; kept to cross-check the exact predictor and to mirror the originals' dead-code path.
 #pragma once
 
@@ -16,7 +16,7 @@ class FiniteDifferencePredictor final : public Predictor {
  public:
   // `step`: the perturbation of each input (its own unit) and of the state along f(x, u)
   // (normalised direction, in the state's units).
-  FiniteDifferencePredictor(const sdk::Vehicle& vehicle, const Horizon& horizon, bool rate_term,
+  FiniteDifferencePredictor(const sdk::Vehicle& vehicle, const Horizon& horizon, RateTerm rate,
                             double step);
   void predict(const double* x, const double* u, Prediction& out) override;
 
@@ -27,10 +27,10 @@ class FiniteDifferencePredictor final : public Predictor {
   sdk::Vehicle vehicle_;
   Horizon horizon_;
   int nx_, nu_, ny_;
-  bool rate_term_;
+  RateTerm rate_;
   double step_;
   std::array<int, kMaxChannels> outputs_{};
-  StateVector state_, stage_, k_, sum_, shifted_;
+  StateVector state_, stage_, k_, sum_, shifted_, end_state_;
   ChannelVector perturbed_u_, y_plus_, y_minus_;
 };
 

@@ -24,18 +24,19 @@ class ForwardSensitivity final : public Predictor {
                                   kMaxChannels, NRTRACK_MAX_TANGENTS>;
 
  public:
-  ForwardSensitivity(const sdk::Vehicle& vehicle, const Horizon& horizon, bool rate_term)
+  ForwardSensitivity(const sdk::Vehicle& vehicle, const Horizon& horizon, RateTerm rate)
       : vehicle_(vehicle),
         horizon_(horizon),
         nx_(vehicle.nx()),
         nu_(vehicle.nu()),
         ny_(vehicle.ny()),
-        nt_(vehicle.nu() + (rate_term ? 1 : 0)),
-        rate_term_(rate_term) {
+        nt_(vehicle.nu() + (rate == RateTerm::kSensitivity ? 1 : 0)),
+        rate_(rate) {
     for (int i = 0; i < ny_; ++i) outputs_[i] = vehicle.output_state(i);
     seed_.setZero(nu_, nt_);
     seed_.leftCols(nu_).setIdentity();
     for (Block* b : {&z_, &stage_, &k_, &sum_}) b->setZero(nx_, 1 + nt_);
+    end_rate_.setZero(nx_);
   }
 
   void predict(const double* x, const double* u, Prediction& out) override {
@@ -43,7 +44,7 @@ class ForwardSensitivity final : public Predictor {
     z_.rightCols(nt_).setZero();
     // The rate direction starts as the state's motion now, f(x0, u); the input directions start
     // at zero because x0 does not depend on u.
-    if (rate_term_) vehicle_.f(x, u, z_.col(nt_).data());
+    if (rate_ == RateTerm::kSensitivity) vehicle_.f(x, u, z_.col(nt_).data());
 
     if (horizon_.integrator == Integrator::kRk4) {
       for (int n = 0; n < horizon_.steps; ++n) rk4_step(u);
@@ -51,11 +52,14 @@ class ForwardSensitivity final : public Predictor {
       for (int n = 0; n < horizon_.steps; ++n) euler_step(u);
     }
 
+    if (rate_ == RateTerm::kEndState) vehicle_.f(z_.col(0).data(), u, end_rate_.data());
     for (int i = 0; i < ny_; ++i) {
       const int s = outputs_[i];
       out.y(i) = z_(s, 0);
       for (int j = 0; j < nu_; ++j) out.J(i, j) = z_(s, 1 + j);
-      out.rate(i) = rate_term_ ? z_(s, nt_) : 0.0;
+      out.rate(i) = rate_ == RateTerm::kSensitivity ? z_(s, nt_)
+                    : rate_ == RateTerm::kEndState  ? end_rate_(s)
+                                                    : 0.0;
     }
   }
 
@@ -103,33 +107,34 @@ class ForwardSensitivity final : public Predictor {
   sdk::Vehicle vehicle_;
   Horizon horizon_;
   int nx_, nu_, ny_, nt_;
-  bool rate_term_;
+  RateTerm rate_;
   std::array<int, kMaxChannels> outputs_{};
   InputSeed seed_;
   Block z_, stage_, k_, sum_;
+  StateVector end_rate_;  // f at the predicted end state (RateTerm::kEndState)
 };
 
 template <int NX, int NT>
-std::unique_ptr<Predictor> make(const sdk::Vehicle& v, const Horizon& h, bool rate_term) {
-  return std::make_unique<ForwardSensitivity<NX, NT>>(v, h, rate_term);
+std::unique_ptr<Predictor> make(const sdk::Vehicle& v, const Horizon& h, RateTerm rate) {
+  return std::make_unique<ForwardSensitivity<NX, NT>>(v, h, rate);
 }
 
 }  // namespace
 
 std::unique_ptr<Predictor> make_forward_sensitivity(const sdk::Vehicle& vehicle,
-                                                    const Horizon& horizon, bool rate_term) {
+                                                    const Horizon& horizon, RateTerm rate) {
   const int nx = vehicle.nx();
-  const int nt = vehicle.nu() + (rate_term ? 1 : 0);
+  const int nt = vehicle.nu() + (rate == RateTerm::kSensitivity ? 1 : 0);
   if (nx > kMaxStates || nt > NRTRACK_MAX_TANGENTS)
     throw std::invalid_argument("the nr predictor handles at most " + std::to_string(kMaxStates) +
                                 " states and " + std::to_string(NRTRACK_MAX_TANGENTS) +
                                 " tangent directions");
   // Compile-time sizes let Eigen unroll the stage combinations for the shipped vehicles.
-  if (nx == 12 && nt == 5) return make<12, 5>(vehicle, horizon, rate_term);
-  if (nx == 12 && nt == 4) return make<12, 4>(vehicle, horizon, rate_term);
-  if (nx == 9 && nt == 4) return make<9, 4>(vehicle, horizon, rate_term);
-  if (nx == 9 && nt == 5) return make<9, 5>(vehicle, horizon, rate_term);
-  return make<Eigen::Dynamic, Eigen::Dynamic>(vehicle, horizon, rate_term);
+  if (nx == 12 && nt == 5) return make<12, 5>(vehicle, horizon, rate);
+  if (nx == 12 && nt == 4) return make<12, 4>(vehicle, horizon, rate);
+  if (nx == 9 && nt == 4) return make<9, 4>(vehicle, horizon, rate);
+  if (nx == 9 && nt == 5) return make<9, 5>(vehicle, horizon, rate);
+  return make<Eigen::Dynamic, Eigen::Dynamic>(vehicle, horizon, rate);
 }
 
 }  // namespace nrtrack::nr

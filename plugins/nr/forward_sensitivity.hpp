@@ -2,10 +2,11 @@
 // one forward-mode sweep.
 //
 // The integrator carries, next to the state x, one tangent per input direction (seeded with
-// dx = 0, du = e_j) and, with the rate term, one along the state's current motion (dx = f(x0, u),
-// du = 0). Every Euler or RK4 stage evaluates the vehicle's jvp once with all tangents, so the
-// result is the exact derivative of the discrete integrator, not of the ODE: no step-size or
-// finite-difference error.
+// dx = 0, du = e_j) and, with RateTerm::kSensitivity, one along the state's current motion
+// (dx = f(x0, u), du = 0). Every Euler or RK4 stage evaluates the vehicle's jvp once with all
+// tangents, so J is the exact derivative of the discrete integrator, not of the ODE: no
+// step-size or finite-difference error. RateTerm::kEndState needs no extra tangent (see
+// prediction.hpp): for the blimp that makes every evaluation Dual<4>, one vector register.
 #pragma once
 
 #include "prediction.hpp"
@@ -18,8 +19,9 @@ namespace nrtrack::nr {
 
 // Picks a version with compile-time sizes for the vehicles and tangent counts nrtrack ships
 // (blimp 12 states, quadrotor 9; 4 inputs with or without the rate direction) and a
-// fixed-capacity dynamic one otherwise. Requires nx <= kMaxStates and nu + rate_term <= 16.
+// fixed-capacity dynamic one otherwise. Requires nx <= kMaxStates and
+// nu + (rate == kSensitivity) <= NRTRACK_MAX_TANGENTS.
 std::unique_ptr<Predictor> make_forward_sensitivity(const sdk::Vehicle& vehicle,
-                                                    const Horizon& horizon, bool rate_term);
+                                                    const Horizon& horizon, RateTerm rate);
 
 }  // namespace nrtrack::nr

@@ -27,40 +27,46 @@ double one_norm(const ChannelMatrix& a) {
 bool JacobianInverse::apply(const ChannelMatrix& J, const ChannelVector& b, ChannelVector& phi) {
   a_ = J;
   if (s_.regularization != 0.0) a_.diagonal().array() += s_.regularization;
-  phi.setZero(J.cols());
-
-  if (J.rows() == J.cols()) {
-    const int n = static_cast<int>(J.rows());
-    const double norm1 = one_norm(a_);
+  rcond_ = 0.0;
+  if (J.rows() == 4 && J.cols() == 4) {
+    if (solve4(b, phi)) return false;
+  } else if (J.rows() == J.cols()) {
     const ChannelMatrix regularized = a_;  // LU overwrites a_; the damped path needs it back
-    if (n == 4 ? invert4() : factor_and_invert(n)) {
-      const double inverse_norm1 = one_norm(inverse_);
-      rcond_ = (norm1 > 0.0 && inverse_norm1 > 0.0) ? 1.0 / (norm1 * inverse_norm1) : 0.0;
-      if (std::isfinite(rcond_) && rcond_ >= s_.singular_threshold) {
-        phi.noalias() = inverse_ * b;
-        return false;
-      }
-    } else {
-      rcond_ = 0.0;
-    }
+    if (solve_lu(static_cast<int>(J.rows()), b, phi)) return false;
     a_ = regularized;
-  } else {
-    rcond_ = 0.0;
   }
   damped_least_squares(b, phi);
   return true;
 }
 
-// Both vehicles have 4 inputs: Eigen's closed-form 4 x 4 inverse (cofactors, SIMD) takes ~20 ns
-// where the general LU below takes several times that. Its accuracy is of the order of
-// cond(J) eps, like LU's, and anything near singular goes to the SVD path anyway.
-bool JacobianInverse::invert4() {
+bool JacobianInverse::accept(double norm1, double inverse_norm1) {
+  rcond_ = (norm1 > 0.0 && inverse_norm1 > 0.0) ? 1.0 / (norm1 * inverse_norm1) : 0.0;
+  return std::isfinite(rcond_) && rcond_ >= s_.singular_threshold;
+}
+
+// Both vehicles have 4 inputs: Eigen's closed-form 4 x 4 inverse (cofactors, SIMD) in fixed
+// size takes a fraction of the general LU's time. Its accuracy is of the order of cond(J) eps,
+// like LU's, and anything near singular goes to the SVD path anyway.
+bool JacobianInverse::solve4(const ChannelVector& b, ChannelVector& phi) {
   const Eigen::Matrix4d a = a_.topLeftCorner<4, 4>();
   const double det = a.determinant();
   if (det == 0.0 || !std::isfinite(det)) return false;
-  inverse_.resize(4, 4);
-  inverse_ = a.inverse();
-  return inverse_.allFinite();
+  const Eigen::Matrix4d inverse = a.inverse();
+  if (!inverse.allFinite()) return false;
+  if (!accept(a.cwiseAbs().colwise().sum().maxCoeff(),
+              inverse.cwiseAbs().colwise().sum().maxCoeff()))
+    return false;
+  phi.resize(4);
+  for (int i = 0; i < 4; ++i)
+    phi(i) = inverse(i, 0) * b(0) + inverse(i, 1) * b(1) + inverse(i, 2) * b(2) + inverse(i, 3) * b(3);
+  return true;
+}
+
+bool JacobianInverse::solve_lu(int n, const ChannelVector& b, ChannelVector& phi) {
+  const double norm1 = one_norm(a_);
+  if (!factor_and_invert(n) || !accept(norm1, one_norm(inverse_))) return false;
+  phi.noalias() = inverse_ * b;
+  return true;
 }
 
 bool JacobianInverse::factor_and_invert(int n) {

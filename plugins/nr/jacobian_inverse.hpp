@@ -33,10 +33,12 @@ class JacobianInverse {
   double last_reciprocal_condition() const { return rcond_; }
 
  private:
-  // inverse_ = a_^-1 (n x n); false if singular. invert4 keeps a_, factor_and_invert (any n,
-  // LU with partial pivoting) overwrites it with its factors.
-  bool invert4();
-  bool factor_and_invert(int n);
+  // phi = a_^-1 b if a_ is invertible and well conditioned (setting rcond_); false otherwise.
+  // solve4 keeps a_; solve_lu (any n, LU with partial pivoting) overwrites it with its factors.
+  bool solve4(const ChannelVector& b, ChannelVector& phi);
+  bool solve_lu(int n, const ChannelVector& b, ChannelVector& phi);
+  bool factor_and_invert(int n);  // inverse_ = a_^-1 through LU; false on a zero pivot
+  bool accept(double norm1, double inverse_norm1);  // rcond_ and the threshold test
   void damped_least_squares(const ChannelVector& b, ChannelVector& phi) const;
 
   JacobianInverseSettings s_;

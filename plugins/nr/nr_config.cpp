@@ -44,6 +44,7 @@ NrConfig config_from_params(const sdk::Params& p) {
   c.alpha = p.vector("alpha");
   c.alpha_on = p.choice("alpha_on") == 0 ? AlphaOn::kOutputs : AlphaOn::kInputs;
   c.rate_term = p.flag("rate_term");
+  c.rate_term_method = static_cast<RateTermMethod>(p.choice("rate_term_method"));
   c.jacobian = p.choice("jacobian") == 0 ? JacobianMethod::kExact
                                          : JacobianMethod::kFiniteDifference;
   c.fd_step = p.real("fd_step");
@@ -70,9 +71,14 @@ NrSetup resolve(const NrConfig& c, const sdk::Vehicle& vehicle) {
     throw ParamError("", "nr handles at most " + std::to_string(kMaxChannels) +
                              " inputs and outputs; this vehicle has " + std::to_string(nu) +
                              " and " + std::to_string(ny));
-  if (nu + 1 > NRTRACK_MAX_TANGENTS && c.rate_term)
-    throw ParamError("rate_term", "the rate direction needs nu + 1 <= " +
-                                      std::to_string(NRTRACK_MAX_TANGENTS) + " tangents");
+  const bool rate_by_sensitivity =
+      c.rate_term && (c.rate_term_method == RateTermMethod::kSensitivity ||
+                      (c.rate_term_method == RateTermMethod::kAuto &&
+                       c.predictor == Integrator::kEuler));
+  if (nu + 1 > NRTRACK_MAX_TANGENTS && rate_by_sensitivity)
+    throw ParamError("rate_term_method", "sensitivity needs nu + 1 <= " +
+                                             std::to_string(NRTRACK_MAX_TANGENTS) +
+                                             " tangents; use end_state (with rk4)");
 
   NrSetup s;
   if (!(c.rate_hz > 0.0)) throw ParamError("rate_hz", "must be positive");
@@ -95,6 +101,9 @@ NrSetup resolve(const NrConfig& c, const sdk::Vehicle& vehicle) {
                            : c.lookahead_s;
 
   s.rate_term = c.rate_term;
+  s.predictor_rate = !c.rate_term ? RateTerm::kOff
+                     : rate_by_sensitivity ? RateTerm::kSensitivity
+                                           : RateTerm::kEndState;
   s.jacobian = c.jacobian;
   s.fd_step = c.fd_step;
 

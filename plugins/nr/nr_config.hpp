@@ -13,6 +13,9 @@
 namespace nrtrack::nr {
 
 enum class JacobianMethod { kExact, kFiniteDifference };
+// The rate term's method as configured; kAuto is kEndState with RK4 and kSensitivity with Euler,
+// whose O(h) error would otherwise make the end-state value differ visibly (docs/nr.md).
+enum class RateTermMethod { kAuto, kEndState, kSensitivity };
 
 // Field defaults equal the schema's (nr_schema.hpp); a test keeps them in step.
 struct NrConfig {
@@ -23,6 +26,7 @@ struct NrConfig {
   std::vector<double> alpha;  // required: ny (on outputs) or nu (on inputs) values, or one
   AlphaOn alpha_on = AlphaOn::kOutputs;
   bool rate_term = false;
+  RateTermMethod rate_term_method = RateTermMethod::kAuto;
   JacobianMethod jacobian = JacobianMethod::kExact;
   double fd_step = 1e-5;
   double singular_threshold = 1e-6;
@@ -46,6 +50,7 @@ struct NrSetup {
   double reference_lead_s = 0.8;  // the reference is sampled at t + this
   Horizon horizon;
   bool rate_term = false;
+  RateTerm predictor_rate = RateTerm::kOff;  // what the predictor computes: kOff unless rate_term
   JacobianMethod jacobian = JacobianMethod::kExact;
   double fd_step = 1e-5;
   NewtonFlowSettings flow;

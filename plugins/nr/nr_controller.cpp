@@ -13,8 +13,8 @@ namespace {
 
 std::unique_ptr<Predictor> make_predictor(const NrSetup& s, const sdk::Vehicle& v) {
   if (s.jacobian == JacobianMethod::kFiniteDifference)
-    return std::make_unique<FiniteDifferencePredictor>(v, s.horizon, s.rate_term, s.fd_step);
-  return make_forward_sensitivity(v, s.horizon, s.rate_term);
+    return std::make_unique<FiniteDifferencePredictor>(v, s.horizon, s.predictor_rate, s.fd_step);
+  return make_forward_sensitivity(v, s.horizon, s.predictor_rate);
 }
 
 }  // namespace

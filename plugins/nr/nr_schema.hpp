@@ -38,6 +38,9 @@ inline constexpr nrtrack_param_spec kParams[] = {
      "outputs: phi = J^-1 (alpha.e + edot) (blimp); inputs: u' = alpha.(J^-1 e + v) (quad)"},
     {"rate_term", NRTRACK_PARAM_BOOL, 1, kZero, 1, 0, 1, nullptr, "",
      "add edot = rdot(t+T) - (dy/dx) f(x,u), the blimp's enhanced predictor term"},
+    {"rate_term_method", NRTRACK_PARAM_CHOICE, 1, kZero, 1, 0, 2, "auto|end_state|sensitivity", "",
+     "end_state: C f(x(t+T), u), one f; sensitivity: one more tangent (original); auto: "
+     "end_state with rk4, sensitivity with euler"},
     {"jacobian", NRTRACK_PARAM_CHOICE, 1, kZero, 1, 0, 1, "exact|finite_difference", "",
      "exact: forward-mode through the integrator; finite_difference: central differences"},
     {"fd_step", NRTRACK_PARAM_REAL, 1, kFdStep, 1, 1e-12, 1.0, nullptr, "input units",

@@ -39,6 +39,16 @@ struct Prediction {
   }
 };
 
+// How a predictor obtains the rate term (dy/dx) f(x0, u).
+//
+// With u held the prediction is the flow phi_T of an autonomous ODE, and moving x0 along its own
+// motion only shifts time: (d phi_T / d x0) f(x0, u) = f(phi_T(x0), u). kEndState uses that
+// identity (one f at the predicted end state); it is exact for the ODE and differs from the
+// derivative of the discrete integrator by the integrator's own error (docs/nr.md gives the
+// measured size). kSensitivity differentiates the integrator along f(x0, u), as the blimp
+// original's jax.jacfwd did, at the price of one more tangent in every model evaluation.
+enum class RateTerm { kOff, kEndState, kSensitivity };
+
 // The numerical scheme of the lookahead integration.
 enum class Integrator { kEuler, kRk4 };
 

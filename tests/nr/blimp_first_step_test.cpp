@@ -90,3 +90,30 @@ TEST(BlimpSensitivityAtHover, SignOfDxDfxFlipsWithoutTheVerticalForce) {
 
 }  // namespace
 }  // namespace nrtrack::nr
+
+namespace nrtrack::nr {
+namespace {
+
+// nr's default rate term, C f(x(t+T), u), on the same first tick: the spec's d and u1 hold to the
+// same tolerance, because the two methods differ by RK4's error only (sensitivity_test.cpp).
+TEST(BlimpFirstStepEndStateRate, GivesTheSpecRateTermAndCommand) {
+  testing::Blimp blimp;
+  NrConfig c = testing::blimp_original_simulator_config();
+  c.rate_term_method = RateTermMethod::kEndState;
+  NrController controller(c, blimp.vehicle());
+  double x[12] = {}, u[4];
+  x[6] = 0.8;
+  x[8] = -1.3;
+  testing::TestReference ref(4, testing::circle_horz(0.8, 0.0));
+  controller.reset(0.0, x, nullptr);
+  controller.step(0.0, x, sdk::Reference(ref.c()), u);
+  const double d[4] = {0.0, 0.0, -8.4156225, 0.0};
+  const double u1[4] = {0.001155, -0.0388732, 0.0620456, 0.0};
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_NEAR(controller.prediction().rate(i), d[i], 1e-6) << i;
+    EXPECT_NEAR(u[i], u1[i], 1e-7) << i;
+  }
+}
+
+}  // namespace
+}  // namespace nrtrack::nr

@@ -48,6 +48,7 @@ void expect_same(const NrConfig& a, const NrConfig& b) {
   EXPECT_EQ(a.alpha, b.alpha);
   EXPECT_EQ(a.alpha_on, b.alpha_on);
   EXPECT_EQ(a.rate_term, b.rate_term);
+  EXPECT_EQ(a.rate_term_method, b.rate_term_method);
   EXPECT_EQ(a.jacobian, b.jacobian);
   EXPECT_EQ(a.fd_step, b.fd_step);
   EXPECT_EQ(a.singular_threshold, b.singular_threshold);
@@ -103,6 +104,34 @@ TEST(NrConfig, QuadrotorConfigFileIsThePaperConfig) {
   EXPECT_EQ(controller.setup().horizon.steps, 8);
   EXPECT_NEAR(controller.setup().flow.cbf->switch_value(0), 13.75, 1e-12);
   EXPECT_EQ(controller.setup().flow.cbf->switch_value(1), 0.0);
+}
+
+TEST(NrConfig, BlimpOriginalConfigReproducesTheOriginalFirstTick) {
+  NrConfig c = load_config_file("nr-blimp-original.yaml");
+  EXPECT_TRUE(c.paper_lookahead_truncation);
+  EXPECT_EQ(c.jacobian_regularization, 1e-4);
+  EXPECT_EQ(c.initial_input, (std::vector<double>{0, 0, -1.4709, 0}));
+  c.rate_hz = 1.0 / 0.033;  // the original simulator's dT
+  Blimp blimp;
+  NrController controller(c, blimp.vehicle());
+  double x[12] = {};
+  x[6] = 0.8;
+  x[8] = -1.3;
+  double u[4];
+  testing::TestReference ref(4, testing::circle_horz(0.8, 0.0));
+  controller.reset(0.0, x, nullptr);
+  controller.step(0.0, x, sdk::Reference(ref.c()), u);
+  const double u1[4] = {0.001155, -0.0388732, 0.0620456, 0.0};  // blimp_spec §3.5
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(u[i], u1[i], 1e-7) << i;
+}
+
+TEST(NrConfig, QuadrotorOriginalConfigHasTheDeadThrustFloor) {
+  const NrConfig c = load_config_file("nr-quadrotor-original.yaml");
+  Quadrotor quad;
+  NrController controller(c, quad.vehicle());
+  EXPECT_EQ(controller.setup().flow.cbf->switch_value(0), 0.0);
+  EXPECT_EQ(controller.setup().flow.inverse.singular_threshold, 0.0);
+  EXPECT_EQ(controller.setup().horizon.steps, 8);
 }
 
 // create() through the C vtable, as the host calls it; returns the error (key empty = success).

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <vector>
 
 namespace nrtrack {
 namespace {
@@ -90,6 +91,45 @@ TEST(DualLanes, ConstantsHaveZeroTangentsAndLanesAreIndependent) {
   const Dual<5> y = x * x * x;
   for (int i = 0; i < 4; ++i) EXPECT_EQ(y.d[i], 0.0);
   EXPECT_DOUBLE_EQ(y.d[4], 3.0);
+}
+
+// load_duals / store_duals against the lane-by-lane definition, for lane layouts with and without
+// full 4-lane heads and row counts with and without a remainder.
+template <int N>
+void expect_seed_blocks_round_trip(int n) {
+  std::mt19937 g(17 * N + n);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<double> values(n), tangents(n * N);
+  for (double& v : values) v = u(g);
+  for (double& t : tangents) t = u(g);
+  std::vector<Dual<N>> duals(n);
+  load_duals(duals.data(), n, values.data(), tangents.data());
+  for (int i = 0; i < n; ++i) {
+    ASSERT_EQ(duals[i].v, values[i]);
+    for (int j = 0; j < N; ++j) ASSERT_EQ(duals[i].d[j], tangents[j * n + i]) << N << " " << n;
+  }
+  for (auto& d : duals) d = d * 2.0;
+  std::vector<double> v2(n), t2(n * N);
+  store_duals(duals.data(), n, v2.data(), t2.data());
+  for (int i = 0; i < n; ++i) ASSERT_EQ(v2[i], 2.0 * values[i]);
+  for (int k = 0; k < n * N; ++k) ASSERT_EQ(t2[k], 2.0 * tangents[k]) << N << " " << n;
+  store_duals(duals.data(), n, nullptr, t2.data());  // values are optional
+  load_duals(duals.data(), n, values.data(), nullptr);  // no tangents: zero
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < N; ++j) ASSERT_EQ(duals[i].d[j], 0.0);
+}
+
+TEST(DualLanes, SeedBlocksRoundTrip) {
+  for (int n : {1, 3, 4, 9, 12, 13}) {
+    expect_seed_blocks_round_trip<1>(n);
+    expect_seed_blocks_round_trip<2>(n);
+    expect_seed_blocks_round_trip<3>(n);
+    expect_seed_blocks_round_trip<4>(n);
+    expect_seed_blocks_round_trip<5>(n);
+    expect_seed_blocks_round_trip<7>(n);
+    expect_seed_blocks_round_trip<8>(n);
+    expect_seed_blocks_round_trip<16>(n);
+  }
 }
 
 }  // namespace

@@ -85,13 +85,14 @@ TEST(NewtonFlow, EachOutputDecaysAtItsOwnAlpha) {
   Prediction p;
   p.resize(4, 4);
   plant.predict(u, p);
-  const ChannelVector e0 = Eigen::Map<const Eigen::Vector4d>(r) - p.y;
+  double e0[4];
+  for (int i = 0; i < 4; ++i) e0[i] = r[i] - p.y(i);
   for (int n = 0; n < 10000; ++n) {  // 1 s
     flow.advance(p, r, nullptr, u);
     plant.predict(u, p);
   }
   for (int i = 0; i < 4; ++i)
-    EXPECT_NEAR(std::log((r[i] - p.y(i)) / e0(i)), -alpha(i), 5e-3) << i;
+    EXPECT_NEAR(std::log((r[i] - p.y(i)) / e0[i]), -alpha(i), 5e-3) << i;
 }
 
 TEST(NewtonFlow, RateTermTracksAMovingReferenceWithoutLag) {

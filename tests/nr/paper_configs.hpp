@@ -23,9 +23,11 @@ inline NrConfig blimp_paper_config() {
 }
 
 // The original's first tick in its simulator (blimp_spec §3.5): dT 0.033 s, truncated lookahead
-// index, J + 1e-4 I and the quadrotor-style initial input.
+// index, J + 1e-4 I, the quadrotor-style initial input and the rate term differentiated through
+// the integrator (jax.jacfwd).
 inline NrConfig blimp_original_simulator_config() {
   NrConfig c = blimp_paper_config();
+  c.rate_term_method = RateTermMethod::kSensitivity;
   c.rate_hz = 1.0 / 0.033;
   c.paper_lookahead_truncation = true;
   c.jacobian_regularization = 1e-4;

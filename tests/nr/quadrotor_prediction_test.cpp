@@ -12,7 +12,7 @@ namespace {
 using testing::Quadrotor;
 
 Prediction predict(const Quadrotor& quad, const Horizon& h, const double* x, const double* u) {
-  auto predictor = make_forward_sensitivity(quad.vehicle(), h, false);
+  auto predictor = make_forward_sensitivity(quad.vehicle(), h, RateTerm::kOff);
   Prediction p;
   p.resize(4, 4);
   predictor->predict(x, u, p);

@@ -18,7 +18,7 @@ using testing::Quadrotor;
 
 struct Case {
   Horizon horizon;
-  bool rate_term;
+  RateTerm rate;
 };
 
 double uniform(std::mt19937& g, double a) { return std::uniform_real_distribution<double>(-a, a)(g); }
@@ -50,8 +50,8 @@ void random_quadrotor(std::mt19937& g, double* x, double* u) {
 template <class RandomState>
 void expect_exact_matches_differences(const sdk::Vehicle& v, const Case& c, RandomState random,
                                       double fd_step, double tolerance) {
-  auto exact = make_forward_sensitivity(v, c.horizon, c.rate_term);
-  FiniteDifferencePredictor differences(v, c.horizon, c.rate_term, fd_step);
+  auto exact = make_forward_sensitivity(v, c.horizon, c.rate);
+  FiniteDifferencePredictor differences(v, c.horizon, c.rate, fd_step);
   std::mt19937 g(7);
   Prediction a, b;
   a.resize(v.ny(), v.nu());
@@ -66,7 +66,7 @@ void expect_exact_matches_differences(const sdk::Vehicle& v, const Case& c, Rand
       const double scale = std::max(1.0, a.J.row(i).cwiseAbs().maxCoeff());
       for (int j = 0; j < v.nu(); ++j)
         EXPECT_NEAR(a.J(i, j), b.J(i, j), tolerance * scale) << "trial " << trial << " J" << i << j;
-      if (c.rate_term) {
+      if (c.rate != RateTerm::kOff) {
         EXPECT_NEAR(a.rate(i), b.rate(i), tolerance * std::max(1.0, std::abs(a.rate(i))))
             << "trial " << trial << " rate " << i;
       }
@@ -76,25 +76,25 @@ void expect_exact_matches_differences(const sdk::Vehicle& v, const Case& c, Rand
 
 TEST(Sensitivity, BlimpRk4MatchesCentralDifferences) {
   Blimp blimp;
-  expect_exact_matches_differences(blimp.vehicle(), {{Integrator::kRk4, 0.01, 120}, true},
+  expect_exact_matches_differences(blimp.vehicle(), {{Integrator::kRk4, 0.01, 120}, RateTerm::kSensitivity},
                                    random_blimp, 1e-6, 1e-7);
 }
 
 TEST(Sensitivity, BlimpEulerMatchesCentralDifferences) {
   Blimp blimp;
-  expect_exact_matches_differences(blimp.vehicle(), {{Integrator::kEuler, 0.05, 24}, false},
+  expect_exact_matches_differences(blimp.vehicle(), {{Integrator::kEuler, 0.05, 24}, RateTerm::kOff},
                                    random_blimp, 1e-6, 1e-7);
 }
 
 TEST(Sensitivity, QuadrotorEulerMatchesCentralDifferences) {
   Quadrotor quad;
-  expect_exact_matches_differences(quad.vehicle(), {{Integrator::kEuler, 0.1, 8}, true},
+  expect_exact_matches_differences(quad.vehicle(), {{Integrator::kEuler, 0.1, 8}, RateTerm::kSensitivity},
                                    random_quadrotor, 1e-5, 1e-7);
 }
 
 TEST(Sensitivity, QuadrotorRk4MatchesCentralDifferences) {
   Quadrotor quad;
-  expect_exact_matches_differences(quad.vehicle(), {{Integrator::kRk4, 0.05, 24}, false},
+  expect_exact_matches_differences(quad.vehicle(), {{Integrator::kRk4, 0.05, 24}, RateTerm::kEndState},
                                    random_quadrotor, 1e-5, 1e-7);
 }
 
@@ -127,8 +127,8 @@ TEST(Sensitivity, DynamicSizeFallbackAgreesWithTheFixedSizeBlimp) {
   testing::InProcessVehicle<BlimpWithClock> clocked(info, BlimpWithClock{});
   Blimp blimp;
   const Horizon h{Integrator::kRk4, 0.01, 120};
-  auto dynamic = make_forward_sensitivity(clocked.vehicle(), h, true);
-  auto fixed = make_forward_sensitivity(blimp.vehicle(), h, true);
+  auto dynamic = make_forward_sensitivity(clocked.vehicle(), h, RateTerm::kSensitivity);
+  auto fixed = make_forward_sensitivity(blimp.vehicle(), h, RateTerm::kSensitivity);
   std::mt19937 g(3);
   double x[13] = {}, u[4];
   random_blimp(g, x, u);
@@ -152,8 +152,10 @@ namespace {
 // prediction, its Jacobian and the rate term move. Printed for docs/nr.md.
 TEST(Sensitivity, CoarseBlimpRk4StaysCloseToThePaperStep) {
   Blimp blimp;
-  auto fine = make_forward_sensitivity(blimp.vehicle(), {Integrator::kRk4, 0.01, 120}, true);
-  auto coarse = make_forward_sensitivity(blimp.vehicle(), {Integrator::kRk4, 0.1, 12}, true);
+  auto fine = make_forward_sensitivity(blimp.vehicle(), {Integrator::kRk4, 0.01, 120},
+                                       RateTerm::kEndState);
+  auto coarse = make_forward_sensitivity(blimp.vehicle(), {Integrator::kRk4, 0.1, 12},
+                                         RateTerm::kEndState);
   std::mt19937 g(19);
   Prediction a, b;
   a.resize(4, 4);
@@ -175,6 +177,58 @@ TEST(Sensitivity, CoarseBlimpRk4StaysCloseToThePaperStep) {
   EXPECT_LT(dy, 1e-3);
   EXPECT_LT(dj, 1e-2);
   EXPECT_LT(drate, 1e-2);
+}
+
+}  // namespace
+}  // namespace nrtrack::nr
+
+namespace nrtrack::nr {
+namespace {
+
+// The end-state rate term f(x(t+T), u) against the derivative of the discrete integrator along
+// f(x0, u): equal for the ODE's flow, so they differ by the integrator's error only, O(h^4) for
+// RK4 and O(h) for Euler. Returns the largest difference relative to max(|rate|, 1e-3) over 200
+// random states, and checks that J and y do not depend on the method at all.
+template <class RandomState>
+double end_state_vs_sensitivity(const sdk::Vehicle& v, const Horizon& h, RandomState random) {
+  auto end_state = make_forward_sensitivity(v, h, RateTerm::kEndState);
+  auto sensitivity = make_forward_sensitivity(v, h, RateTerm::kSensitivity);
+  std::mt19937 g(23);
+  Prediction a, b;
+  a.resize(v.ny(), v.nu());
+  b.resize(v.ny(), v.nu());
+  double x[kMaxStates], u[kMaxChannels], worst = 0.0;
+  for (int trial = 0; trial < 200; ++trial) {
+    random(g, x, u);
+    end_state->predict(x, u, a);
+    sensitivity->predict(x, u, b);
+    EXPECT_LT((a.y - b.y).cwiseAbs().maxCoeff(), 1e-13);
+    EXPECT_LT((a.J - b.J).cwiseAbs().maxCoeff(), 1e-11 * std::max(1.0, b.J.cwiseAbs().maxCoeff()));
+    worst = std::max(worst, (a.rate - b.rate).cwiseAbs().maxCoeff() /
+                                std::max(1e-3, b.rate.cwiseAbs().maxCoeff()));
+  }
+  return worst;
+}
+
+TEST(Sensitivity, EndStateRateTermMatchesTheIntegratorDerivativeToItsOrder) {
+  Blimp blimp;
+  Quadrotor quad;
+  const double paper = end_state_vs_sensitivity(blimp.vehicle(), {Integrator::kRk4, 0.01, 120},
+                                                random_blimp);
+  const double coarse = end_state_vs_sensitivity(blimp.vehicle(), {Integrator::kRk4, 0.1, 12},
+                                                 random_blimp);
+  const double euler = end_state_vs_sensitivity(quad.vehicle(), {Integrator::kEuler, 0.1, 8},
+                                                random_quadrotor);
+  const double euler_fine = end_state_vs_sensitivity(quad.vehicle(), {Integrator::kEuler, 0.01, 80},
+                                                     random_quadrotor);
+  std::printf("rate term, end state vs integrator derivative (max relative difference): blimp "
+              "RK4 120 x 0.01 s %.3g, 12 x 0.1 s %.3g; quadrotor Euler 8 x 0.1 s %.3g, "
+              "80 x 0.01 s %.3g\n", paper, coarse, euler, euler_fine);
+  EXPECT_LT(paper, 1e-6);
+  EXPECT_LT(coarse, 1e-2);
+  // The orders: RK4 gains ~1e4 per decade of h, Euler ~10.
+  EXPECT_GT(coarse / paper, 1e2);
+  EXPECT_GT(euler / euler_fine, 3.0);
 }
 
 }  // namespace

@@ -101,7 +101,7 @@ std::string wrapped(const std::string& list) {
 }  // namespace
 
 GeneratedFile nr_header(const NrSettings& s, const CodeNames& n) {
-  const int nt = s.nu + (s.rate_term ? 1 : 0);
+  const int nt = s.tangents();
   const int arrays = s.rk4 ? 4 : 2;  // z, k (+ stage, sum) in predict
   const int real_size = n.precision.single ? 4 : 8;
   std::vector<std::string> states, outputs, inputs;
@@ -145,7 +145,8 @@ GeneratedFile nr_header(const NrSettings& s, const CodeNames& n) {
       {"f_call", s.rate_term ? " (plus one f)" : ""},
       {"ny", std::to_string(s.ny)},
       {"nu", std::to_string(s.nu)},
-      {"stack", std::to_string(arrays * s.nx * (1 + nt) * real_size)},
+      {"stack", std::to_string((arrays * (1 + nt) + (s.rate_term && !s.rate_by_sensitivity ? 1 : 0)) *
+                               s.nx * real_size)},
       {"outputs", comment_safe(joined(outputs))},
       {"inputs", comment_safe(joined(inputs))},
       {"states", comment_safe(wrapped(joined(states)))},

@@ -108,6 +108,9 @@ NrSettings nr_settings(const config::ParamSet& p, const nrtrack_vehicle_info& v,
                            ? std::floor(lookahead / s.period_s) * s.period_s
                            : lookahead;
   s.rate_term = flag(p, "rate_term", false);
+  const std::string rate_method =
+      find_spec(p, "rate_term_method") ? choice(p, "rate_term_method") : "auto";
+  s.rate_by_sensitivity = rate_method == "sensitivity" || (rate_method == "auto" && !s.rk4);
 
   s.alpha_on_inputs = choice(p, "alpha_on") == "inputs";
   const auto alpha = values(p, "alpha");

@@ -127,6 +127,10 @@ const char* const kPredictRk4 = R"(  /* Classical RK4 on state and tangents alik
     }
   }
 )";
+const char* const kPredictEndRate = R"(  /* The rate term (dy/dx) f(x, u) as f at the end state: with u held, moving x along its own
+   * motion only shifts time (docs/nr.md, rate_term_method). */
+  @p@f(z, u, end_rate);
+)";
 const char* const kPredictTail = R"(  for (i = 0; i < NY; ++i) {
     const int s = output_state[i];
     y[i] = z[s];
@@ -395,7 +399,9 @@ bool any_angle(const NrSettings& s) {
 
 GeneratedFile nr_source(const NrSettings& s, const CodeNames& n) {
   const CPrecision& p = n.precision;
-  const int nt = s.nu + (s.rate_term ? 1 : 0);
+  const int nt = s.tangents();
+  const bool rate_tangent = s.rate_term && s.rate_by_sensitivity;
+  const bool rate_end = s.rate_term && !s.rate_by_sensitivity;
   const bool square = s.nu == s.ny;
   const Substitutions subs = {
       {"p", n.prefix},
@@ -403,7 +409,7 @@ GeneratedFile nr_source(const NrSettings& s, const CodeNames& n) {
       {"real", n.real},
       {"source", comment_safe(s.source)},
       {"nt", std::to_string(nt)},
-      {"tangents", s.rate_term ? "one per input, then the rate direction" : "one per input"},
+      {"tangents", rate_tangent ? "one per input, then the rate direction" : "one per input"},
       {"steps", std::to_string(s.steps)},
       {"fabs", p.fn("fabs")},
       {"sqrt", p.fn("sqrt")},
@@ -421,7 +427,7 @@ GeneratedFile nr_source(const NrSettings& s, const CodeNames& n) {
       {"singular_threshold", p.literal(s.singular_threshold)},
       {"pinv_damping", p.literal(s.pinv_damping)},
       {"regularization", p.literal(s.regularization)},
-      {"seed_rate", s.rate_term ? ", zero for the rate direction" : ""},
+      {"seed_rate", rate_tangent ? ", zero for the rate direction" : ""},
       {"seed", real_list(input_seed(s.nu, nt), p)},
       {"cbf_lower", real_list(s.cbf_lower, p)},
       {"cbf_upper", real_list(s.cbf_upper, p)},
@@ -433,8 +439,11 @@ GeneratedFile nr_source(const NrSettings& s, const CodeNames& n) {
       {"pi", plain_number(std::numbers::pi)},
       {"rate_doc", s.rate_term ? "; rate = (dy/dx) f(x, u), how fast y moves now (NY)" : ""},
       {"rate_param", s.rate_term ? ", real* rate" : ""},
-      {"rk4_arrays", s.rk4 ? ", stage[NZ], sum[NZ]" : ""},
-      {"rate_out", s.rate_term ? "    rate[i] = z[s + NX * (1 + NU)];\n" : ""},
+      {"rk4_arrays", std::string(s.rk4 ? ", stage[NZ], sum[NZ]" : "") +
+                         (rate_end ? ", end_rate[NX]" : "")},
+      {"rate_out", rate_tangent ? "    rate[i] = z[s + NX * (1 + NU)];\n"
+                   : rate_end   ? "    rate[i] = end_rate[s];\n"
+                                : ""},
       {"rate_array", s.rate_term ? ", rate[NY]" : ""},
       {"rate_arg", s.rate_term ? ", rate" : ""},
       {"unused_rdot", s.rate_term ? "" : "  (void)rdot; /* no rate term */\n"},
@@ -463,8 +472,9 @@ GeneratedFile nr_source(const NrSettings& s, const CodeNames& n) {
   if (any_angle(s)) c += fill(kWrapAngle, subs);
   c += fill(kDerivative, subs);
   c += fill(kPredictHead, subs);
-  if (s.rate_term) c += fill(kPredictRateSeed, subs);
+  if (rate_tangent) c += fill(kPredictRateSeed, subs);
   c += fill(s.rk4 ? kPredictRk4 : kPredictEuler, subs);
+  if (rate_end) c += fill(kPredictEndRate, subs);
   c += fill(kPredictTail, subs);
   if (square) c += fill(kLuInverse, subs);
   c += fill(kDampedLeastSquares, subs);

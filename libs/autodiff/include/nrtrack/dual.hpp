@@ -55,6 +55,26 @@ struct Storage<4> {
   typedef Vec4 type;
 };
 
+// 4 x 4 transpose of the rows a, b, c, d, and unaligned vector memory access, for moving
+// tangents between duals and column-major seed blocks (load_duals / store_duals below).
+#if defined(__clang__) || __GNUC__ >= 12
+#define NRTRACK_DUAL_SHUFFLE(x, y, i, j, k, l) __builtin_shufflevector(x, y, i, j, k, l)
+#else
+typedef long long ShuffleMask4 __attribute__((vector_size(32)));
+#define NRTRACK_DUAL_SHUFFLE(x, y, i, j, k, l) __builtin_shuffle(x, y, ShuffleMask4{i, j, k, l})
+#endif
+NRTRACK_DUAL_INLINE void transpose4(Vec4& a, Vec4& b, Vec4& c, Vec4& d) {
+  const Vec4 t0 = NRTRACK_DUAL_SHUFFLE(a, b, 0, 4, 2, 6), t1 = NRTRACK_DUAL_SHUFFLE(a, b, 1, 5, 3, 7);
+  const Vec4 t2 = NRTRACK_DUAL_SHUFFLE(c, d, 0, 4, 2, 6), t3 = NRTRACK_DUAL_SHUFFLE(c, d, 1, 5, 3, 7);
+  a = NRTRACK_DUAL_SHUFFLE(t0, t2, 0, 1, 4, 5);
+  b = NRTRACK_DUAL_SHUFFLE(t1, t3, 0, 1, 4, 5);
+  c = NRTRACK_DUAL_SHUFFLE(t0, t2, 2, 3, 6, 7);
+  d = NRTRACK_DUAL_SHUFFLE(t1, t3, 2, 3, 6, 7);
+}
+#undef NRTRACK_DUAL_SHUFFLE
+NRTRACK_DUAL_INLINE void load4(Vec4& v, const double* p) { __builtin_memcpy(&v, p, sizeof v); }
+NRTRACK_DUAL_INLINE void store4(double* p, const Vec4& v) { __builtin_memcpy(p, &v, sizeof v); }
+
 // d[i] = x and double(d[i]) without taking the address of a vector element (which Clang
 // refuses, and which would need may_alias types that slow every model down).
 template <class L>
@@ -86,6 +106,38 @@ struct Lanes<N, true> {
   }
   NRTRACK_DUAL_INLINE LaneRef<Lanes> operator[](int i) { return {*this, i}; }
   NRTRACK_DUAL_INLINE double operator[](int i) const { return get(i); }
+  // The lanes of four consecutive rows r[0..3] from / to a column-major block: lane j of row k
+  // is t[j * stride + k]. Four lanes go through one 4 x 4 transpose.
+  static NRTRACK_DUAL_INLINE void load_rows4(Lanes* const r[4], const double* t, int stride) {
+    if constexpr (N == 4) {
+      Vec4 c0, c1, c2, c3;
+      load4(c0, t);
+      load4(c1, t + stride);
+      load4(c2, t + 2 * stride);
+      load4(c3, t + 3 * stride);
+      transpose4(c0, c1, c2, c3);
+      r[0]->a = c0;
+      r[1]->a = c1;
+      r[2]->a = c2;
+      r[3]->a = c3;
+    } else {
+      for (int k = 0; k < 4; ++k)
+        for (int j = 0; j < N; ++j) r[k]->set(j, t[j * stride + k]);
+    }
+  }
+  static NRTRACK_DUAL_INLINE void store_rows4(const Lanes* const r[4], double* t, int stride) {
+    if constexpr (N == 4) {
+      Vec4 c0 = r[0]->a, c1 = r[1]->a, c2 = r[2]->a, c3 = r[3]->a;
+      transpose4(c0, c1, c2, c3);
+      store4(t, c0);
+      store4(t + stride, c1);
+      store4(t + 2 * stride, c2);
+      store4(t + 3 * stride, c3);
+    } else {
+      for (int k = 0; k < 4; ++k)
+        for (int j = 0; j < N; ++j) t[j * stride + k] = r[k]->get(j);
+    }
+  }
   NRTRACK_DUAL_INLINE Lanes& operator+=(const Lanes& o) { a += o.a; return *this; }
   NRTRACK_DUAL_INLINE Lanes& operator-=(const Lanes& o) { a -= o.a; return *this; }
   NRTRACK_DUAL_INLINE Lanes& operator*=(double s) { a *= s; return *this; }
@@ -98,24 +150,51 @@ struct Lanes<N, true> {
 template <int N>
 struct Lanes<N, false> {
   static constexpr int H = N > 4 ? 4 : 2;
-  typename Storage<H>::type a;
+  Lanes<H> head;
   Lanes<N - H> rest;
 
-  NRTRACK_DUAL_INLINE double get(int i) const { return i < H ? a[i] : rest.get(i - H); }
+  NRTRACK_DUAL_INLINE double get(int i) const { return i < H ? head.get(i) : rest.get(i - H); }
   NRTRACK_DUAL_INLINE void set(int i, double x) {
-    if (i < H) a[i] = x;
+    if (i < H) head.set(i, x);
     else rest.set(i - H, x);
   }
   NRTRACK_DUAL_INLINE LaneRef<Lanes> operator[](int i) { return {*this, i}; }
   NRTRACK_DUAL_INLINE double operator[](int i) const { return get(i); }
-  NRTRACK_DUAL_INLINE Lanes& operator+=(const Lanes& o) { a += o.a; rest += o.rest; return *this; }
-  NRTRACK_DUAL_INLINE Lanes& operator-=(const Lanes& o) { a -= o.a; rest -= o.rest; return *this; }
-  NRTRACK_DUAL_INLINE Lanes& operator*=(double s) { a *= s; rest *= s; return *this; }
+  static NRTRACK_DUAL_INLINE void load_rows4(Lanes* const r[4], const double* t, int stride) {
+    Lanes<H>* const heads[4] = {&r[0]->head, &r[1]->head, &r[2]->head, &r[3]->head};
+    Lanes<N - H>* const rests[4] = {&r[0]->rest, &r[1]->rest, &r[2]->rest, &r[3]->rest};
+    Lanes<H>::load_rows4(heads, t, stride);
+    Lanes<N - H>::load_rows4(rests, t + H * stride, stride);
+  }
+  static NRTRACK_DUAL_INLINE void store_rows4(const Lanes* const r[4], double* t, int stride) {
+    const Lanes<H>* const heads[4] = {&r[0]->head, &r[1]->head, &r[2]->head, &r[3]->head};
+    const Lanes<N - H>* const rests[4] = {&r[0]->rest, &r[1]->rest, &r[2]->rest, &r[3]->rest};
+    Lanes<H>::store_rows4(heads, t, stride);
+    Lanes<N - H>::store_rows4(rests, t + H * stride, stride);
+  }
+  NRTRACK_DUAL_INLINE Lanes& operator+=(const Lanes& o) {
+    head += o.head;
+    rest += o.rest;
+    return *this;
+  }
+  NRTRACK_DUAL_INLINE Lanes& operator-=(const Lanes& o) {
+    head -= o.head;
+    rest -= o.rest;
+    return *this;
+  }
+  NRTRACK_DUAL_INLINE Lanes& operator*=(double s) {
+    head *= s;
+    rest *= s;
+    return *this;
+  }
   NRTRACK_DUAL_INLINE void scale_add(double s, const Lanes& o, double t) {
-    a = a * s + o.a * t;
+    head.scale_add(s, o.head, t);
     rest.scale_add(s, o.rest, t);
   }
-  NRTRACK_DUAL_INLINE void negate() { a = -a; rest.negate(); }
+  NRTRACK_DUAL_INLINE void negate() {
+    head.negate();
+    rest.negate();
+  }
 };
 
 }  // namespace dual_detail
@@ -136,21 +215,16 @@ NRTRACK_DUAL_INLINE void dual_sincos(double a, double& s, double& c) {
   const double k = (a * kTwoOverPi + kRoundShift) - kRoundShift;
   const double r = (a - k * kPiOver2Hi) - k * kPiOver2Lo;
   const double z = r * r;
-  const double sr =
-      r + r * z *
-              (-1.66666666666666324348e-01 +
-               z * (8.33333333332248946124e-03 +
-                    z * (-1.98412698298579493134e-04 +
-                         z * (2.75573137070700676789e-06 +
-                              z * (-2.50507602534068634195e-08 + z * 1.58969099521155010221e-10)))));
-  const double cr =
-      1.0 - 0.5 * z +
-      z * z *
-          (4.16666666666666019037e-02 +
-           z * (-1.38888888888741095749e-03 +
-                z * (2.48015872894767294178e-05 +
-                     z * (-2.75573143513906633035e-07 +
-                          z * (2.08757232129817482790e-09 + z * -1.13596475577881948265e-11)))));
+  // The two polynomials side by side in one 2-lane register, (sin, cos) coefficients per power.
+  typedef double Pair __attribute__((vector_size(16)));
+  Pair p = Pair{1.58969099521155010221e-10, -1.13596475577881948265e-11};
+  p = p * z + Pair{-2.50507602534068634195e-08, 2.08757232129817482790e-09};
+  p = p * z + Pair{2.75573137070700676789e-06, -2.75573143513906633035e-07};
+  p = p * z + Pair{-1.98412698298579493134e-04, 2.48015872894767294178e-05};
+  p = p * z + Pair{8.33333333332248946124e-03, -1.38888888888741095749e-03};
+  p = p * z + Pair{-1.66666666666666324348e-01, 4.16666666666666019037e-02};
+  const double sr = r + r * z * p[0];
+  const double cr = 1.0 - 0.5 * z + z * z * p[1];
   // Quadrant q of a: sin a = (sr, cr, -sr, -cr)[q], cos a = (cr, -sr, -cr, sr)[q].
   const int q = static_cast<int>(static_cast<std::int64_t>(k) & 3);
   const double sa = (q & 1) ? cr : sr;
@@ -279,6 +353,42 @@ inline void sincos(double a, double& s, double& c) {
   c = std::cos(a);
 }
 inline double square(double a) { return a * a; }
+
+// Duals from column-major seeds, as a jvp adapter needs them: out[i].v = values[i] and
+// out[i].d[j] = tangents[j * n + i] for i < n, j < N (tangents null: zero tangents). Four rows
+// at a time through 4 x 4 transposes, which takes a third of the instructions of lane-by-lane
+// copying (for the blimp's 16 + 12 duals of Dual<5>, 15 % of a whole NR tick).
+template <int N>
+void load_duals(Dual<N>* out, int n, const double* values, const double* tangents) {
+  using L = dual_detail::Lanes<N>;
+  for (int i = 0; i < n; ++i) out[i].v = values[i];
+  if (!tangents) {
+    for (int i = 0; i < n; ++i) out[i].d = L();
+    return;
+  }
+  int i = 0;
+  for (; i + 4 <= n; i += 4) {
+    L* const rows[4] = {&out[i].d, &out[i + 1].d, &out[i + 2].d, &out[i + 3].d};
+    L::load_rows4(rows, tangents + i, n);
+  }
+  for (; i < n; ++i)
+    for (int j = 0; j < N; ++j) out[i].d.set(j, tangents[j * n + i]);
+}
+
+// The reverse: values[i] = in[i].v (values may be null), tangents[j * n + i] = in[i].d[j].
+template <int N>
+void store_duals(const Dual<N>* in, int n, double* values, double* tangents) {
+  using L = dual_detail::Lanes<N>;
+  if (values)
+    for (int i = 0; i < n; ++i) values[i] = in[i].v;
+  int i = 0;
+  for (; i + 4 <= n; i += 4) {
+    const L* const rows[4] = {&in[i].d, &in[i + 1].d, &in[i + 2].d, &in[i + 3].d};
+    L::store_rows4(rows, tangents + i, n);
+  }
+  for (; i < n; ++i)
+    for (int j = 0; j < N; ++j) tangents[j * n + i] = in[i].d.get(j);
+}
 
 // The value part of any scalar the models are instantiated with.
 inline double value_of(double a) { return a; }

@@ -4,7 +4,8 @@
 // The values come from the same validated ParamSet the nr plugin is created from (so a bad
 // config is reported by the plugin, with file and line, before anything is generated) and are
 // resolved the way the plugin resolves them (docs/nr.md): gains broadcast to every channel,
-// round(T/h) predictor steps, barrier switch at the bounds' midpoint by default, the
+// round(T/h) predictor steps, rate_term_method auto = end_state with RK4 and sensitivity with
+// Euler, barrier switch at the bounds' midpoint by default, the
 // reference lead shortened to a whole number of periods with paper_lookahead_truncation.
 #pragma once
 
@@ -34,6 +35,7 @@ struct NrSettings {
   double step_s = 0.05;
   int steps = 16;
   bool rate_term = false;
+  bool rate_by_sensitivity = false;  // rate term as one more tangent; else f at the end state
 
   // The flow.
   std::vector<double> alpha;  // ny (on outputs) or nu (on inputs)
@@ -53,6 +55,8 @@ struct NrSettings {
 
   // What the config asked for that the C controller does differently, for a warning.
   std::vector<std::string> notes;
+
+  int tangents() const { return nu + (rate_term && rate_by_sensitivity ? 1 : 0); }
 };
 
 // Throws CodegenError (with the key) for values the plugin itself would refuse.

@@ -60,19 +60,10 @@ struct VehicleAdapter {
     std::array<D, nx> xd;
     std::array<D, nu> ud;
     std::array<D, nx> fd;
-    for (int i = 0; i < nx; ++i) {
-      xd[i].v = x[i];
-      for (int j = 0; j < K; ++j) xd[i].d[j] = dx ? dx[j * nx + i] : 0.0;
-    }
-    for (int i = 0; i < nu; ++i) {
-      ud[i].v = u[i];
-      for (int j = 0; j < K; ++j) ud[i].d[j] = du ? du[j * nu + i] : 0.0;
-    }
+    load_duals(xd.data(), nx, x, dx);
+    load_duals(ud.data(), nu, u, du);
     m.template f<D>(xd.data(), ud.data(), fd.data());
-    for (int i = 0; i < nx; ++i) {
-      if (xdot) xdot[i] = fd[i].v;
-      for (int j = 0; j < K; ++j) dxdot[j * nx + i] = fd[i].d[j];
-    }
+    store_duals(fd.data(), nx, xdot, dxdot);
   }
 
   using JvpFn = void (*)(const Model&, const double*, const double*, const double*,
