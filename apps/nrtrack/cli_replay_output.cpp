@@ -1,5 +1,5 @@
 // cli_replay_output.cpp — the replay report as a table (default) or JSON (--json).
-#include "json_writer.hpp"
+#include "metrics_json.hpp"
 #include "replay.hpp"
 
 #include <cmath>
@@ -161,32 +161,18 @@ std::string report_json(const flightlog::FlightLog& log, const flightlog::Report
   j.key("metrics").begin_object().field("available", r.has_tracking);
   if (r.has_tracking) {
     const auto& m = r.tracking;
-    j.field("rows", r.tracking_rows)
-        .field("rmse_position_m", m.rmse_position_m)
-        .field("rmse_yaw_rad", m.rmse_yaw_rad)
-        .field("rmse_combined", m.rmse_combined)
-        .field("rmse_position_clipped_m", m.rmse_position_clipped_m)
-        .field("clip_begin_s", r.clip_begin_s)
-        .field("clip_end_s", r.clip_end_s)
-        .field("max_position_error_m", m.max_position_error_m)
-        .field("saturation_fraction", m.saturation_fraction);
+    j.field("rows", r.tracking_rows);
+    write_tracking_fields(j, m);
+    j.field("clip_begin_s", r.clip_begin_s).field("clip_end_s", r.clip_end_s);
   } else {
     j.field("reason", log.no_reference.empty() ? std::string("no row has a reference") : log.no_reference);
   }
   j.end_object();
 
   const auto& c = r.compute;
-  j.key("compute").begin_object()
-      .field("available", c.samples > 0)
-      .field("samples", c.samples)
-      .field("mean_us", c.mean_us)
-      .field("std_us", c.std_us)
-      .field("median_us", c.median_us)
-      .field("p99_us", c.p99_us)
-      .field("max_us", c.max_us)
-      .field("deadline_misses", c.deadline_misses)
-      .field("period_ms", log.period_s * 1e3)
-      .end_object();
+  j.key("compute").begin_object().field("available", c.samples > 0);
+  write_compute_fields(j, c);
+  j.field("period_ms", log.period_s * 1e3).end_object();
 
   const auto& p = r.paper;
   j.key("paper").begin_object();

@@ -1,6 +1,6 @@
 // cmd_simulate.cpp — `nrtrack simulate`: fly a controller on a vehicle along a trajectory and
 // report tracking and compute statistics.
-#include "json_writer.hpp"
+#include "metrics_json.hpp"
 #include "resolve.hpp"
 
 #include <nrtrack/metrics/metrics.hpp>
@@ -207,23 +207,12 @@ void run(const SimulateOptions& o, const Globals& g) {
         .field("duration_s", res.t_end)
         .field("diverged", res.diverged);
     if (res.diverged) j.field("message", res.message);
-    j.key("metrics").begin_object()
-        .field("rmse_position_m", m.rmse_position_m)
-        .field("rmse_yaw_rad", m.rmse_yaw_rad)
-        .field("rmse_combined", m.rmse_combined)
-        .field("rmse_position_clipped_m", m.rmse_position_clipped_m)
-        .field("max_position_error_m", m.max_position_error_m)
-        .field("saturation_fraction", m.saturation_fraction)
-        .end_object();
-    j.key("compute").begin_object()
-        .field("samples", c.samples)
-        .field("mean_us", c.mean_us)
-        .field("std_us", c.std_us)
-        .field("median_us", c.median_us)
-        .field("p99_us", c.p99_us)
-        .field("max_us", c.max_us)
-        .field("deadline_misses", c.deadline_misses)
-        .end_object();
+    j.key("metrics").begin_object();
+    write_tracking_fields(j, m);
+    j.end_object();
+    j.key("compute").begin_object();
+    write_compute_fields(j, c);
+    j.end_object();
     j.key("events").begin_object();
     for (const auto& e : res.counters) j.field(e.name, e.value);
     j.end_object().end_object();

@@ -13,6 +13,7 @@ predictor_step_s: 0.01        # s; 120 steps over 1.2 s (§3.1)
 alpha: [30, 30, 30, 20]       # 1/s; on x, y, z, psi (§3.1)
 alpha_on: outputs             # phi = J^-1 (alpha.e + edot) (§3.2 step 8)
 rate_term: true               # edot = rdot - (dy/dx) f(x, u), the "enhanced predictor" (§3.2 step 5)
+rate_term_method: auto        # here end_state: C f(x(t+T), u); the original's jacfwd: sensitivity
 jacobian: exact               # forward mode through the integrator, like jax.jacfwd (§3.2 step 4)
 fd_step: 1e-5                 # input units; unused with jacobian: exact
 singular_threshold: 1e-6      # on 1/cond_1(J); nr's own choice (the original never checked)

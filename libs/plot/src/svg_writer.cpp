@@ -55,21 +55,25 @@ void SvgWriter::number(double v) {
 
 void SvgWriter::rect(double x, double y, double w, double h, const std::string& fill,
                      const std::string& stroke, double stroke_width) {
-  out_ += "<rect x=\"";
-  number(x);
-  out_ += "\" y=\"";
-  number(y);
-  out_ += "\" width=\"";
-  number(w);
-  out_ += "\" height=\"";
-  number(h);
-  out_ += "\" fill=\"" + escape_xml(fill) + "\"";
+  out_ += "<rect";
+  attribute("x", x);
+  attribute("y", y);
+  attribute("width", w);
+  attribute("height", h);
+  out_ += " fill=\"" + escape_xml(fill) + "\"";
   if (!stroke.empty()) {
-    out_ += " stroke=\"" + escape_xml(stroke) + "\" stroke-width=\"";
-    number(stroke_width);
-    out_ += "\"";
+    out_ += " stroke=\"" + escape_xml(stroke) + "\"";
+    attribute("stroke-width", stroke_width);
   }
   out_ += "/>\n";
+}
+
+void SvgWriter::attribute(const char* name, double v) {
+  out_ += ' ';
+  out_ += name;
+  out_ += "=\"";
+  number(v);
+  out_ += '"';
 }
 
 namespace {
@@ -87,15 +91,11 @@ std::string stroke_attributes(const Stroke& s) {
 }  // namespace
 
 void SvgWriter::line(double x1, double y1, double x2, double y2, const Stroke& stroke) {
-  out_ += "<line x1=\"";
-  number(x1);
-  out_ += "\" y1=\"";
-  number(y1);
-  out_ += "\" x2=\"";
-  number(x2);
-  out_ += "\" y2=\"";
-  number(y2);
-  out_ += '"';
+  out_ += "<line";
+  attribute("x1", x1);
+  attribute("y1", y1);
+  attribute("x2", x2);
+  attribute("y2", y2);
   out_ += stroke_attributes(stroke);
   out_ += "/>\n";
 }
@@ -115,13 +115,11 @@ void SvgWriter::polyline(const std::vector<Point>& points, const Stroke& stroke)
 }
 
 void SvgWriter::text(double x, double y, std::string_view content, const TextStyle& style) {
-  out_ += "<text x=\"";
-  number(x);
-  out_ += "\" y=\"";
-  number(y);
-  out_ += "\" font-size=\"";
-  number(style.size);
-  out_ += "\" fill=\"" + escape_xml(style.color) + "\"";
+  out_ += "<text";
+  attribute("x", x);
+  attribute("y", y);
+  attribute("font-size", style.size);
+  out_ += " fill=\"" + escape_xml(style.color) + "\"";
   if (style.anchor == Anchor::middle) out_ += " text-anchor=\"middle\"";
   if (style.anchor == Anchor::end) out_ += " text-anchor=\"end\"";
   if (style.bold) out_ += " font-weight=\"bold\"";
@@ -140,15 +138,12 @@ void SvgWriter::text(double x, double y, std::string_view content, const TextSty
 }
 
 void SvgWriter::begin_clip(const std::string& id, double x, double y, double w, double h) {
-  out_ += "<clipPath id=\"" + escape_xml(id) + "\"><rect x=\"";
-  number(x);
-  out_ += "\" y=\"";
-  number(y);
-  out_ += "\" width=\"";
-  number(w);
-  out_ += "\" height=\"";
-  number(h);
-  out_ += "\"/></clipPath>\n<g clip-path=\"url(#" + escape_xml(id) + ")\">\n";
+  out_ += "<clipPath id=\"" + escape_xml(id) + "\"><rect";
+  attribute("x", x);
+  attribute("y", y);
+  attribute("width", w);
+  attribute("height", h);
+  out_ += "/></clipPath>\n<g clip-path=\"url(#" + escape_xml(id) + ")\">\n";
 }
 
 void SvgWriter::end_clip() { out_ += "</g>\n"; }

@@ -50,6 +50,7 @@ class SvgWriter {
 
  private:
   void number(double v);
+  void attribute(const char* name, double v);  // ` name="v"`
   std::string out_;
 };
 
