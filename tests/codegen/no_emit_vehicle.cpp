@@ -1,6 +1,11 @@
-// no_emit_vehicle.cpp — a vehicle plugin whose descriptor offers no emit_c, as one written
-// against the bare C ABI might: `nrtrack codegen` must refuse it with a clear message.
+// no_emit_vehicle.cpp — a vehicle plugin built before emit_c joined the vtable: its
+// struct_size ends before that field. `nrtrack codegen` must refuse it with a clear message, and
+// the host must not read the bytes beyond the declared size (here a trap that would abort).
 #include <nrtrack/sdk/vehicle.hpp>
+
+#include <cstddef>
+#include <cstdio>
+#include <cstdlib>
 
 namespace {
 
@@ -19,6 +24,12 @@ struct Drifter {
 
 using Adapter = nrtrack::sdk::VehicleAdapter<Drifter>;
 
+int trap(void*, const nrtrack_codegen_request*, void (*)(void*, const char*, size_t), void*,
+         nrtrack_error*) {
+  std::fputs("the host called a vtable entry beyond the plugin's struct_size\n", stderr);
+  std::abort();
+}
+
 const double kUnused[] = {0.0};
 const nrtrack_param_spec kParams[] = {
     {"unused", NRTRACK_PARAM_REAL, 1, kUnused, 1, -1.0, 1.0, nullptr, "", "nothing"}};
@@ -29,10 +40,16 @@ const int kAngles[] = {0, 0, 0, 1};
 const double kLimits[] = {0, 0, 0, 0};
 const nrtrack_vehicle_info kInfo = {4, 4, 4, kNames, kUnits, kNames, kUnits,
                                     kOutputs, kAngles, kLimits, "quadrotor"};
-const nrtrack_vehicle_vtable kVtable = {&Adapter::create,      &Adapter::destroy,
-                                        &Adapter::f,           &Adapter::jvp,
-                                        &Adapter::jacobian,    &Adapter::equilibrium,
-                                        &Adapter::f_ext,       nullptr};
+const nrtrack_vehicle_vtable kVtable = {
+    static_cast<uint32_t>(offsetof(nrtrack_vehicle_vtable, emit_c)),
+    &Adapter::create,
+    &Adapter::destroy,
+    &Adapter::f,
+    &Adapter::jvp,
+    &Adapter::jacobian,
+    &Adapter::equilibrium,
+    &Adapter::f_ext,
+    &trap};
 
 }  // namespace
 

@@ -7,3 +7,6 @@ nrtrack_add_test(nmpc_test
             nrtrack_sim nrtrack_metrics nrtrack_trajectory nrtrack_plugin_loader Eigen3::Eigen)
 # The closed-loop tests dlopen these from the build tree.
 add_dependencies(nmpc_test nmpc blimp quadrotor)
+# GCC 12 reports a false -Wmaybe-uninitialized inside Eigen's AVX-512 reductions (the Riccati
+# reference's decompositions with -march=native); the code is Eigen's, the warning is noise.
+set_source_files_properties(lq_test.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)

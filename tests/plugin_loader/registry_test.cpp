@@ -25,12 +25,14 @@ TEST(Registry, RefusesBrokenPluginsWithReasons) {
   Registry r;
   r.load({NRTRACK_BROKEN_PLUGIN_DIR});
   EXPECT_TRUE(r.plugins().empty());
-  ASSERT_EQ(r.skipped().size(), 3u);
+  ASSERT_EQ(r.skipped().size(), 4u);
   std::string all;
   for (const auto& s : r.skipped()) all += s.path + ": " + s.reason + "\n";
-  EXPECT_NE(all.find("libbroken_wrong_abi.so: ABI version 42, this nrtrack needs 1"), std::string::npos) << all;
+  EXPECT_NE(all.find("libbroken_wrong_abi.so: ABI version 42, this nrtrack needs 2"), std::string::npos) << all;
   EXPECT_NE(all.find("libbroken_no_entry.so: no 'nrtrack_plugin_entry' symbol"), std::string::npos) << all;
   EXPECT_NE(all.find("libbroken_incomplete_vehicle.so: vehicle descriptor lacks a required function"),
+            std::string::npos) << all;
+  EXPECT_NE(all.find("libbroken_short_vtable.so: controller vtable of 8 bytes is too small"),
             std::string::npos) << all;
 }
 

@@ -14,7 +14,7 @@ PluginError error_from(const std::string& what, const nrtrack_error& e) {
 }  // namespace
 
 Vehicle::Vehicle(const LoadedPlugin& plugin, const nrtrack_param_value* values)
-    : name_(plugin.desc->name), info_(plugin.desc->vehicle), vt_(plugin.desc->vehicle_vt) {
+    : name_(plugin.desc->name), info_(plugin.desc->vehicle), vt_(plugin.vehicle_vt.get()) {
   nrtrack_error err{};
   self_ = vt_->create(values, &err);
   if (!self_) throw error_from("vehicle '" + name_ + "' refused its parameters", err);
@@ -37,7 +37,7 @@ Vehicle::~Vehicle() {
 
 Controller::Controller(const LoadedPlugin& plugin, const nrtrack_param_value* values,
                        const Vehicle& model)
-    : name_(plugin.desc->name), vt_(plugin.desc->controller_vt), nu_(model.nu()) {
+    : name_(plugin.desc->name), vt_(plugin.controller_vt.get()), nu_(model.nu()) {
   if (!plugin.supports(model.name()))
     throw PluginError("controller '" + name_ + "' does not support vehicle '" + model.name() +
                       "' (it supports: " + plugin.desc->supported_vehicles + ")");

@@ -46,6 +46,9 @@ std::string descriptor_problem(const nrtrack_plugin* d) {
   if (d->kind == NRTRACK_KIND_VEHICLE) {
     const auto* v = d->vehicle;
     const auto* vt = d->vehicle_vt;
+    if (vt && !NRTRACK_HAS_FIELD(vt->struct_size, nrtrack_vehicle_vtable, equilibrium))
+      return "vehicle vtable of " + std::to_string(vt->struct_size) +
+             " bytes is too small for this ABI";
     if (!v || !vt || !vt->create || !vt->destroy || !vt->f || !vt->jvp || !vt->jacobian ||
         !vt->equilibrium)
       return "vehicle descriptor lacks a required function";
@@ -57,6 +60,9 @@ std::string descriptor_problem(const nrtrack_plugin* d) {
         return "output index out of range";
   } else if (d->kind == NRTRACK_KIND_CONTROLLER) {
     const auto* vt = d->controller_vt;
+    if (vt && !NRTRACK_HAS_FIELD(vt->struct_size, nrtrack_controller_vtable, counters))
+      return "controller vtable of " + std::to_string(vt->struct_size) +
+             " bytes is too small for this ABI";
     if (!vt || !vt->create || !vt->destroy || !vt->period || !vt->reset || !vt->step ||
         !vt->input_limits || !vt->counters)
       return "controller descriptor lacks a required function";
@@ -65,6 +71,18 @@ std::string descriptor_problem(const nrtrack_plugin* d) {
     return "unknown plugin kind " + std::to_string(static_cast<int>(d->kind));
   }
   return {};
+}
+
+// The first `declared` bytes of a plugin's table, zero beyond: fields the plugin's ABI headers
+// did not have yet read as NULL. (A larger table from a newer plugin is cut to what we know.)
+template <class Table>
+std::shared_ptr<const Table> host_copy(const Table* t) {
+  if (!t) return nullptr;
+  auto copy = std::make_shared<Table>();
+  std::memset(copy.get(), 0, sizeof(Table));
+  std::memcpy(copy.get(), t, std::min<size_t>(t->struct_size, sizeof(Table)));
+  copy->struct_size = sizeof(Table);
+  return copy;
 }
 
 }  // namespace
@@ -160,7 +178,10 @@ bool Registry::load_file(const std::string& path) {
     }
   }
   handles_.push_back(handle);
-  plugins_.push_back({desc, path});
+  LoadedPlugin loaded{desc, path, nullptr, nullptr};
+  if (desc->kind == NRTRACK_KIND_VEHICLE) loaded.vehicle_vt = host_copy(desc->vehicle_vt);
+  else loaded.controller_vt = host_copy(desc->controller_vt);
+  plugins_.push_back(std::move(loaded));
   spdlog::debug("loaded {} plugin '{}' {} from {}", kind_name(desc->kind), desc->name,
                 desc->version, path);
   return true;

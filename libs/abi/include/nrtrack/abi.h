@@ -8,6 +8,11 @@
  * returning a static descriptor. The host reads `abi_version` first and refuses the file when it
  * differs from NRTRACK_ABI_VERSION, so that field (and `struct_size`) stays first forever.
  *
+ * Growth without a version bump: the descriptor and both vtables start with the size the plugin
+ * saw (`struct_size`). New optional functions are only ever appended, and the host reads a field
+ * only when it lies within that size (older plugins: the field is absent, as if NULL). Changing
+ * or removing a field, or making a new one required, bumps NRTRACK_ABI_VERSION.
+ *
  * Conventions shared by every function here:
  *  - all arrays are plain doubles; matrices are column-major (Eigen's default), so a host or a
  *    controller can wrap them with Eigen::Map without copying;
@@ -30,7 +35,8 @@
 extern "C" {
 #endif
 
-#define NRTRACK_ABI_VERSION 1u
+/* 2: vtables carry struct_size (1 had none). */
+#define NRTRACK_ABI_VERSION 2u
 #define NRTRACK_ENTRY_SYMBOL "nrtrack_plugin_entry"
 /* Upper bound on tangent directions in one nrtrack_vehicle_vtable::jvp call. */
 #define NRTRACK_MAX_TANGENTS 16
@@ -101,6 +107,7 @@ typedef struct nrtrack_codegen_request {
 } nrtrack_codegen_request;
 
 typedef struct nrtrack_vehicle_vtable {
+  uint32_t struct_size; /* sizeof(nrtrack_vehicle_vtable) as the plugin saw it */
   void* (*create)(const nrtrack_param_value* params, nrtrack_error* err);
   void (*destroy)(void* self);
   /* xdot = f(x, u). */
@@ -152,6 +159,7 @@ typedef struct nrtrack_counter {
 } nrtrack_counter;
 
 typedef struct nrtrack_controller_vtable {
+  uint32_t struct_size; /* sizeof(nrtrack_controller_vtable) as the plugin saw it */
   void* (*create)(const nrtrack_param_value* params, const nrtrack_vehicle_model* model,
                   nrtrack_error* err);
   void (*destroy)(void* self);
@@ -190,6 +198,10 @@ typedef struct nrtrack_plugin {
 } nrtrack_plugin;
 
 typedef const nrtrack_plugin* (*nrtrack_plugin_entry_fn)(void);
+
+/* Whether a table of `size` bytes (its struct_size) holds `field` of struct `type`. */
+#define NRTRACK_HAS_FIELD(size, type, field) \
+  ((size) >= offsetof(type, field) + sizeof(((type*)0)->field))
 
 #ifdef __cplusplus
 } /* extern "C" */

@@ -25,6 +25,10 @@ struct PluginError : std::runtime_error {
 struct LoadedPlugin {
   const nrtrack_plugin* desc = nullptr;
   std::string path;
+  // The plugin's vtable (of its kind) in this host's layout: the bytes the plugin declared, zeros
+  // for functions appended to the ABI after it was built. Use these, never desc's.
+  std::shared_ptr<const nrtrack_vehicle_vtable> vehicle_vt;
+  std::shared_ptr<const nrtrack_controller_vtable> controller_vt;
   bool supports(const std::string& vehicle) const;  // controllers only
 };
 

@@ -92,8 +92,14 @@ struct ControllerAdapter {
     return static_cast<C*>(self)->counters(out, max);
   }
   static const nrtrack_controller_vtable* vtable() {
-    static const nrtrack_controller_vtable vt{&create, &destroy,      &period,  &reset,
-                                              &step,   &input_limits, &counters};
+    static const nrtrack_controller_vtable vt{sizeof(nrtrack_controller_vtable),
+                                              &create,
+                                              &destroy,
+                                              &period,
+                                              &reset,
+                                              &step,
+                                              &input_limits,
+                                              &counters};
     return &vt;
   }
 };

@@ -133,8 +133,15 @@ struct VehicleAdapter {
   }
 
   static const nrtrack_vehicle_vtable* vtable() {
-    static const nrtrack_vehicle_vtable vt{&create,   &destroy,     &f,     &jvp,
-                                           &jacobian, &equilibrium, &f_ext, &emit_c};
+    static const nrtrack_vehicle_vtable vt{sizeof(nrtrack_vehicle_vtable),
+                                           &create,
+                                           &destroy,
+                                           &f,
+                                           &jvp,
+                                           &jacobian,
+                                           &equilibrium,
+                                           &f_ext,
+                                           &emit_c};
     return &vt;
   }
 };
