@@ -106,8 +106,13 @@ void nr_step(benchmark::State& state, const NrConfig& config, const double* x0) 
   }
 }
 
-void BM_NrStepBlimpPaper(benchmark::State& s) {  // RK4 120 x 0.01 s + rate term
+void BM_NrStepBlimpPaper(benchmark::State& s) {  // RK4 120 x 0.01 s + rate term (end state)
   nr_step<Blimp>(s, testing::blimp_paper_config(), kBlimpState);
+}
+void BM_NrStepBlimpPaperRateBySensitivity(benchmark::State& s) {  // the rate as a 5th tangent
+  NrConfig c = testing::blimp_paper_config();
+  c.rate_term_method = RateTermMethod::kSensitivity;
+  nr_step<Blimp>(s, c, kBlimpState);
 }
 void BM_NrStepBlimpRk4Coarse(benchmark::State& s) {  // RK4 12 x 0.1 s + rate term
   NrConfig c = testing::blimp_paper_config();
@@ -129,6 +134,7 @@ void BM_NrStepQuadrotorRk4(benchmark::State& s) {  // RK4 16 x 0.05 s
   nr_step<Quadrotor>(s, c, kQuadState);
 }
 BENCHMARK(BM_NrStepBlimpPaper)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_NrStepBlimpPaperRateBySensitivity)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_NrStepBlimpRk4Coarse)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_NrStepBlimpFiniteDifference)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_NrStepQuadrotorPaper)->Unit(benchmark::kMicrosecond);

@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace {
@@ -124,6 +125,28 @@ TEST(NrLoop, InputsStayInsideTheBarrierBoundsFromInside) {
     EXPECT_GE(log.u[r * 4], 0.5 - 1e-9);
     for (int i = 1; i < 4; ++i) EXPECT_LE(std::fabs(log.u[r * 4 + i]), 0.8 + 1e-9);
   }
+}
+
+}  // namespace
+
+namespace {
+
+// The cheap blimp predictors fly like the paper's: RK4 12 x 0.1 s instead of 120 x 0.01 s, and
+// the rate term by sensitivity (the original's jacfwd) instead of from the end state. Measured
+// on circle_horz: the clipped RMSEs agree to about 1e-8 m (0.0134343 m in all three cases), so a
+// 1e-6 m tolerance still fails any change that makes the approximations matter.
+TEST(NrLoop, CheapBlimpPredictorsTrackLikeThePaperConfig) {
+  const auto paper = fly("blimp", "nr", "circle_horz");
+  const auto coarse = fly("blimp", "nr", "circle_horz", 1.0, {"predictor_step_s=0.1"});
+  const auto jacfwd = fly("blimp", "nr", "circle_horz", 1.0, {"rate_term_method=sensitivity"});
+  ASSERT_FALSE(paper.result.diverged || coarse.result.diverged || jacfwd.result.diverged);
+  EXPECT_NEAR(coarse.metrics.rmse_position_clipped_m, paper.metrics.rmse_position_clipped_m, 1e-6);
+  EXPECT_NEAR(jacfwd.metrics.rmse_position_clipped_m, paper.metrics.rmse_position_clipped_m, 1e-6);
+  double max_du = 0.0;
+  for (size_t k = 0; k < paper.result.log.u.size(); ++k)
+    max_du = std::max(max_du, std::fabs(paper.result.log.u[k] - jacfwd.result.log.u[k]));
+  RecordProperty("max_command_difference_rate_methods", std::to_string(max_du));
+  EXPECT_LT(max_du, 1e-6);  // N or N m, against commands of up to 0.035 N
 }
 
 }  // namespace
