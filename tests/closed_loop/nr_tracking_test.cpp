@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace {
 
@@ -145,7 +146,9 @@ TEST(NrLoop, CheapBlimpPredictorsTrackLikeThePaperConfig) {
   double max_du = 0.0;
   for (size_t k = 0; k < paper.result.log.u.size(); ++k)
     max_du = std::max(max_du, std::fabs(paper.result.log.u[k] - jacfwd.result.log.u[k]));
-  RecordProperty("max_command_difference_rate_methods", std::to_string(max_du));
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", max_du);
+  RecordProperty("max_command_difference_rate_methods", text);
   EXPECT_LT(max_du, 1e-6);  // N or N m, against commands of up to 0.035 N
 }
 
