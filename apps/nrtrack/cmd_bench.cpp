@@ -102,7 +102,11 @@ void run(const BenchOptions& o, const Globals& g) {
   for (const auto& r : rows) {
     char ratio[32] = "-";
     if (nr_median.count(r.vehicle) && nr_median[r.vehicle] > 0)
-      std::snprintf(ratio, sizeof ratio, "%.1fx", r.stats.median_us / nr_median[r.vehicle]);
+    {
+      // Two significant digits below 10 (FBL is 0.021x NR), whole numbers above (NMPC 368x).
+      const double q = r.stats.median_us / nr_median[r.vehicle];
+      std::snprintf(ratio, sizeof ratio, q >= 10.0 ? "%.0fx" : "%.2gx", q);
+    }
     std::printf("%-10s %-10s %8zu %11.2f %11.2f %11.2f %11.2f %9s\n", r.vehicle.c_str(),
                 r.controller.c_str(), r.stats.samples, r.stats.median_us, r.stats.mean_us,
                 r.stats.p99_us, r.stats.max_us, ratio);

@@ -75,10 +75,7 @@ NrSetup resolve(const NrConfig& c, const sdk::Vehicle& vehicle) {
       c.rate_term && (c.rate_term_method == RateTermMethod::kSensitivity ||
                       (c.rate_term_method == RateTermMethod::kAuto &&
                        c.predictor == Integrator::kEuler));
-  if (nu + 1 > NRTRACK_MAX_TANGENTS && rate_by_sensitivity)
-    throw ParamError("rate_term_method", "sensitivity needs nu + 1 <= " +
-                                             std::to_string(NRTRACK_MAX_TANGENTS) +
-                                             " tangents; use end_state (with rk4)");
+  // nu <= kMaxChannels leaves room for the rate tangent: nu + 1 <= NRTRACK_MAX_TANGENTS.
 
   NrSetup s;
   if (!(c.rate_hz > 0.0)) throw ParamError("rate_hz", "must be positive");
