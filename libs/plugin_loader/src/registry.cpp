@@ -73,13 +73,12 @@ std::string descriptor_problem(const nrtrack_plugin* d) {
   return {};
 }
 
-// The first `declared` bytes of a plugin's table, zero beyond: fields the plugin's ABI headers
+// The first struct_size bytes of a plugin's table, zero beyond: fields the plugin's ABI headers
 // did not have yet read as NULL. (A larger table from a newer plugin is cut to what we know.)
 template <class Table>
 std::shared_ptr<const Table> host_copy(const Table* t) {
   if (!t) return nullptr;
-  auto copy = std::make_shared<Table>();
-  std::memset(copy.get(), 0, sizeof(Table));
+  auto copy = std::make_shared<Table>();  // value-initialised: every function NULL
   std::memcpy(copy.get(), t, std::min<size_t>(t->struct_size, sizeof(Table)));
   copy->struct_size = sizeof(Table);
   return copy;
