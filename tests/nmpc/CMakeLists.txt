@@ -9,4 +9,5 @@ nrtrack_add_test(nmpc_test
 add_dependencies(nmpc_test nmpc blimp quadrotor)
 # GCC 12 reports a false -Wmaybe-uninitialized inside Eigen's AVX-512 reductions (the Riccati
 # reference's decompositions with -march=native); the code is Eigen's, the warning is noise.
-set_source_files_properties(lq_test.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+set_source_files_properties(lq_test.cpp PROPERTIES
+  COMPILE_OPTIONS "-Wno-maybe-uninitialized;-Wno-uninitialized")

@@ -3,7 +3,8 @@
 #include <nrtrack/abi.h>
 
 extern "C" NRTRACK_EXPORT const nrtrack_plugin* nrtrack_plugin_entry(void) {
-  static const nrtrack_controller_vtable vt{8};
+  static const nrtrack_controller_vtable vt{8,       nullptr, nullptr, nullptr,
+                                            nullptr, nullptr, nullptr, nullptr};
   static const nrtrack_plugin p{NRTRACK_ABI_VERSION, sizeof(nrtrack_plugin),
                                 NRTRACK_KIND_CONTROLLER, "stub", "0.0.1", "", nullptr, 0,
                                 nullptr, nullptr, "*", &vt};
