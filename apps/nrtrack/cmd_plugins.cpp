@@ -3,6 +3,7 @@
 #include "json_writer.hpp"
 #include "resolve.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 
@@ -12,6 +13,7 @@ namespace {
 struct PluginsOptions {
   bool json = false;
   bool params = false;
+  std::vector<std::string> names;  // empty: all
 };
 
 std::string kind_text(nrtrack_kind k) { return k == NRTRACK_KIND_VEHICLE ? "vehicle" : "controller"; }
@@ -41,12 +43,33 @@ std::string defaults_text(const nrtrack_param_spec& s) {
   return s.default_count > 1 ? "[" + out + "]" : out;
 }
 
+// The loaded plugins named on the command line (all if none); an unknown name is an error that
+// lists the known ones.
+std::vector<const plugins::LoadedPlugin*> selected(const plugins::Registry& r,
+                                                   const std::vector<std::string>& names) {
+  std::vector<const plugins::LoadedPlugin*> out;
+  for (const auto& p : r.plugins())
+    if (names.empty() || std::find(names.begin(), names.end(), p.desc->name) != names.end())
+      out.push_back(&p);
+  for (const auto& n : names) {
+    const bool found = std::any_of(out.begin(), out.end(),
+                                   [&](const plugins::LoadedPlugin* p) { return n == p->desc->name; });
+    if (found) continue;
+    std::string known;
+    for (const auto& p : r.plugins()) known += (known.empty() ? "" : ", ") + std::string(p.desc->name);
+    throw Failure("unknown plugin '" + n + "'; available: " + (known.empty() ? "none" : known));
+  }
+  return out;
+}
+
 void run(const PluginsOptions& o, const Globals& g) {
   auto registry = open_registry(g);
+  const auto shown = selected(*registry, o.names);
   if (o.json) {
     JsonWriter j;
     j.begin_array();
-    for (const auto& p : registry->plugins()) {
+    for (const auto* plugin : shown) {
+      const auto& p = *plugin;
       j.begin_object()
           .field("name", p.desc->name)
           .field("kind", kind_text(p.desc->kind))
@@ -78,7 +101,8 @@ void run(const PluginsOptions& o, const Globals& g) {
   }
   for (nrtrack_kind kind : {NRTRACK_KIND_VEHICLE, NRTRACK_KIND_CONTROLLER}) {
     bool header = false;
-    for (const auto& p : registry->plugins()) {
+    for (const auto* plugin : shown) {
+      const auto& p = *plugin;
       if (p.desc->kind != kind) continue;
       if (!header) {
         std::printf("%s:\n", kind == NRTRACK_KIND_VEHICLE ? "Vehicles" : "Controllers");
@@ -109,6 +133,7 @@ const Registration reg{"plugins", 50, [](CLI::App& parent, Globals& g) {
   auto* cmd = parent.add_subcommand("plugins", "List the vehicle and controller plugins found on the search path");
   cmd->add_flag("--json", o->json, "Print a JSON array of {name, kind, version, path, params, ...}");
   cmd->add_flag("--params", o->params, "Also list every plugin's parameters with units and defaults");
+  cmd->add_option("names", o->names, "Only these plugins, e.g. `nrtrack plugins --params nr`");
   cmd->callback([o, &g] { run(*o, g); });
 }};
 

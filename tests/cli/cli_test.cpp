@@ -28,6 +28,17 @@ TEST(Cli, PluginsJsonListsNameKindVersionPath) {
   EXPECT_EQ(r.out.front(), '[');
 }
 
+TEST(Cli, PluginsByNameShowOnlyThoseAndRefuseUnknownNames) {
+  const auto r = nrtrack("plugins --params nr");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_CONTAINS(r.out, "rate_term_method");
+  EXPECT_EQ(r.out.find("blimp    "), std::string::npos) << r.out;  // no other plugin's row
+  EXPECT_EQ(r.out.find("Vehicles:"), std::string::npos) << r.out;
+  const auto bad = nrtrack("plugins zeppelin");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_CONTAINS(bad.err, "unknown plugin 'zeppelin'; available: blimp, fbl, nmpc, nr, quadrotor");
+}
+
 TEST(Cli, PluginDirMustExist) {
   const auto r = nrtrack("--plugin-dir /nonexistent/plugins plugins");
   EXPECT_EQ(r.code, 2);
