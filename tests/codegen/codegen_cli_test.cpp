@@ -19,6 +19,15 @@ bool contains(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
 }
 
+// Builds a generated folder with its own Makefile, warnings as errors, and runs its example.
+// code != 0 means the build or the run failed; text says which and why.
+CommandOutput make_and_run_example(const std::string& dir) {
+  const auto built = run("make -s -C " + dir + " CC=" + c_compiler() +
+                         " CFLAGS='-std=c99 -O2 -Wall -Wextra -Werror'");
+  if (built.code != 0) return {built.code, "make failed:\n" + built.text};
+  return run(dir + "/example");
+}
+
 const char* const kBlimpConfig = R"(plugin: nr
 rate_hz: 30
 lookahead_s: 1.2
@@ -67,10 +76,7 @@ TEST(CodegenCli, OutOfTreeVehicleGeneratesCodeWithoutCodeOfItsOwn) {
   ASSERT_EQ(compile_objects(dir, {"point_mass_model.c"}, false), "");
   // xdot[4] = u[0] - drag x[4], with the overridden drag baked in.
   EXPECT_TRUE(contains(read_text(dir + "/point_mass_model.c"), "0.25")) << read_text(dir + "/point_mass_model.c");
-  const auto built = run("make -s -C " + dir + " CC=" + c_compiler() +
-                         " CFLAGS='-std=c99 -O2 -Wall -Wextra -Werror'");
-  ASSERT_EQ(built.code, 0) << built.text;
-  const auto ran = run(dir + "/example");
+  const auto ran = make_and_run_example(dir);
   ASSERT_EQ(ran.code, 0) << ran.text;
   EXPECT_TRUE(contains(ran.text, "non-zeros: A 6 of 49, B 4 of 28")) << ran.text;
 }
@@ -131,10 +137,7 @@ TEST(CodegenCli, ClosedLoopExampleBuildsWithTheMakefileAndRuns) {
   }
   for (const auto& entry : fs::directory_iterator(out))
     EXPECT_FALSE(contains(entry.path().filename().string(), ".tmp-")) << entry.path();
-  const auto built = run("make -s -C " + out + " CC=" + c_compiler() +
-                         " CFLAGS='-std=c99 -O2 -Wall -Wextra -Werror'");
-  ASSERT_EQ(built.code, 0) << built.text;
-  const auto ran = run(out + "/example");
+  const auto ran = make_and_run_example(out);
   ASSERT_EQ(ran.code, 0) << ran.text;
   EXPECT_TRUE(contains(ran.text, "nr step:")) << ran.text;
 }

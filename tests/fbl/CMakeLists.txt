@@ -15,7 +15,7 @@ nrtrack_add_test(fbl_test
     vehicle_support_test.cpp
     plugin_test.cpp
     step_allocation_test.cpp
-  LIBRARIES nrtrack_fbl_testbed NLopt::nlopt yaml-cpp ${CMAKE_DL_LIBS})
+  LIBRARIES nrtrack_allocation_counter nrtrack_fbl_testbed NLopt::nlopt yaml-cpp ${CMAKE_DL_LIBS})
 target_compile_definitions(fbl_test PRIVATE
   NRTRACK_FBL_PLUGIN="$<TARGET_FILE:fbl>"
   NRTRACK_FBL_CONFIG="${PROJECT_SOURCE_DIR}/configs/controllers/fbl-blimp.yaml")

@@ -14,12 +14,13 @@ nrtrack_add_test(nr_test
     no_allocation_test.cpp
     plugin_test.cpp
     closed_loop_test.cpp
-  LIBRARIES nrtrack_nr_core nrtrack_blimp_model nrtrack_quadrotor_model nrtrack_config
+  LIBRARIES nrtrack_allocation_counter nrtrack_nr_core nrtrack_blimp_model nrtrack_quadrotor_model nrtrack_config
             ${CMAKE_DL_LIBS})
 target_include_directories(nr_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(nr_test PRIVATE NRTRACK_NR_PLUGIN="$<TARGET_FILE:nr>")
 add_dependencies(nr_test nr)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  # GCC 12's false "may be used uninitialized" in avx512fintrin.h through Eigen (see plugins/nr).
-  target_compile_options(nr_test PRIVATE -Wno-maybe-uninitialized)
+  # GCC 12's false "(may be) used uninitialized" in avx512fintrin.h through Eigen (see
+  # plugins/nr); the sanitizer build reports the definite form.
+  target_compile_options(nr_test PRIVATE -Wno-maybe-uninitialized -Wno-uninitialized)
 endif()

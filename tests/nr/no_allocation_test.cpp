@@ -1,47 +1,12 @@
-// step() must not allocate (abi.h). This binary's global operator new counts calls while a
-// window is open; every predictor and inverse path is stepped inside one.
+// step() must not allocate (abi.h). Every predictor and inverse path is stepped inside an
+// allocation-counting window (tests/allocation_counter).
+#include "allocation_counter.hpp"
 #include "in_process_vehicle.hpp"
 #include "nr_controller.hpp"
 #include "paper_configs.hpp"
 #include "test_reference.hpp"
 
 #include <gtest/gtest.h>
-
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
-namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_allocations{0};
-
-void* counted_allocation(std::size_t n, std::size_t alignment) {
-  if (g_counting.load(std::memory_order_relaxed)) ++g_allocations;
-  if (n == 0) n = 1;
-  void* p = alignment > alignof(std::max_align_t)
-                ? std::aligned_alloc(alignment, (n + alignment - 1) / alignment * alignment)
-                : std::malloc(n);
-  if (!p) throw std::bad_alloc();
-  return p;
-}
-}  // namespace
-
-void* operator new(std::size_t n) { return counted_allocation(n, 0); }
-void* operator new[](std::size_t n) { return counted_allocation(n, 0); }
-void* operator new(std::size_t n, std::align_val_t a) {
-  return counted_allocation(n, static_cast<std::size_t>(a));
-}
-void* operator new[](std::size_t n, std::align_val_t a) {
-  return counted_allocation(n, static_cast<std::size_t>(a));
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
 
 namespace nrtrack::nr {
 namespace {
@@ -60,26 +25,36 @@ long allocations_in_steps(const Vehicle& vehicle, const NrConfig& config, const 
   for (int i = 0; i < nx; ++i) x[i] = x0[i];
   controller.reset(0.0, x, nullptr);
   controller.step(0.0, x, reference, u);  // warm-up outside the window
-  g_allocations = 0;
-  g_counting = true;
+  allocation_counter::Window window;
   for (int n = 1; n <= 20; ++n) {
     x[0] += 1e-3;
     controller.step(n * controller.period(), x, reference, u);
   }
-  g_counting = false;
-  return g_allocations;
+  return window.close();
 }
 
 const double kBlimpState[12] = {0.01, -0.02, 0.0, 0.01, 0.0, -0.01, 0.7, 0.1, -1.3, 0.05, 0.02, 0.3};
 const double kQuadState[9] = {0.1, 0.0, -0.7, 0.2, 0.0, 0.0, 0.02, -0.03, 0.1};
 
-TEST(NoAllocation, CounterWorks) {
-  g_allocations = 0;
-  g_counting = true;
-  auto* p = new double[3];
-  g_counting = false;
-  delete[] p;
-  EXPECT_EQ(g_allocations, 1);
+// Where the counter test's allocations escape to, so the compiler cannot elide them.
+void* volatile g_sink = nullptr;
+
+TEST(NoAllocation, CounterSeesEveryForm) {
+  struct alignas(64) Wide {
+    double v[8];
+  };
+  allocation_counter::Window window;
+  auto* a = new double[3];
+  g_sink = a;
+  auto* b = new double(1.0);
+  g_sink = b;
+  auto* c = new Wide;  // the aligned form
+  g_sink = c;
+  const long n = window.close();
+  delete[] a;
+  delete b;
+  delete c;
+  EXPECT_EQ(n, 3);
 }
 
 TEST(NoAllocation, BlimpPaperConfig) {

@@ -5,4 +5,4 @@ nrtrack_add_test(trajectory_test
     catalogue_test.cpp
     user_file_test.cpp
     no_allocation_test.cpp
-  LIBRARIES nrtrack::trajectory)
+  LIBRARIES nrtrack_allocation_counter nrtrack::trajectory)

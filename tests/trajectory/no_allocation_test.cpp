@@ -1,30 +1,16 @@
 // no_allocation_test.cpp — sample() runs inside the control loop: it must never allocate.
+#include "allocation_counter.hpp"
+
 #include <nrtrack/trajectory/trajectory.hpp>
 
 #include <gtest/gtest.h>
 
 #include <unistd.h>
 
-#include <atomic>
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <new>
 #include <vector>
-
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-// Counting replacements for the global allocation functions (the array forms call these).
-void* operator new(std::size_t n) {
-  ++g_allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace nrtrack::trajectory {
 namespace {
@@ -51,7 +37,7 @@ TEST(NoAllocation, SampleNeverAllocates) {
   std::filesystem::remove(csv);
 
   double r[4], v[4], a[4], sum = 0.0;
-  const long before = g_allocations.load();
+  allocation_counter::Window window;
   for (const auto& tr : all) {
     const double end = tr->duration() + 1.0;
     for (double t = -1.0; t < end; t += 0.01) {
@@ -60,7 +46,7 @@ TEST(NoAllocation, SampleNeverAllocates) {
       sum += r[0] + v[1] + a[2];
     }
   }
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(window.close(), 0);
   EXPECT_TRUE(std::isfinite(sum));
 }
 
