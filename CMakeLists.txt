@@ -44,6 +44,7 @@ find_package(CLI11 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(Threads REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 
 include(NrtrackPlugin)
 
@@ -63,6 +64,9 @@ add_subdirectory(apps/nrtrack)
 # Configs are copied into the build tree's share/ so the binary finds them as it would installed.
 file(COPY configs/ DESTINATION ${CMAKE_BINARY_DIR}/${NRTRACK_CONFIG_SUBDIR})
 install(DIRECTORY configs/ DESTINATION ${NRTRACK_CONFIG_SUBDIR})
+# The paper's flight logs, which the shipped suites name (configs/suites/*.yaml: ../../data/...).
+file(COPY data/blimp data/quad DESTINATION ${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_DATADIR}/nrtrack/data)
+install(DIRECTORY data/blimp data/quad DESTINATION ${CMAKE_INSTALL_DATADIR}/nrtrack/data)
 
 if(NRTRACK_BUILD_TESTS)
   enable_testing()

@@ -10,6 +10,7 @@
 #include <cstring>
 #include <filesystem>
 #include <sstream>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace nrtrack::cli {
@@ -98,6 +99,14 @@ ControllerSetup make_controller(const plugins::Registry& registry, const std::st
                                 const std::string& config_path,
                                 const std::vector<std::string>& sets, const VehicleSetup& model) {
   std::string path = config_path;
+  if (!path.empty() && !looks_like_file(path)) {
+    // A bare name is an installed config: --config nr-blimp-hardware.
+    const auto found = config::find_config(NRTRACK_KIND_CONTROLLER, path, "");
+    if (!found)
+      throw Failure("--config '" + path + "': no installed controller config of that name "
+                    "(configs/controllers/) and not a YAML file");
+    path = *found;
+  }
   std::optional<config::ConfigFile> file;
   std::string plugin_name = name;
   if (!path.empty()) {
@@ -181,6 +190,10 @@ void write_file_atomically(const std::string& path, const std::string& text) {
   std::string tmpl = (dir / (target.filename().string() + ".tmp-XXXXXX")).string();
   const int fd = mkstemp(tmpl.data());
   if (fd < 0) throw Failure(path + ": cannot write (" + std::strerror(errno) + ")", kOutputFailed);
+  // mkstemp makes 0600; a file the user asked for gets the usual 0666 & ~umask.
+  const mode_t mask = umask(0);
+  umask(mask);
+  fchmod(fd, 0666 & ~mask);
   FILE* f = fdopen(fd, "wb");
   bool ok = f && std::fwrite(text.data(), 1, text.size(), f) == text.size();
   ok = f && std::fflush(f) == 0 && ok;

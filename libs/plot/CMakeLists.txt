@@ -1,10 +1,14 @@
-# Run figures (SVG, or HTML with inline SVG) for simulate --plot and replay --plot.
+# Run figures (SVG, or HTML with inline SVG) for simulate --plot and replay --plot, and the suite
+# report page (simulate --suite --report).
 add_library(nrtrack_plot STATIC
   src/svg_writer.cpp
   src/axis_ticks.cpp
   src/panel.cpp
+  src/figure_data.cpp
   src/run_figure.cpp
-  src/run_plot.cpp)
+  src/run_plot.cpp
+  src/document_file.cpp
+  src/suite_report.cpp)
 add_library(nrtrack::plot ALIAS nrtrack_plot)
 target_include_directories(nrtrack_plot PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -2,6 +2,7 @@
 // (paper values as defaults) and the state/input description.
 #include "blimp_model.hpp"
 
+#include <nrtrack/sdk/input_limits.hpp>
 #include <nrtrack/sdk/vehicle.hpp>
 
 namespace {
@@ -16,6 +17,10 @@ const double kDamping[] = {0.0125, 0.0125, 0.0480, 0.000862, 0.000862, 0.000862}
 const double kRz[] = {0.05};
 const double kLever[] = {0.245};
 const double kG[] = {9.8};
+// The actuators: +-0.035 N surge/sway, +-0.4 N heave (the widest any of the paper's controllers
+// was allowed: NR's I-CBF bound), +-0.001 N m yaw (paper §V; docs/models.md).
+const double kInputLower[] = {-0.035, -0.035, -0.4, -0.001};
+const double kInputUpper[] = {0.035, 0.035, 0.4, 0.001};
 
 const nrtrack_param_spec kParams[] = {
     {"m_rb", NRTRACK_PARAM_REAL, 1, kMass, 1, 1e-6, 1e3, nullptr, "kg", "rigid-body mass"},
@@ -30,6 +35,10 @@ const nrtrack_param_spec kParams[] = {
     {"thrust_lever", NRTRACK_PARAM_REAL, 1, kLever, 1, -10.0, 10.0, nullptr, "m",
      "moment arm of fx, fy about the CB (the authors use CG->thrust point 0.245)"},
     {"g", NRTRACK_PARAM_REAL, 1, kG, 1, 0.0, 100.0, nullptr, "m/s^2", "gravity"},
+    {"input_lower", NRTRACK_PARAM_REAL, 4, kInputLower, 4, -1e3, 0.0, nullptr, "N, N, N, N m",
+     "actuator limits: the simulated blimp saturates every command here"},
+    {"input_upper", NRTRACK_PARAM_REAL, 4, kInputUpper, 4, 0.0, 1e3, nullptr, "N, N, N, N m",
+     "actuator limits: the simulated blimp saturates every command here"},
 };
 
 const char* const kStateNames[] = {"vx", "vy", "vz", "wx", "wy", "wz",
@@ -47,8 +56,8 @@ const nrtrack_vehicle_info kInfo = {12,           4,           4,         kState
                                     kStateUnits,  kInputNames, kInputUnits, kOutputState,
                                     kOutputIsAngle, kStateLimit, "blimp"};
 
-struct BlimpPlugin : BlimpModel {
-  explicit BlimpPlugin(const nrtrack::sdk::Params& p) : BlimpModel(from(p)) {}
+struct BlimpPlugin : BlimpModel, nrtrack::sdk::InputLimits<4> {
+  explicit BlimpPlugin(const nrtrack::sdk::Params& p) : BlimpModel(from(p)), InputLimits(p) {}
   static BlimpParams from(const nrtrack::sdk::Params& p) {
     BlimpParams b;
     b.m_rb = p.real("m_rb");

@@ -1,6 +1,7 @@
 // quadrotor_plugin.cpp — exports QuadrotorModel as the `quadrotor` vehicle plugin.
 #include "quadrotor_model.hpp"
 
+#include <nrtrack/sdk/input_limits.hpp>
 #include <nrtrack/sdk/vehicle.hpp>
 
 namespace {
@@ -10,11 +11,20 @@ using nrtrack::vehicles::QuadrotorParams;
 
 const double kMass[] = {1.5};
 const double kG[] = {9.806};
+// Thrust 0..27 N (the thrust that PX4's normalised command maps to, as both paper controllers
+// use it) and the body rates PX4 accepts by default (MC_ROLLRATE_MAX, MC_PITCHRATE_MAX 220 deg/s,
+// MC_YAWRATE_MAX 200 deg/s).
+const double kInputLower[] = {0.0, -3.8397, -3.8397, -3.4907};
+const double kInputUpper[] = {27.0, 3.8397, 3.8397, 3.4907};
 
 const nrtrack_param_spec kParams[] = {
     {"mass", NRTRACK_PARAM_REAL, 1, kMass, 1, 1e-3, 1e3, nullptr, "kg",
      "vehicle mass (1.5 SITL iris, 1.75 Holybro X500 V2)"},
     {"g", NRTRACK_PARAM_REAL, 1, kG, 1, 0.0, 100.0, nullptr, "m/s^2", "gravity"},
+    {"input_lower", NRTRACK_PARAM_REAL, 4, kInputLower, 4, -1e3, 0.0, nullptr, "N, rad/s",
+     "actuator limits [thrust p q r]: the simulated quadrotor saturates every command here"},
+    {"input_upper", NRTRACK_PARAM_REAL, 4, kInputUpper, 4, 0.0, 1e4, nullptr, "N, rad/s",
+     "actuator limits [thrust p q r]: the simulated quadrotor saturates every command here"},
 };
 
 const char* const kStateNames[] = {"px", "py", "pz", "vx", "vy", "vz", "phi", "theta", "psi"};
@@ -30,9 +40,9 @@ const nrtrack_vehicle_info kInfo = {9,           4,           4,           kStat
                                     kStateUnits, kInputNames, kInputUnits, kOutputState,
                                     kOutputIsAngle, kStateLimit, "quadrotor"};
 
-struct QuadrotorPlugin : QuadrotorModel {
+struct QuadrotorPlugin : QuadrotorModel, nrtrack::sdk::InputLimits<4> {
   explicit QuadrotorPlugin(const nrtrack::sdk::Params& p)
-      : QuadrotorModel(QuadrotorParams{p.real("mass"), p.real("g")}) {}
+      : QuadrotorModel(QuadrotorParams{p.real("mass"), p.real("g")}), InputLimits(p) {}
 };
 
 }  // namespace

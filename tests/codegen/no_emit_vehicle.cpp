@@ -49,7 +49,8 @@ const nrtrack_vehicle_vtable kVtable = {
     &Adapter::jacobian,
     &Adapter::equilibrium,
     &Adapter::f_ext,
-    &trap};
+    &trap,
+    &Adapter::input_limits};
 
 }  // namespace
 

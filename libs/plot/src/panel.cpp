@@ -13,7 +13,6 @@ namespace {
 
 constexpr double kLeft = 62, kRight = 14, kTop = 28, kBottom = 40;
 constexpr double kFont = 11;
-const char* kLimitColor = "#d62728";
 
 struct Range {
   double lo = std::numeric_limits<double>::infinity();
@@ -40,14 +39,6 @@ AxisScale exact_scale(double lo, double hi) {
   return s;
 }
 
-double text_width(const std::string& s, double size) {
-  // Rough advance of DejaVu Sans: enough to lay out a legend without measuring glyphs.
-  size_t glyphs = 0;
-  for (unsigned char c : s)
-    if ((c & 0xC0) != 0x80) ++glyphs;
-  return 0.6 * size * static_cast<double>(glyphs);
-}
-
 struct LegendEntry {
   std::string label;
   Stroke stroke;
@@ -61,12 +52,32 @@ bool has_finite_point(const Series& s) {
 }
 
 // Only series with something to draw: a log without a reference gets no "reference" entry.
+// Horizontal lines get one entry per distinct label.
 std::vector<LegendEntry> legend_entries(const Panel& p) {
   std::vector<LegendEntry> entries;
   for (const Series& s : p.series)
     if (!s.label.empty() && has_finite_point(s)) entries.push_back({s.label, s.stroke});
-  if (!p.limits.empty()) entries.push_back({"limit", Stroke{kLimitColor, 1.2, "5 3"}});
+  std::vector<std::string> seen;
+  for (const LimitLine& l : p.limits) {
+    if (l.label.empty() || !std::isfinite(l.y) || (p.log_y && !(l.y > 0))) continue;
+    if (std::find(seen.begin(), seen.end(), l.label) != seen.end()) continue;
+    seen.push_back(l.label);
+    Stroke sample = l.stroke;
+    sample.opacity = 1.0;
+    entries.push_back({l.label, sample});
+  }
   return entries;
+}
+
+// Decades covering [lo, hi] (already log10): a tick per decade, every second one past eight.
+AxisScale decade_scale(double lo, double hi) {
+  AxisScale s;
+  s.lo = std::floor(lo + 1e-9);
+  s.hi = std::ceil(hi - 1e-9);
+  if (s.hi - s.lo < 1) s.hi = s.lo + 1;
+  s.step = s.hi - s.lo > 8 ? 2 : 1;
+  for (double t = s.lo; t <= s.hi + 1e-9; t += s.step) s.ticks.push_back(t);
+  return s;
 }
 
 constexpr double kLegendFont = kFont - 1;
@@ -151,12 +162,17 @@ void draw_panel(SvgWriter& svg, const Panel& p, const Box& box, const std::strin
   const double px = box.x + kLeft, py = box.y + kTop;
   const double pw = std::max(box.w - kLeft - kRight, 10.0), ph = std::max(box.h - kTop - kBottom, 10.0);
 
+  // On a log axis every value is drawn as its log10; zero and negative values are gaps.
+  const auto value = [&](double v) {
+    if (!p.log_y) return v;
+    return v > 0 ? std::log10(v) : std::numeric_limits<double>::quiet_NaN();
+  };
   Range rx, ry;
   for (const Series& s : p.series) {
     for (double v : s.x) rx.add(v);
-    for (double v : s.y) ry.add(v);
+    for (double v : s.y) ry.add(value(v));
   }
-  for (const LimitLine& l : p.limits) ry.add(l.y);
+  for (const LimitLine& l : p.limits) ry.add(value(l.y));
 
   svg.rect(box.x, box.y, box.w, box.h, "#ffffff");
   TextStyle title;
@@ -193,7 +209,8 @@ void draw_panel(SvgWriter& svg, const Panel& p, const Box& box, const std::strin
     // get a little headroom and round to whole ticks.
     sx = exact_scale(rx.lo, rx.hi > rx.lo ? rx.hi : rx.lo + 1);
     const double pad = 0.03 * (ry.hi - ry.lo);
-    sy = nice_scale(ry.lo - pad, ry.hi + pad, 5);
+    const double bottom = p.nonnegative && ry.lo >= 0 ? 0.0 : ry.lo - pad;
+    sy = p.log_y ? decade_scale(ry.lo, ry.hi) : nice_scale(bottom, ry.hi + pad, 5);
   }
   const auto to_x = [&](double v) { return px + (v - sx.lo) / (sx.hi - sx.lo) * pw; };
   const auto to_y = [&](double v) { return py + ph - (v - sy.lo) / (sy.hi - sy.lo) * ph; };
@@ -211,11 +228,21 @@ void draw_panel(SvgWriter& svg, const Panel& p, const Box& box, const std::strin
     svg.text(x, py + ph + 15, tick_label(t, sx.step), tick);
   }
   tick.anchor = Anchor::end;
+  if (p.log_y && sy.step == 1 && sy.hi - sy.lo <= 4) {
+    // Minor grid at 2..9 times each decade.
+    const Stroke minor{"#f0f0f0", 1.0};
+    for (double d = sy.lo; d < sy.hi; ++d)
+      for (int m = 2; m <= 9; ++m) {
+        const double y = to_y(d + std::log10(m));
+        svg.line(px, y, px + pw, y, minor);
+      }
+  }
   for (double t : sy.ticks) {
     const double y = to_y(t);
     svg.line(px, y, px + pw, y, grid);
     svg.line(px - 4, y, px, y, Stroke{"#888", 1.0});
-    svg.text(px - 6, y + 3.5, tick_label(t, sy.step), tick);
+    const double decade = std::pow(10.0, t);
+    svg.text(px - 6, y + 3.5, p.log_y ? tick_label(decade, decade) : tick_label(t, sy.step), tick);
   }
   TextStyle axis;
   axis.size = kFont;
@@ -227,14 +254,19 @@ void draw_panel(SvgWriter& svg, const Panel& p, const Box& box, const std::strin
 
   svg.begin_clip(id, px, py, pw, ph);
   for (const LimitLine& l : p.limits) {
-    if (!std::isfinite(l.y)) continue;
-    const double y = to_y(l.y);
-    svg.line(px, y, px + pw, y, Stroke{kLimitColor, 1.2, "5 3", 0.9});
+    const double v = value(l.y);
+    if (!std::isfinite(v)) continue;
+    const double y = to_y(v);
+    svg.line(px, y, px + pw, y, l.stroke);
   }
-  std::vector<double> tx, ty;
+  std::vector<double> tx, ty, logged;
   std::vector<Point> run;
   for (const Series& s : p.series) {
-    thin_series(s.x, s.y, max_points, tx, ty);
+    if (p.log_y) {
+      logged.resize(s.y.size());
+      std::transform(s.y.begin(), s.y.end(), logged.begin(), value);
+    }
+    thin_series(s.x, p.log_y ? logged : s.y, max_points, tx, ty);
     run.clear();
     for (size_t i = 0; i < tx.size(); ++i) {
       if (!std::isfinite(tx[i]) || !std::isfinite(ty[i])) {

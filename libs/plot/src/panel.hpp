@@ -15,16 +15,23 @@ struct Series {
   Stroke stroke;
 };
 
+// A horizontal line across the panel: an input limit (the default: dashed red, legend "limit")
+// or any other reference level (e.g. the control period in a compute panel).
 struct LimitLine {
   double y;
+  std::string label = "limit";  // legend entry; lines with the same label share one entry
+  Stroke stroke{"#d62728", 1.2, "5 3", 0.9};
 };
 
 struct Panel {
   std::string title;
   std::string x_label, y_label;
   std::vector<Series> series;
-  std::vector<LimitLine> limits;  // drawn dashed red, one legend entry "limit"
+  std::vector<LimitLine> limits;  // one legend entry per distinct label
   bool equal_aspect = false;      // one unit is the same length on both axes (projections)
+  bool log_y = false;             // decades on the value axis; values <= 0 are not drawn
+  bool nonnegative = false;       // a value that cannot be negative (an error norm): the axis
+                                  // starts at 0 instead of padding below it
 };
 
 struct Box {

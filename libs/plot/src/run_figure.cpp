@@ -6,7 +6,7 @@
 // per row, with their limits.
 #include "run_figure.hpp"
 
-#include <nrtrack/metrics/paper.hpp>
+#include "figure_data.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -27,38 +27,12 @@ const Stroke kCompute{"#9467bd", 1.1};
 const char* kInputColors[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#9467bd",
                               "#8c564b", "#e377c2", "#7f7f7f", "#17becf"};
 
-std::string metadata(const runlog::RunLog& log, const char* key) {
-  const auto it = log.metadata.find(key);
-  return it == log.metadata.end() ? "" : it->second;
-}
-
-// Units of the usual input names; unknown names get none rather than a wrong one.
-std::string input_unit(const std::string& name) {
-  std::string n = name;
-  std::transform(n.begin(), n.end(), n.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  if (n == "throttle") return "normalised";
-  if (n.rfind("tau", 0) == 0 || n == "mz" || n == "torque") return "N\u00b7m";
-  if (n == "fx" || n == "fy" || n == "fz" || n == "thrust" || n == "f") return "N";
-  if (n.find("rate") != std::string::npos || n == "p" || n == "q" || n == "r") return "rad/s";
-  return "";
-}
-
-std::string with_unit(const std::string& name, const std::string& unit) {
-  return unit.empty() ? name : name + " [" + unit + "]";
-}
-
-std::string number_text(double v, const char* format) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, format, v);
-  return buf;
-}
-
 }  // namespace
 
 RunFigure build_run_figure(const runlog::RunLog& log, const RunPlotOptions& options) {
   runlog::check_shape(log);
   RunFigure fig;
-  const size_t rows = log.rows(), nx = log.state_names.size(), nu = log.input_names.size();
+  const size_t rows = log.rows(), nu = log.input_names.size();
 
   fig.title = options.title;
   if (fig.title.empty()) {
@@ -85,16 +59,8 @@ RunFigure build_run_figure(const runlog::RunLog& log, const RunPlotOptions& opti
   std::vector<double> ref_t(log.t);
   for (double& t : ref_t) t += lead;
 
-  const auto column = [&](int state, double sign) {
-    std::vector<double> v(rows);
-    for (size_t r = 0; r < rows; ++r) v[r] = sign * log.x[r * nx + static_cast<size_t>(state)];
-    return v;
-  };
-  const auto ref_column = [&](int k, double sign) {
-    std::vector<double> v(rows);
-    for (size_t r = 0; r < rows; ++r) v[r] = sign * log.ref[r * 4 + static_cast<size_t>(k)];
-    return v;
-  };
+  const auto column = [&](int state, double sign) { return state_column(log, state, sign); };
+  const auto ref_column = [&](int k, double sign) { return reference_column(log, k, sign); };
 
   if (has_outputs) {
     std::vector<Panel> row1;
@@ -138,20 +104,9 @@ RunFigure build_run_figure(const runlog::RunLog& log, const RunPlotOptions& opti
     err.title = "position error";
     err.x_label = "t [s]";
     err.y_label = "|p \u2212 p_ref| [m]";
-    Series e{"", {}, {}, kError};
-    const std::vector<size_t> pair = lead > 0 ? metrics::lookahead_pairs(log.t, 0, rows, lead)
-                                              : std::vector<size_t>();
-    for (size_t i = 0; i < rows; ++i) {
-      const size_t j = lead > 0 ? pair[i] : i;
-      if (j >= rows) continue;
-      double sum = 0;
-      for (int k = 0; k < 3; ++k) {
-        const double d = log.x[j * nx + static_cast<size_t>(log.output_state[k])] - log.ref[i * 4 + static_cast<size_t>(k)];
-        sum += d * d;
-      }
-      e.x.push_back(log.t[j]);
-      e.y.push_back(std::sqrt(sum));
-    }
+    err.nonnegative = true;
+    TrackingErrors errors = tracking_errors(log, lead);
+    Series e{"", std::move(errors.t), std::move(errors.position), kError};
     err.series.push_back(std::move(e));
     row2.push_back(std::move(err));
     fig.rows.push_back(std::move(row2));
@@ -162,11 +117,7 @@ RunFigure build_run_figure(const runlog::RunLog& log, const RunPlotOptions& opti
   compute.x_label = "t [s]";
   compute.y_label = "solve [ms]";
   Series c{"", {}, {}, kCompute};
-  for (size_t r = 0; r < rows; ++r)
-    if (log.solve_ns[r] >= 0) {
-      c.x.push_back(log.t[r]);
-      c.y.push_back(static_cast<double>(log.solve_ns[r]) * 1e-6);
-    }
+  compute_ms(log, c.x, c.y);
   compute.series.push_back(std::move(c));
   if (has_outputs) fig.rows.back().push_back(std::move(compute));
   else fig.rows.push_back({std::move(compute)});

@@ -1,7 +1,7 @@
 // run_plot.cpp — run_svg, run_html and write_run_plot.
 #include <nrtrack/plot/run_plot.hpp>
-#include <nrtrack/runlog/atomic_file.hpp>
 
+#include "document_file.hpp"
 #include "run_figure.hpp"
 #include "svg_writer.hpp"
 
@@ -69,9 +69,7 @@ void write_run_plot(const runlog::RunLog& log, const std::string& path, const Ru
   } catch (const runlog::LogError& e) {
     throw runlog::LogError("cannot draw plot '" + path + "': " + e.what());
   }
-  runlog::AtomicFile file(path, "plot");
-  file.write(document);
-  file.commit();
+  write_document(path, "plot", document);
 }
 
 }  // namespace nrtrack::plot

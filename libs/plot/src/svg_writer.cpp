@@ -25,6 +25,13 @@ std::string escape_xml(std::string_view text) {
   return out;
 }
 
+double text_width(std::string_view text, double size) {
+  size_t glyphs = 0;
+  for (unsigned char c : text)
+    if ((c & 0xC0) != 0x80) ++glyphs;
+  return 0.6 * size * static_cast<double>(glyphs);
+}
+
 SvgWriter::SvgWriter(double width, double height) {
   out_.reserve(1 << 18);
   out_ += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"";

@@ -57,4 +57,8 @@ class SvgWriter {
 // Text made safe for SVG/HTML content and attribute values.
 std::string escape_xml(std::string_view text);
 
+// Rough advance of `text` (UTF-8) at font `size` in a sans-serif face (DejaVu Sans, the widest
+// of the usual ones): enough to lay out legends and labels without measuring glyphs.
+double text_width(std::string_view text, double size);
+
 }  // namespace nrtrack::plot

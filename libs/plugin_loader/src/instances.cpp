@@ -1,6 +1,7 @@
 // instances.cpp — RAII ownership of plugin-created objects.
 #include <nrtrack/plugin_loader/instances.hpp>
 
+#include <limits>
 #include <utility>
 
 namespace nrtrack::plugins {
@@ -31,6 +32,14 @@ Vehicle& Vehicle::operator=(Vehicle&& o) noexcept {
   }
   return *this;
 }
+bool Vehicle::input_limits(double* lo, double* hi) const {
+  for (int i = 0; i < nu(); ++i) {
+    lo[i] = -std::numeric_limits<double>::infinity();
+    hi[i] = std::numeric_limits<double>::infinity();
+  }
+  return vt_->input_limits && vt_->input_limits(self_, lo, hi) == 0;
+}
+
 Vehicle::~Vehicle() {
   if (self_) vt_->destroy(self_);
 }

@@ -1,7 +1,9 @@
 // simulator.cpp — the closed loop: controller ticks at its own period, the plant integrated by
-// RK4 at a fine step in between, commands applied after latency and delay.
+// RK4 at a fine step in between, commands applied after compute latency and transport delay and
+// saturated at the plant's actuator limits.
 #include <nrtrack/sim/simulator.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -41,6 +43,64 @@ class CommandQueue {
   size_t head_ = 0, size_ = 0;
 };
 
+// Classical RK4 of x' = deriv(x, out) over h, in place, with preallocated scratch.
+class Rk4 {
+ public:
+  explicit Rk4(int n) : k1_(n), k2_(n), k3_(n), k4_(n), xs_(n) {}
+  template <class Deriv>
+  void step(const Deriv& deriv, std::vector<double>& x, double h) {
+    const size_t n = x.size();
+    deriv(x, k1_);
+    for (size_t i = 0; i < n; ++i) xs_[i] = x[i] + 0.5 * h * k1_[i];
+    deriv(xs_, k2_);
+    for (size_t i = 0; i < n; ++i) xs_[i] = x[i] + 0.5 * h * k2_[i];
+    deriv(xs_, k3_);
+    for (size_t i = 0; i < n; ++i) xs_[i] = x[i] + h * k3_[i];
+    deriv(xs_, k4_);
+    for (size_t i = 0; i < n; ++i) x[i] += h / 6.0 * (k1_[i] + 2.0 * k2_[i] + 2.0 * k3_[i] + k4_[i]);
+  }
+
+ private:
+  std::vector<double> k1_, k2_, k3_, k4_, xs_;
+};
+
+// How long each step takes on the emulated computer (Latency::Mode), seeded apart from noise so
+// adding a compute model does not change the noise a run sees.
+class ComputeClock {
+ public:
+  ComputeClock(const Latency& l, uint64_t seed) : l_(l), rng_(seed ^ 0x9e3779b97f4a7c15ull) {
+    if (l.mode == Latency::Mode::kLognormal) {
+      // ln c ~ N(mu, s^2) has mean exp(mu + s^2/2) and variance (exp(s^2) - 1) mean^2.
+      const double s2 = std::log1p((l.std_s * l.std_s) / (l.mean_s * l.mean_s));
+      lognormal_ = std::lognormal_distribution<double>(std::log(l.mean_s) - 0.5 * s2, std::sqrt(s2));
+    }
+  }
+  // The compute time of a step that measured `measured_s` of wall time here.
+  double duration(double measured_s) {
+    switch (l_.mode) {
+      case Latency::Mode::kNone: return 0.0;
+      case Latency::Mode::kFixed: return l_.fixed_s;
+      case Latency::Mode::kMeasured: return measured_s * l_.cpu_scale;
+      case Latency::Mode::kLognormal: return l_.std_s > 0 ? lognormal_(rng_) : l_.mean_s;
+    }
+    return 0.0;
+  }
+  // What a step is expected to take, for delay compensation (the last one when measured).
+  double expected(double last_s) const {
+    switch (l_.mode) {
+      case Latency::Mode::kFixed: return l_.fixed_s;
+      case Latency::Mode::kLognormal: return l_.mean_s;
+      default: return last_s;
+    }
+  }
+  bool emulated() const { return l_.mode != Latency::Mode::kNone; }
+
+ private:
+  const Latency& l_;
+  std::mt19937_64 rng_;
+  std::lognormal_distribution<double> lognormal_;
+};
+
 std::string state_text(const plugins::Vehicle& v, const std::vector<double>& x) {
   std::string s;
   char buf[64];
@@ -61,12 +121,8 @@ int diverged_state(const nrtrack_vehicle_info& info, const std::vector<double>& 
   return -1;
 }
 
-}  // namespace
-
-Result simulate(const plugins::Vehicle& plant, plugins::Controller& controller,
-                const trajectory::Trajectory& reference, const Options& o) {
+void validate(const plugins::Vehicle& plant, double period, const Options& o) {
   const int nx = plant.nx(), nu = plant.nu();
-  const double period = controller.period();
   if (!(period > 0) || !std::isfinite(period))
     throw std::runtime_error("controller period must be positive");
   if (!(o.plant_step_s > 0) || o.plant_step_s > period)
@@ -78,15 +134,55 @@ Result simulate(const plugins::Vehicle& plant, plugins::Controller& controller,
     throw std::runtime_error("initial state needs " + std::to_string(nx) + " values");
   if (!o.u0.empty() && static_cast<int>(o.u0.size()) != nu)
     throw std::runtime_error("initial input needs " + std::to_string(nu) + " values");
-  if (o.input_delay_s < 0 || o.latency.fixed_s < 0 || o.latency.cpu_scale <= 0)
+  const auto& l = o.latency;
+  if (o.input_delay_s < 0 || l.fixed_s < 0 || !(l.cpu_scale > 0))
     throw std::runtime_error("delays must be non-negative and the CPU scale positive");
+  if (l.mode == Latency::Mode::kLognormal && (!(l.mean_s > 0) || !(l.std_s >= 0)))
+    throw std::runtime_error("a compute-time distribution needs a positive mean and std >= 0");
+  if (l.delay_compensation) {
+    if (l.architecture != Latency::Architecture::kDecoupled)
+      throw std::runtime_error("delay compensation goes with the decoupled architecture");
+    if (!l.prediction_model || l.prediction_model->nx() != nx || l.prediction_model->nu() != nu)
+      throw std::runtime_error("delay compensation needs the controller's model of the plant");
+  }
+}
 
+// Limits shown in the log: the narrower of the controller's and the plant's, per input.
+void log_limits(const plugins::Controller& controller, const std::vector<double>& plant_lo,
+                const std::vector<double>& plant_hi, runlog::RunLog& log) {
+  const size_t nu = plant_lo.size();
+  log.input_lo.resize(nu);
+  log.input_hi.resize(nu);
+  controller.input_limits(log.input_lo.data(), log.input_hi.data());
+  for (size_t i = 0; i < nu; ++i) {
+    log.input_lo[i] = std::max(log.input_lo[i], plant_lo[i]);
+    log.input_hi[i] = std::min(log.input_hi[i], plant_hi[i]);
+  }
+}
+
+bool beyond_limits(const runlog::RunLog& log, const std::vector<double>& u) {
+  for (size_t i = 0; i < u.size(); ++i)
+    if (u[i] <= log.input_lo[i] + 1e-9 * std::max(1.0, std::fabs(log.input_lo[i])) ||
+        u[i] >= log.input_hi[i] - 1e-9 * std::max(1.0, std::fabs(log.input_hi[i])))
+      return true;
+  return false;
+}
+
+}  // namespace
+
+Result simulate(const plugins::Vehicle& plant, plugins::Controller& controller,
+                const trajectory::Trajectory& reference, const Options& o) {
+  const double period = controller.period();
+  validate(plant, period, o);
+  const int nx = plant.nx(), nu = plant.nu();
   const double t_end = o.duration_s > 0 ? o.duration_s : reference.duration();
   const nrtrack_reference ref = as_reference(reference);
   const auto& info = plant.info();
+  const auto& lat = o.latency;
+  const bool decoupled = lat.architecture == Latency::Architecture::kDecoupled;
 
   // Initial condition: at rest on the reference's first point unless given.
-  std::vector<double> x(nx), u(nu), u_cmd(nu), y(nx), xdot(nx);
+  std::vector<double> x(nx), u(nu), u_cmd(nu), y(nx), x_pred(nx);
   {
     double r0[trajectory::kOutputs];
     reference.sample(0.0, r0, nullptr, nullptr);
@@ -95,7 +191,14 @@ Result simulate(const plugins::Vehicle& plant, plugins::Controller& controller,
     if (!o.u0.empty()) u = o.u0;
   }
   u_cmd = u;
+  std::vector<double> plant_lo(nu), plant_hi(nu);
+  plant.input_limits(plant_lo.data(), plant_hi.data());
+  auto saturate = [&](std::vector<double>& v) {
+    for (int i = 0; i < nu; ++i) v[i] = std::clamp(v[i], plant_lo[i], plant_hi[i]);
+  };
+  saturate(u);
 
+  // Disturbances: measurement noise, constant wind and Ornstein-Uhlenbeck gusts.
   std::mt19937_64 rng(o.seed);
   std::normal_distribution<double> normal(0.0, 1.0);
   const bool disturbed = o.gust_std_n > 0 || o.wind_force_n[0] != 0 || o.wind_force_n[1] != 0 ||
@@ -103,30 +206,13 @@ Result simulate(const plugins::Vehicle& plant, plugins::Controller& controller,
   if (disturbed && !plant.model().vt->f_ext)
     throw std::runtime_error("vehicle '" + plant.name() + "' does not support wind forces");
   std::array<double, 3> gust{};
-
-  Result res;
-  auto& log = res.log;
-  log.state_names.assign(info.state_names, info.state_names + nx);
-  log.input_names.assign(info.input_names, info.input_names + nu);
-  log.output_state.assign(info.output_state, info.output_state + info.ny);
-  log.input_lo.resize(nu);
-  log.input_hi.resize(nu);
-  controller.input_limits(log.input_lo.data(), log.input_hi.data());
-  const size_t ticks = static_cast<size_t>(std::floor(t_end / period + 1e-9)) + 1;
-  log.reserve(ticks);
-
+  const double gust_decay = std::exp(-o.plant_step_s / o.gust_tau_s);
+  const double gust_kick = o.gust_std_n * std::sqrt(1.0 - gust_decay * gust_decay);
   auto measure = [&] {
     for (int i = 0; i < nx; ++i)
       y[i] = x[i] + (o.noise_std.empty() ? 0.0 : o.noise_std[i] * normal(rng));
   };
-  measure();
-  controller.reset(0.0, y.data(), u.data());
-
-  // Pending commands: at most one per tick within delay + one period of latency overlap.
-  CommandQueue queue(nu, static_cast<size_t>(std::ceil(o.input_delay_s / period)) + 4);
-  double busy_until = -1.0;  // the controller is still computing until then
-  std::vector<double> k1(nx), k2(nx), k3(nx), k4(nx), xs(nx);
-  auto deriv = [&](const std::vector<double>& xv, std::vector<double>& out) {
+  auto plant_deriv = [&](const std::vector<double>& xv, std::vector<double>& out) {
     if (disturbed) {
       const double fw[3] = {o.wind_force_n[0] + gust[0], o.wind_force_n[1] + gust[1],
                             o.wind_force_n[2] + gust[2]};
@@ -135,8 +221,61 @@ Result simulate(const plugins::Vehicle& plant, plugins::Controller& controller,
       plant.f(xv.data(), u.data(), out.data());
     }
   };
-  const double gust_decay = std::exp(-o.plant_step_s / o.gust_tau_s);
-  const double gust_kick = o.gust_std_n * std::sqrt(1.0 - gust_decay * gust_decay);
+  auto model_deriv = [&](const std::vector<double>& xv, std::vector<double>& out) {
+    lat.prediction_model->f(xv.data(), u.data(), out.data());
+  };
+
+  Result res;
+  auto& log = res.log;
+  log.state_names.assign(info.state_names, info.state_names + nx);
+  log.input_names.assign(info.input_names, info.input_names + nu);
+  log.output_state.assign(info.output_state, info.output_state + info.ny);
+  log_limits(controller, plant_lo, plant_hi, log);
+  const size_t ticks = static_cast<size_t>(std::floor(t_end / period + 1e-9)) + 1;
+  log.reserve(ticks);
+
+  measure();
+  controller.reset(0.0, y.data(), u.data());
+
+  // Pending commands: at most one per tick within delay + latency overlap.
+  CommandQueue queue(nu, static_cast<size_t>(std::ceil(o.input_delay_s / period)) + 4);
+  ComputeClock clock(lat, o.seed);
+  Rk4 plant_rk4(nx), model_rk4(nx);
+  double busy_until = -1.0;  // the controller is still computing until then
+  double last_compute_s = 0.0;
+
+  // Starts a step at tick time t from the measurement; returns false when it failed.
+  auto control_step = [&](double t, int64_t& solve_ns, std::string& error) {
+    double t_step = t;
+    const double* state = y.data();
+    double publish_wait = 0.0;  // decoupled: ticks until the command goes out
+    if (decoupled) {
+      publish_wait = std::max(1.0, std::ceil(clock.expected(last_compute_s) / period - 1e-9));
+      if (lat.delay_compensation) {
+        // Predict the state at the publish tick with the controller's own model.
+        x_pred = y;
+        const double horizon = publish_wait * period;
+        const int n = std::max(1, static_cast<int>(std::ceil(horizon / o.plant_step_s - 1e-9)));
+        for (int i = 0; i < n; ++i) model_rk4.step(model_deriv, x_pred, horizon / n);
+        t_step = t + horizon;
+        state = x_pred.data();
+      }
+    }
+    const auto start = std::chrono::steady_clock::now();
+    const bool ok = controller.step(t_step, state, ref, u_cmd.data(), &error);
+    const auto wall_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                             std::chrono::steady_clock::now() - start).count();
+    if (!ok) return false;
+    const double compute_s = clock.duration(1e-9 * static_cast<double>(wall_ns));
+    last_compute_s = compute_s;
+    solve_ns = clock.emulated() ? static_cast<int64_t>(std::llround(compute_s * 1e9)) : wall_ns;
+    busy_until = t + compute_s;
+    double t_apply = t + compute_s;
+    if (decoupled)  // published at the first tick after the step finished
+      t_apply = t + std::max(1.0, std::ceil(compute_s / period - 1e-9)) * period;
+    queue.push(t_apply + o.input_delay_s, u_cmd.data());
+    return true;
+  };
 
   double next_progress = 0.0;
   std::string step_error;
@@ -150,24 +289,13 @@ Result simulate(const plugins::Vehicle& plant, plugins::Controller& controller,
     uint32_t flags = 0;
     int64_t solve_ns = -1;
     if (t + 1e-12 >= busy_until) {
-      const auto start = std::chrono::steady_clock::now();
-      const bool ok = controller.step(t, y.data(), ref, u_cmd.data(), &step_error);
-      const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
-                          std::chrono::steady_clock::now() - start)
-                          .count();
-      if (!ok) {
+      if (!control_step(t, solve_ns, step_error)) {
         res.diverged = true;
         res.message = "controller failed at t = " + std::to_string(t) + " s: " + step_error;
         res.t_end = t;
         break;
       }
-      solve_ns = ns;
       flags |= runlog::kControllerTick;
-      double latency = 0.0;
-      if (o.latency.mode == Latency::Mode::kFixed) latency = o.latency.fixed_s;
-      else if (o.latency.mode == Latency::Mode::kMeasured) latency = 1e-9 * ns * o.latency.cpu_scale;
-      busy_until = t + latency;
-      queue.push(t + latency + o.input_delay_s, u_cmd.data());
     } else {
       flags |= runlog::kDeadlineMiss;  // still computing the previous command
       ++res.deadline_misses;
@@ -182,10 +310,7 @@ Result simulate(const plugins::Vehicle& plant, plugins::Controller& controller,
     log.u.insert(log.u.end(), u_cmd.begin(), u_cmd.end());
     log.ref.insert(log.ref.end(), r, r + trajectory::kOutputs);
     log.solve_ns.push_back(solve_ns);
-    for (int i = 0; i < nu; ++i)
-      if (u_cmd[i] <= log.input_lo[i] + 1e-9 * std::max(1.0, std::fabs(log.input_lo[i])) ||
-          u_cmd[i] >= log.input_hi[i] - 1e-9 * std::max(1.0, std::fabs(log.input_hi[i])))
-        flags |= runlog::kSaturated;
+    if (beyond_limits(log, u_cmd)) flags |= runlog::kSaturated;
     log.flags.push_back(flags);
     res.t_end = t;
     if (k + 1 == ticks) break;
@@ -195,15 +320,9 @@ Result simulate(const plugins::Vehicle& plant, plugins::Controller& controller,
     double ts = t;
     while (ts < t_next - 1e-12) {
       queue.release(ts, u.data());
+      saturate(u);
       const double h = std::min(o.plant_step_s, t_next - ts);
-      deriv(x, k1);
-      for (int i = 0; i < nx; ++i) xs[i] = x[i] + 0.5 * h * k1[i];
-      deriv(xs, k2);
-      for (int i = 0; i < nx; ++i) xs[i] = x[i] + 0.5 * h * k2[i];
-      deriv(xs, k3);
-      for (int i = 0; i < nx; ++i) xs[i] = x[i] + h * k3[i];
-      deriv(xs, k4);
-      for (int i = 0; i < nx; ++i) x[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+      plant_rk4.step(plant_deriv, x, h);
       ts += h;
       if (o.gust_std_n > 0)
         for (auto& g : gust) g = gust_decay * g + gust_kick * normal(rng);

@@ -131,6 +131,9 @@ typedef struct nrtrack_vehicle_vtable {
   int (*emit_c)(void* self, const nrtrack_codegen_request* request,
                 void (*write)(void* ctx, const char* text, size_t length), void* ctx,
                 nrtrack_error* err);
+  /* The actuators' limits (nu each; +-INFINITY where none): `simulate` saturates every command
+   * the plant receives at these, whatever a controller asks for. May be NULL (no limits). */
+  int (*input_limits)(void* self, double* lo, double* hi);
 } nrtrack_vehicle_vtable;
 
 /* One vehicle instance, as handed to a controller. */

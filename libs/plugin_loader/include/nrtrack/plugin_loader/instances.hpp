@@ -33,6 +33,9 @@ class Vehicle {
   void equilibrium(const double* y, double* x, double* u) const {
     vt_->equilibrium(self_, y, x, u);
   }
+  // The actuators' limits (nu each); +-infinity where the vehicle states none. False when the
+  // plugin has no limits at all (older plugins, or none declared).
+  bool input_limits(double* lo, double* hi) const;
 
  private:
   std::string name_;

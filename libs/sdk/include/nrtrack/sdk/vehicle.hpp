@@ -6,6 +6,8 @@
 //   template <class S> void f(const S* x, const S* u, S* xdot) const;   // the one definition
 //   void equilibrium(const double* y, double* x, double* u) const;
 //   void f_ext(const double* x, const double* u, const double* force_world, double* xdot) const;
+// and optionally
+//   void input_limits(double* lo, double* hi) const;   // the actuators' limits (plant saturation)
 // and NRTRACK_VEHICLE_PLUGIN(Model, "name", "version", "description", info, params) exports it.
 // f<double> is the simulation model; f<Dual<K>> gives exact Jacobian-vector products and
 // f<codegen::Sym> the generated C (`nrtrack codegen`, docs/codegen.md). These instantiations
@@ -132,6 +134,18 @@ struct VehicleAdapter {
     });
   }
 
+  template <class M, class = void>
+  struct HasLimits : std::false_type {};
+  template <class M>
+  struct HasLimits<M, std::void_t<decltype(std::declval<const M&>().input_limits(
+                          static_cast<double*>(nullptr), static_cast<double*>(nullptr)))>>
+      : std::true_type {};
+  static constexpr bool kHasLimits = HasLimits<Model>::value;
+  static int input_limits(void* self, double* lo, double* hi) {
+    if constexpr (kHasLimits) static_cast<const Model*>(self)->input_limits(lo, hi);
+    return kHasLimits ? 0 : 1;
+  }
+
   static const nrtrack_vehicle_vtable* vtable() {
     static const nrtrack_vehicle_vtable vt{sizeof(nrtrack_vehicle_vtable),
                                            &create,
@@ -141,7 +155,8 @@ struct VehicleAdapter {
                                            &jacobian,
                                            &equilibrium,
                                            &f_ext,
-                                           &emit_c};
+                                           &emit_c,
+                                           kHasLimits ? &input_limits : nullptr};
     return &vt;
   }
 };

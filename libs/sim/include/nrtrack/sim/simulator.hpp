@@ -15,11 +15,29 @@
 
 namespace nrtrack::sim {
 
+// The computer the controller runs on: how long each step takes, and when its command acts.
 struct Latency {
-  enum class Mode { kNone, kFixed, kMeasured };
+  enum class Mode {
+    kNone,       // instantaneous: each command acts at its tick (compute is measured, not applied)
+    kFixed,      // every step takes fixed_s
+    kMeasured,   // the step's measured wall time times cpu_scale (a slower CPU)
+    kLognormal,  // drawn per step (seeded) with mean_s and std_s: a positive distribution with
+                 // exactly that mean and standard deviation
+  };
+  // kBlocking: a command acts the moment its step finishes; ticks that come while the step is
+  // still running are missed. kDecoupled (the paper's quadrotor NMPC "compute-and-publish"):
+  // a publisher sends the newest finished command at every tick, so a command acts at the first
+  // tick after its step finishes; with delay_compensation the step starts from the state
+  // predicted (the controller's own model, input held) to the tick it will be published at.
+  enum class Architecture { kBlocking, kDecoupled };
   Mode mode = Mode::kNone;
-  double fixed_s = 0.0;    // kFixed: every command takes effect this long after its tick
-  double cpu_scale = 1.0;  // kMeasured: measured compute time times this (a slower CPU)
+  double fixed_s = 0.0;
+  double cpu_scale = 1.0;
+  double mean_s = 0.0, std_s = 0.0;
+  Architecture architecture = Architecture::kBlocking;
+  bool delay_compensation = false;
+  // The controller's model, needed by delay_compensation only; must outlive the run.
+  const plugins::Vehicle* prediction_model = nullptr;
 };
 
 struct Options {
@@ -39,7 +57,9 @@ struct Options {
 };
 
 struct Result {
-  runlog::RunLog log;                        // one row per controller tick
+  // One row per controller tick; solve_ns is the compute time the loop used (the emulated one
+  // under a latency mode, else the measured one).
+  runlog::RunLog log;
   bool diverged = false;
   std::string message;                       // why the run stopped early (time and state)
   double t_end = 0.0;
@@ -48,8 +68,9 @@ struct Result {
   std::vector<nrtrack_counter> counters;     // the controller's, at the end
 };
 
-// `plant` is integrated; `controller` was created on its own model (which may differ from the
-// plant: model mismatch). Throws std::runtime_error only for invalid options.
+// `plant` is integrated, its inputs saturated at the plant's actuator limits; `controller` was
+// created on its own model (which may differ from the plant: model mismatch). Throws
+// std::runtime_error only for invalid options.
 Result simulate(const plugins::Vehicle& plant, plugins::Controller& controller,
                 const trajectory::Trajectory& reference, const Options& options);
 

@@ -1,0 +1,125 @@
+// cli_platform.cpp — platform files (see platform.hpp, docs/platforms.md).
+#include "platform.hpp"
+
+#include "resolve.hpp"
+#include "yaml_file.hpp"
+
+#include <cstdio>
+
+namespace nrtrack::cli {
+
+namespace {
+
+ComputeEntry read_entry(const YamlFile& f, const YAML::Node& node,
+                        const std::optional<double>& default_power) {
+  if (!node.IsMap()) throw Failure(f.where(node) + ": a compute entry is a map (controller: ..., model: ...)");
+  f.only_keys(node, {"controller", "vehicle", "trajectory", "model", "fixed_ms", "mean_ms", "std_ms",
+                     "cpu_scale", "architecture", "delay_compensation", "power_w"},
+              "a compute entry");
+  ComputeEntry e;
+  e.where = f.where(node);
+  e.power_w = default_power;
+  auto& l = e.latency;
+  std::string model = "none";
+  for (const auto& kv : node) {
+    const std::string k = kv.first.as<std::string>();
+    const YAML::Node& v = kv.second;
+    if (k == "controller") e.controller = f.text(v, k);
+    else if (k == "vehicle") e.vehicle = f.text(v, k);
+    else if (k == "trajectory") e.trajectory = f.text(v, k);
+    else if (k == "model") model = f.text(v, k);
+    else if (k == "architecture") {
+      const std::string a = f.text(v, k);
+      if (a == "blocking") l.architecture = sim::Latency::Architecture::kBlocking;
+      else if (a == "decoupled") l.architecture = sim::Latency::Architecture::kDecoupled;
+      else f.fail(v, k, "expected blocking or decoupled, got '" + a + "'");
+    } else if (k == "delay_compensation") {
+      l.delay_compensation = f.flag(v, k);
+    } else if (k == "power_w") {
+      const double p = f.number(v, k);
+      if (p < 0) f.fail(v, k, "power must be >= 0 W");
+      e.power_w = p;
+    } else {
+      const double x = f.number(v, k);
+      if (k == "cpu_scale" ? !(x > 0) : x < 0)
+        f.fail(v, k, k == "cpu_scale" ? "must be positive" : "must be >= 0 ms");
+      if (k == "fixed_ms") l.fixed_s = x * 1e-3;
+      else if (k == "mean_ms") l.mean_s = x * 1e-3;
+      else if (k == "std_ms") l.std_s = x * 1e-3;
+      else l.cpu_scale = x;
+    }
+  }
+  const YAML::Node model_node = node["model"] ? node["model"] : node;
+  if (model == "none") l.mode = sim::Latency::Mode::kNone;
+  else if (model == "fixed") l.mode = sim::Latency::Mode::kFixed;
+  else if (model == "measured") l.mode = sim::Latency::Mode::kMeasured;
+  else if (model == "lognormal") l.mode = sim::Latency::Mode::kLognormal;
+  else f.fail(model_node, "model", "expected none, fixed, measured or lognormal, got '" + model + "'");
+  if (l.mode == sim::Latency::Mode::kLognormal && !(l.mean_s > 0))
+    f.fail(model_node, "mean_ms", "the lognormal model needs mean_ms > 0 (and std_ms)");
+  if (l.mode == sim::Latency::Mode::kFixed && !node["fixed_ms"])
+    f.fail(model_node, "fixed_ms", "the fixed model needs fixed_ms");
+  if (l.delay_compensation && l.architecture != sim::Latency::Architecture::kDecoupled)
+    f.fail(node["delay_compensation"], "delay_compensation", "goes with architecture: decoupled");
+  return e;
+}
+
+}  // namespace
+
+const ComputeEntry* Platform::find(const std::string& controller, const std::string& vehicle,
+                                   const std::string& trajectory) const {
+  for (const auto& e : entries)
+    if ((e.controller.empty() || e.controller == controller) &&
+        (e.vehicle.empty() || e.vehicle == vehicle) &&
+        (e.trajectory.empty() || e.trajectory == trajectory))
+      return &e;
+  return nullptr;
+}
+
+Platform load_platform(const std::string& spec) {
+  const bool is_file = spec.find('/') != std::string::npos || spec.ends_with(".yaml") ||
+                       spec.ends_with(".yml");
+  const std::string path = is_file ? spec : find_installed("platforms", spec);
+  if (path.empty())
+    throw Failure("--platform '" + spec + "': no such installed platform (configs/platforms/) "
+                  "and not a YAML file");
+  const YamlFile f = load_yaml_map(path);
+  f.only_keys(f.root, {"name", "description", "power_w", "compute"}, "a platform file");
+  Platform p;
+  p.path = path;
+  p.name = f.root["name"] ? f.text(f.root["name"], "name") : spec;
+  if (f.root["description"]) p.description = f.text(f.root["description"], "description");
+  std::optional<double> power;
+  if (const auto n = f.root["power_w"]) {
+    power = f.number(n, "power_w");
+    if (*power < 0) f.fail(n, "power_w", "power must be >= 0 W");
+  }
+  const YAML::Node list = f.root["compute"];
+  if (!list || !list.IsSequence() || list.size() == 0)
+    throw Failure(f.where(list ? list : f.root) + ": key 'compute': expected a list of compute "
+                  "entries (controller, vehicle, model, ...)");
+  for (const auto& item : list) p.entries.push_back(read_entry(f, item, power));
+  return p;
+}
+
+std::string describe(const sim::Latency& l) {
+  char buf[160];
+  switch (l.mode) {
+    case sim::Latency::Mode::kNone: std::snprintf(buf, sizeof buf, "instantaneous"); break;
+    case sim::Latency::Mode::kFixed: std::snprintf(buf, sizeof buf, "fixed %.4g ms", l.fixed_s * 1e3); break;
+    case sim::Latency::Mode::kMeasured:
+      std::snprintf(buf, sizeof buf, "measured here x %.4g", l.cpu_scale);
+      break;
+    case sim::Latency::Mode::kLognormal:
+      std::snprintf(buf, sizeof buf, "lognormal %.4g +- %.4g ms", l.mean_s * 1e3, l.std_s * 1e3);
+      break;
+  }
+  std::string s = buf;
+  if (l.mode != sim::Latency::Mode::kNone)
+    s += l.architecture == sim::Latency::Architecture::kDecoupled
+             ? (l.delay_compensation ? ", decoupled with delay compensation" : ", decoupled")
+             : ", blocking";
+  return s;
+}
+
+}  // namespace nrtrack::cli

@@ -1,0 +1,306 @@
+// cli_simulate_run.cpp — one simulate run: options to instances, the closed loop, statistics and
+// the JSON summary (see simulate_run.hpp).
+#include "simulate_run.hpp"
+
+#include "metrics_json.hpp"
+#include "resolve.hpp"
+#include "yaml_file.hpp"
+
+#include <nrtrack/sim/simulator.hpp>
+
+#include <cmath>
+#include <cstdio>
+
+namespace nrtrack::cli {
+
+namespace {
+
+// Binds a suite-file / command-line key to a member of SimulateOptions, once.
+struct OptionField {
+  const char* key;
+  std::string SimulateOptions::*text = nullptr;
+  double SimulateOptions::*number = nullptr;
+  uint64_t SimulateOptions::*integer = nullptr;
+  std::vector<std::string> SimulateOptions::*texts = nullptr;
+};
+
+const std::vector<OptionField>& option_fields() {
+  using O = SimulateOptions;
+  static const std::vector<OptionField> fields = {
+      {"vehicle", &O::vehicle},          {"controller", &O::controller},
+      {"config", &O::config},            {"set", nullptr, nullptr, nullptr, &O::sets},
+      {"vehicle-set", nullptr, nullptr, nullptr, &O::vehicle_sets},
+      {"plant", &O::plant},              {"plant-set", nullptr, nullptr, nullptr, &O::plant_sets},
+      {"trajectory", &O::trajectory},    {"speed", nullptr, &O::speed},
+      {"cushion", nullptr, &O::cushion}, {"duration", nullptr, &O::duration},
+      {"plant-step", nullptr, &O::plant_step_ms},
+      {"seed", nullptr, nullptr, &O::seed},
+      {"noise", &O::noise},              {"wind", &O::wind},
+      {"gust", nullptr, &O::gust},       {"gust-tau", nullptr, &O::gust_tau},
+      {"input-delay", nullptr, &O::input_delay_ms},
+      {"latency", &O::latency},          {"cpu-scale", nullptr, &O::cpu_scale},
+      {"x0", &O::x0},                    {"u0", &O::u0},
+  };
+  return fields;
+}
+
+const OptionField* field_of(const std::string& key) {
+  for (const auto& f : option_fields())
+    if (key == f.key) return &f;
+  return nullptr;
+}
+
+sim::Options sim_options(const SimulateOptions& o, int nx, int nu) {
+  sim::Options s;
+  if (!(o.plant_step_ms > 0)) throw Failure("--plant-step must be positive");
+  s.plant_step_s = o.plant_step_ms * 1e-3;
+  s.duration_s = o.duration;
+  s.seed = o.seed;
+  if (!o.noise.empty()) {
+    auto v = parse_numbers(o.noise, 0, "--noise");
+    if (v.size() == 1) v.assign(nx, v[0]);
+    if (static_cast<int>(v.size()) != nx)
+      throw Failure("--noise: give 1 or " + std::to_string(nx) + " standard deviations");
+    for (double d : v)
+      if (d < 0) throw Failure("--noise: standard deviations must be non-negative");
+    s.noise_std = v;
+  }
+  if (!o.wind.empty()) {
+    const auto w = parse_numbers(o.wind, 3, "--wind");
+    s.wind_force_n = {w[0], w[1], w[2]};
+  }
+  if (o.gust < 0 || !(o.gust_tau > 0)) throw Failure("--gust must be >= 0 and --gust-tau > 0");
+  s.gust_std_n = o.gust;
+  s.gust_tau_s = o.gust_tau;
+  if (o.input_delay_ms < 0) throw Failure("--input-delay must be non-negative");
+  s.input_delay_s = o.input_delay_ms * 1e-3;
+  if (!o.latency.empty()) {
+    if (o.latency == "measured") {
+      s.latency.mode = sim::Latency::Mode::kMeasured;
+    } else {
+      const double ms = parse_numbers(o.latency, 1, "--latency")[0];
+      if (ms < 0) throw Failure("--latency must be non-negative milliseconds or 'measured'");
+      s.latency.mode = sim::Latency::Mode::kFixed;
+      s.latency.fixed_s = ms * 1e-3;
+    }
+  }
+  if (!(o.cpu_scale > 0)) throw Failure("--cpu-scale must be positive");
+  s.latency.cpu_scale = o.cpu_scale;
+  if (!o.x0.empty()) s.x0 = parse_numbers(o.x0, nx, "--x0");
+  if (!o.u0.empty()) s.u0 = parse_numbers(o.u0, nu, "--u0");
+  return s;
+}
+
+void write_energy(JsonWriter& j, const runlog::RunLog& log, const ComputeEntry* entry) {
+  j.key("energy").begin_object().field("estimate", true);
+  if (!entry || !entry->power_w) {
+    j.key("per_step_uj_mean").null().key("per_step_uj_std").null();
+    j.field("reason", entry ? "the platform gives no power figure" : "no --platform given");
+    j.end_object();
+    return;
+  }
+  // The CPU drawing power_w for as long as each step computes: an estimate, not a measurement.
+  std::vector<double> uj;
+  for (auto ns : log.solve_ns)
+    if (ns >= 0) uj.push_back(*entry->power_w * 1e-3 * static_cast<double>(ns));
+  const auto s = metrics::compute(uj, 0.0);
+  if (s.samples == 0) {
+    j.key("per_step_uj_mean").null().key("per_step_uj_std").null();
+    j.field("reason", "no controller step ran");
+  } else {
+    j.field("per_step_uj_mean", s.mean_us).field("per_step_uj_std", s.std_us);
+  }
+  j.field("power_w", *entry->power_w).end_object();
+}
+
+}  // namespace
+
+const std::vector<std::string>& simulate_option_keys() {
+  static const std::vector<std::string> keys = [] {
+    std::vector<std::string> k;
+    for (const auto& f : option_fields()) k.push_back(f.key);
+    return k;
+  }();
+  return keys;
+}
+
+void set_simulate_option(SimulateOptions& o, const std::string& key, const YAML::Node& value,
+                         const std::string& where) {
+  const OptionField* f = field_of(key);
+  if (!f) {
+    std::string known;
+    for (const auto& k : simulate_option_keys()) known += (known.empty() ? "" : ", ") + k;
+    throw Failure(where + ": key '" + key + "': not a simulate option (known: " + known + ")");
+  }
+  std::vector<std::string> items;
+  if (value.IsScalar()) {
+    items.push_back(value.Scalar());
+  } else if (value.IsSequence()) {
+    for (const auto& v : value) {
+      if (!v.IsScalar()) throw Failure(where + ": key '" + key + "': expected a list of values");
+      items.push_back(v.Scalar());
+    }
+  } else {
+    throw Failure(where + ": key '" + key + "': expected a value or a list");
+  }
+  if (f->texts) {
+    o.*(f->texts) = items;
+    return;
+  }
+  std::string joined;
+  for (const auto& i : items) joined += (joined.empty() ? "" : ",") + i;
+  if (f->text) {
+    o.*(f->text) = joined;
+    return;
+  }
+  const auto v = parse_numbers(joined, 1, where + ": key '" + key + "'");
+  if (f->number) {
+    o.*(f->number) = v[0];
+  } else {
+    if (!(v[0] >= 0) || v[0] != std::floor(v[0]) || v[0] > 1.8e19)
+      throw Failure(where + ": key '" + key + "': expected a non-negative whole number");
+    o.*(f->integer) = static_cast<uint64_t>(v[0]);
+  }
+}
+
+void copy_simulate_option(SimulateOptions& to, const SimulateOptions& from, const std::string& key) {
+  const OptionField* f = field_of(key);
+  if (!f) return;
+  if (f->text) to.*(f->text) = from.*(f->text);
+  if (f->number) to.*(f->number) = from.*(f->number);
+  if (f->integer) to.*(f->integer) = from.*(f->integer);
+  if (f->texts) to.*(f->texts) = from.*(f->texts);
+}
+
+RunOutput simulate_run(const SimulateOptions& o, const plugins::Registry& registry,
+                       const Platform* platform, const std::function<void(double, double)>& progress) {
+  auto model = make_vehicle(registry, o.vehicle, o.vehicle_sets);
+  std::optional<VehicleSetup> plant_setup;
+  if (!o.plant.empty() || !o.plant_sets.empty())
+    plant_setup.emplace(make_vehicle(registry, o.plant.empty() ? o.vehicle : o.plant, o.plant_sets));
+  const auto& plant = plant_setup ? plant_setup->vehicle : model.vehicle;
+  if (plant.nx() != model.vehicle.nx() || plant.nu() != model.vehicle.nu())
+    throw Failure("--plant '" + plant.name() + "' has a different state or input size than the "
+                  "controller's model '" + model.vehicle.name() + "'");
+  auto ctrl = make_controller(registry, o.controller, o.config, o.sets, model);
+
+  trajectory::Options topt;
+  if (!(o.speed > 0)) throw Failure("--speed must be positive");
+  topt.speed = o.speed;
+  if (o.cushion >= 0) topt.cushion_s = o.cushion;
+  auto traj = make_trajectory(o.trajectory, model.vehicle.info().trajectory_set, topt);
+
+  auto sopt = sim_options(o, plant.nx(), plant.nu());
+  const ComputeEntry* entry = nullptr;
+  if (platform) {
+    if (!o.latency.empty())
+      throw Failure("--latency and --platform both set the compute model; give one of them");
+    entry = platform->find(ctrl.controller.name(), model.vehicle.name(), traj->name());
+    if (!entry)
+      throw Failure(platform->path + ": no compute entry for controller '" + ctrl.controller.name() +
+                    "' on vehicle '" + model.vehicle.name() + "'");
+    sopt.latency = entry->latency;
+    sopt.latency.prediction_model = &model.vehicle;
+  }
+  sopt.progress = progress;
+  sim::Result res;
+  try {
+    res = sim::simulate(plant, ctrl.controller, *traj, sopt);
+  } catch (const plugins::PluginError& e) {
+    throw Failure(e.what(), kRunFailed);
+  } catch (const std::runtime_error& e) {
+    throw Failure(e.what());
+  }
+
+  RunOutput out;
+  out.period_s = ctrl.controller.period();
+  out.track_begin_s = traj->track_begin();
+  out.track_end_s = traj->track_end();
+  out.diverged = res.diverged;
+  out.message = res.message;
+  for (const auto& e : res.counters) out.events.emplace_back(e.name, e.value);
+  auto& log = res.log;
+  log.metadata["vehicle"] = model.vehicle.name();
+  log.metadata["vehicle_config"] = model.config_path.empty() ? "defaults" : model.config_path;
+  log.metadata["plant"] = plant.name();
+  log.metadata["controller"] = ctrl.controller.name();
+  log.metadata["controller_config"] = ctrl.config_path.empty() ? "defaults" : ctrl.config_path;
+  log.metadata["trajectory"] = traj->name();
+  log.metadata["speed"] = std::to_string(o.speed);
+  log.metadata["seed"] = std::to_string(o.seed);
+  log.metadata["period_s"] = std::to_string(out.period_s);
+  log.metadata["compute_model"] = describe(sopt.latency);
+  if (platform) log.metadata["platform"] = platform->name;
+  log.metadata["nrtrack_version"] = NRTRACK_VERSION;
+
+  out.tracking = metrics::tracking(log, out.track_begin_s, out.track_end_s);
+  out.compute = metrics::compute(metrics::solve_times_us(log), 0.0);
+  out.compute.deadline_misses = res.deadline_misses;
+
+  JsonWriter j;
+  j.begin_object()
+      .field("vehicle", model.vehicle.name())
+      .field("plant", plant.name())
+      .field("controller", ctrl.controller.name())
+      .field("trajectory", traj->name())
+      .field("speed", o.speed)
+      .field("seed", static_cast<unsigned long long>(o.seed))
+      .field("period_s", out.period_s)
+      .field("duration_s", res.t_end)
+      .field("diverged", res.diverged);
+  if (res.diverged) j.field("message", res.message);
+  j.key("metrics").begin_object();
+  write_tracking_fields(j, out.tracking);
+  j.end_object();
+  j.key("compute").begin_object();
+  write_compute_fields(j, out.compute);
+  j.field("source", sopt.latency.mode == sim::Latency::Mode::kNone ? "measured" : "emulated")
+      .field("model", describe(sopt.latency))
+      .end_object();
+  if (platform) j.field("platform", platform->name);
+  else j.key("platform").null();
+  write_energy(j, log, entry);
+  j.key("events").begin_object();
+  for (const auto& e : res.counters) j.field(e.name, e.value);
+  j.end_object().end_object();
+  out.json = j.str();
+  out.log = std::move(log);
+  return out;
+}
+
+void print_run_table(const RunOutput& run) {
+  const auto& m = run.tracking;
+  const auto& c = run.compute;
+  const auto& md = run.log.metadata;
+  auto meta = [&](const char* k) {
+    auto it = md.find(k);
+    return it == md.end() ? std::string() : it->second;
+  };
+  std::printf("nrtrack simulate: %s on %s, trajectory %s\n", meta("controller").c_str(),
+              meta("vehicle").c_str(), meta("trajectory").c_str());
+  const double t_end = run.log.rows() ? run.log.t.back() : 0.0;
+  std::printf("  simulated            %8.2f s, %zu ticks at %.0f Hz%s\n", t_end, run.log.rows(),
+              1.0 / run.period_s, run.diverged ? "  ** STOPPED EARLY **" : "");
+  std::printf("\n  tracking\n");
+  std::printf("    position RMSE      %10.5f m\n", m.rmse_position_m);
+  std::printf("    position RMSE      %10.5f m   (cushions/holds clipped)\n", m.rmse_position_clipped_m);
+  std::printf("    yaw RMSE           %10.5f rad\n", m.rmse_yaw_rad);
+  std::printf("    combined RMSE      %10.5f     (x, y, z, yaw together: the paper's blimp figure)\n",
+              m.rmse_combined);
+  std::printf("    max position error %10.5f m\n", m.max_position_error_m);
+  std::printf("    input saturated    %9.2f %%   of ticks\n", 100.0 * m.saturation_fraction);
+  const bool emulated = meta("compute_model") != "instantaneous";
+  std::printf("\n  controller compute (%s)\n",
+              emulated ? ("emulated: " + meta("compute_model")).c_str() : "wall clock per step");
+  std::printf("    median %.2f us, mean %.2f us, p99 %.2f us, max %.2f us over %zu steps\n",
+              c.median_us, c.mean_us, c.p99_us, c.max_us, c.samples);
+  std::printf("    deadline misses    %zu   (period %.1f ms)\n", c.deadline_misses, run.period_s * 1e3);
+  if (!run.events.empty()) {
+    std::printf("    events             ");
+    for (size_t i = 0; i < run.events.size(); ++i)
+      std::printf("%s%s %g", i ? ", " : "", run.events[i].first.c_str(), run.events[i].second);
+    std::printf("\n");
+  }
+}
+
+}  // namespace nrtrack::cli

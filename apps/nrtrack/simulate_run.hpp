@@ -1,0 +1,75 @@
+// simulate_run.hpp — one `nrtrack simulate` run from its options: the piece that the single
+// command, the suites (suite.hpp) and `tune` share, so a suite's run is exactly the single run.
+#pragma once
+
+#include "platform.hpp"
+#include "subcommand.hpp"
+
+#include <nrtrack/metrics/metrics.hpp>
+#include <nrtrack/plugin_loader/registry.hpp>
+#include <nrtrack/runlog/run_log.hpp>
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace YAML {
+class Node;
+}
+
+namespace nrtrack::cli {
+
+// Everything that shapes one run. The spellings are the command line's (without "--"): a suite
+// file's keys are the same (simulate_option_keys()).
+struct SimulateOptions {
+  std::string vehicle = "blimp";
+  std::string plant;  // empty: the controller's vehicle
+  std::string controller = "nr";
+  std::string config;
+  std::vector<std::string> sets, vehicle_sets, plant_sets;
+  std::string trajectory = "circle_horz";
+  double speed = 1.0;
+  double cushion = -1.0;
+  double duration = -1.0;
+  double plant_step_ms = 1.0;
+  uint64_t seed = 1;
+  std::string noise, wind, x0, u0;
+  double gust = 0.0, gust_tau = 2.0;
+  double input_delay_ms = 0.0;
+  std::string latency;
+  double cpu_scale = 1.0;
+};
+
+// The option keys a suite file may set, in the order --help lists them.
+const std::vector<std::string>& simulate_option_keys();
+// Sets option `key` from a YAML scalar or list (lists of numbers join with commas); `where`
+// ("file:line") prefixes errors. Throws Failure for an unknown key or a bad value.
+void set_simulate_option(SimulateOptions& o, const std::string& key, const YAML::Node& value,
+                         const std::string& where);
+// Copies option `key` from `from` into `to`.
+void copy_simulate_option(SimulateOptions& to, const SimulateOptions& from, const std::string& key);
+
+struct RunOutput {
+  std::string json;        // the `simulate --json` object
+  runlog::RunLog log;      // with the run's metadata
+  metrics::Tracking tracking;
+  metrics::Compute compute;
+  double period_s = 0;
+  double track_begin_s = 0, track_end_s = 0;
+  bool diverged = false;
+  std::string message;     // why the run stopped early
+  std::vector<std::pair<std::string, double>> events;  // the controller's counters at the end
+};
+
+// Flies one run. `platform` (may be null) sets the compute model unless --latency is given;
+// `progress` (may be empty) is called with the simulated and final time. Throws Failure.
+RunOutput simulate_run(const SimulateOptions& options, const plugins::Registry& registry,
+                       const Platform* platform,
+                       const std::function<void(double, double)>& progress = {});
+
+// The table `simulate` prints for one run.
+void print_run_table(const RunOutput& run);
+
+}  // namespace nrtrack::cli
