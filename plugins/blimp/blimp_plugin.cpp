@@ -35,9 +35,9 @@ const nrtrack_param_spec kParams[] = {
     {"thrust_lever", NRTRACK_PARAM_REAL, 1, kLever, 1, -10.0, 10.0, nullptr, "m",
      "moment arm of fx, fy about the CB (the authors use CG->thrust point 0.245)"},
     {"g", NRTRACK_PARAM_REAL, 1, kG, 1, 0.0, 100.0, nullptr, "m/s^2", "gravity"},
-    {"input_lower", NRTRACK_PARAM_REAL, 4, kInputLower, 4, -1e3, 0.0, nullptr, "N, N, N, N m",
+    {"input_lower", NRTRACK_PARAM_REAL, 4, kInputLower, 4, -1e4, 1e4, nullptr, "N, N, N, N m",
      "actuator limits: the simulated blimp saturates every command here"},
-    {"input_upper", NRTRACK_PARAM_REAL, 4, kInputUpper, 4, 0.0, 1e3, nullptr, "N, N, N, N m",
+    {"input_upper", NRTRACK_PARAM_REAL, 4, kInputUpper, 4, -1e4, 1e4, nullptr, "N, N, N, N m",
      "actuator limits: the simulated blimp saturates every command here"},
 };
 

@@ -21,9 +21,9 @@ const nrtrack_param_spec kParams[] = {
     {"mass", NRTRACK_PARAM_REAL, 1, kMass, 1, 1e-3, 1e3, nullptr, "kg",
      "vehicle mass (1.5 SITL iris, 1.75 Holybro X500 V2)"},
     {"g", NRTRACK_PARAM_REAL, 1, kG, 1, 0.0, 100.0, nullptr, "m/s^2", "gravity"},
-    {"input_lower", NRTRACK_PARAM_REAL, 4, kInputLower, 4, -1e3, 0.0, nullptr, "N, rad/s",
+    {"input_lower", NRTRACK_PARAM_REAL, 4, kInputLower, 4, -1e4, 1e4, nullptr, "N, rad/s",
      "actuator limits [thrust p q r]: the simulated quadrotor saturates every command here"},
-    {"input_upper", NRTRACK_PARAM_REAL, 4, kInputUpper, 4, 0.0, 1e4, nullptr, "N, rad/s",
+    {"input_upper", NRTRACK_PARAM_REAL, 4, kInputUpper, 4, -1e4, 1e4, nullptr, "N, rad/s",
      "actuator limits [thrust p q r]: the simulated quadrotor saturates every command here"},
 };
 

@@ -253,12 +253,6 @@ void draw_panel(SvgWriter& svg, const Panel& p, const Box& box, const std::strin
   svg.text(box.x + 13, py + ph / 2, p.y_label, axis);
 
   svg.begin_clip(id, px, py, pw, ph);
-  for (const LimitLine& l : p.limits) {
-    const double v = value(l.y);
-    if (!std::isfinite(v)) continue;
-    const double y = to_y(v);
-    svg.line(px, y, px + pw, y, l.stroke);
-  }
   std::vector<double> tx, ty, logged;
   std::vector<Point> run;
   for (const Series& s : p.series) {
@@ -277,6 +271,13 @@ void draw_panel(SvgWriter& svg, const Panel& p, const Box& box, const std::strin
       run.push_back({to_x(tx[i]), to_y(ty[i])});
     }
     svg.polyline(run, s.stroke);
+  }
+  // Over the data, so a limit or a period stays visible where a noisy signal crosses it.
+  for (const LimitLine& l : p.limits) {
+    const double v = value(l.y);
+    if (!std::isfinite(v)) continue;
+    const double y = to_y(v);
+    svg.line(px, y, px + pw, y, l.stroke);
   }
   svg.end_clip();
   svg.rect(px, py, pw, ph, "none", "#9a9a9a", 1.0);

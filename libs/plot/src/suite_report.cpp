@@ -176,9 +176,12 @@ void append_table(std::string& html, const ReportTable& t) {
 
 constexpr double kBarsWidth = 600;  // natural width; more trajectories make it wider
 
+// A chart that needs more than the natural width takes a whole row: drawn at the section rows'
+// width, so its text comes out the same size as theirs.
 double bars_width(const ReportBars& b) {
   const double group_w = std::max(96.0, 34.0 + 24.0 * static_cast<double>(b.controllers.size()));
-  return std::max(kBarsWidth, 64 + 16 + group_w * static_cast<double>(b.groups.size()));
+  const double needed = 64 + 16 + group_w * static_cast<double>(b.groups.size());
+  return needed <= kBarsWidth ? kBarsWidth : std::max(needed, kRowWidth);
 }
 
 std::string bars_svg(const ReportBars& b, Colors& colors) {
@@ -275,7 +278,7 @@ std::string bars_svg(const ReportBars& b, Colors& colors) {
     axis.color = "#333";
     axis.anchor = Anchor::middle;
     axis.rotate = -90;
-    svg.text(16, py + ph / 2, b.unit.empty() ? b.title : b.unit, axis);
+    if (!b.unit.empty()) svg.text(16, py + ph / 2, b.unit, axis);  // the title names the quantity
   }
 
   TextStyle label;
@@ -441,7 +444,7 @@ std::vector<Panel> time_panels(const std::vector<Drawn>& runs, Colors& colors) {
       l.label = "period " + number_text(s->period_s * 1e3, "%g") + " ms";
       l.stroke = Stroke{kPeriodColor, 1.3, "2 3", 0.9};
     } else {
-      l.label = "period (" + s->label + ")";
+      l.label = s->label + " period";
       l.stroke = Stroke{colors(s->controller), 1.3, "2 3", 0.9};
     }
     compute.limits.push_back(std::move(l));
@@ -592,8 +595,14 @@ void append_section(std::string& html, const ReportSection& section, size_t inde
   }
 
   std::vector<std::string> notes;
-  for (const Drawn& d : runs)
-    if (!d.s->note.empty()) notes.push_back("<li><b>" + escape_xml(d.s->label) + "</b>: " + escape_xml(d.s->note) + "</li>");
+  for (const Drawn& d : runs) {
+    if (d.s->note.empty()) continue;
+    // "NR (sim): diverged ..." when the caller did not already start the note with the label.
+    const std::string& label = d.s->label;
+    const bool labelled = label.empty() || d.s->note.rfind(label, 0) == 0;
+    notes.push_back("<li>" + (labelled ? std::string() : "<b>" + escape_xml(label) + "</b>: ") +
+                    escape_xml(d.s->note) + "</li>");
+  }
   if (shifted_time) notes.push_back("<li>Time axes start at each run\u2019s first logged row.</li>");
   bool any_lead = false;
   for (const Drawn& d : runs) any_lead = any_lead || (d.log && d.s->reference_lead_s > 0);
