@@ -1,14 +1,28 @@
 #!/usr/bin/env bash
-# Installs nrtrack's build dependencies (Debian packages), then configures and builds it in
-# ./build (Release). Safe to run again: it only rebuilds what changed.
-#   scripts/setup.sh                 # dependencies + build
+# Installs nrtrack's Debian packages, then configures and builds it in ./build (Release).
+# Safe to run again: it only rebuilds what changed.
+#   scripts/setup.sh                 # dependencies + nrtrack and its plugins
+#   scripts/setup.sh --tests         # also the test tools (GNU parallel, Chromium) and the tests
 #   BUILD_DIR=out scripts/setup.sh   # another build folder
-#   CMAKE_ARGS="-DNRTRACK_SANITIZE=address,undefined" BUILD_DIR=build-asan scripts/setup.sh
+#   CMAKE_ARGS="-DNRTRACK_SANITIZE=address,undefined" BUILD_DIR=build-asan scripts/setup.sh --tests
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
+tests=0
+for arg in "$@"; do
+  case "$arg" in
+    --tests) tests=1 ;;
+    *) echo "usage: scripts/setup.sh [--tests]" >&2; exit 2 ;;
+  esac
+done
+
 packages=(cmake ninja-build g++ libeigen3-dev libnlopt-cxx-dev libcli11-dev libyaml-cpp-dev
-          libspdlog-dev libgtest-dev libbenchmark-dev nlohmann-json3-dev)
+          libspdlog-dev nlohmann-json3-dev)
+# The tests, and what some of them need: GNU parallel (suite shards), Chromium (the report page).
+# A test whose tool is missing skips with a message naming the package.
+test_packages=(libgtest-dev libbenchmark-dev parallel chromium)
+[ "$tests" -eq 1 ] && packages+=("${test_packages[@]}")
+
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -22,7 +36,16 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 build_dir="${BUILD_DIR:-build}"
+# Without --tests a first configure leaves the tests out (the app and plugins build in a third
+# of the time); an existing build folder keeps its choice.
+test_args=()
+if [ "$tests" -eq 1 ]; then
+  test_args=(-DNRTRACK_BUILD_TESTS=ON -DNRTRACK_BUILD_BENCHMARKS=ON)
+elif [ ! -f "$build_dir/CMakeCache.txt" ]; then
+  test_args=(-DNRTRACK_BUILD_TESTS=OFF -DNRTRACK_BUILD_BENCHMARKS=OFF)
+fi
 # shellcheck disable=SC2086
-cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE="${BUILD_TYPE:-Release}" ${CMAKE_ARGS:-} > /dev/null
+cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE="${BUILD_TYPE:-Release}" "${test_args[@]}" \
+  ${CMAKE_ARGS:-} > /dev/null
 cmake --build "$build_dir" -j"$(nproc)"
 echo "built: $build_dir/bin/nrtrack (plugins in $build_dir/lib/nrtrack/plugins)"

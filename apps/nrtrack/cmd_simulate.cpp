@@ -76,7 +76,7 @@ void run(CommandOptions& o, const Globals& g) {
     throw Failure("--jobs, --shard, --out and --report go with --suite");
   auto registry = open_registry(g);
   std::optional<Platform> platform;
-  if (!o.platform.empty()) platform = load_platform(o.platform);
+  if (!o.platform.empty() && o.platform != "none") platform = load_platform(o.platform);
   const bool show_progress = !o.json && !g.quiet && isatty(STDERR_FILENO);
   std::function<void(double, double)> progress;
   if (show_progress)

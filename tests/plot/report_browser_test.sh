@@ -44,11 +44,14 @@ trap 'rm -rf "$tmp"' EXIT INT TERM
 
 "$sample" "$out/report.html" || fail "report_sample could not write $out/report.html"
 
-# One browser run: a fresh profile, no sandbox (root, containers), no GPU, no network chatter,
-# and a timeout so a hang cannot stall ctest. Extra arguments, then the URL.
+# One browser run: a fresh profile (and home: nothing lands in the user's), no sandbox (root,
+# containers), no GPU, no network chatter, and a timeout so a hang cannot stall ctest. Extra
+# arguments, then the URL.
 run=0
 browse() {
   run=$((run + 1))
+  mkdir -p "$tmp/home-$run"
+  HOME="$tmp/home-$run" XDG_CONFIG_HOME="$tmp/home-$run/.config" XDG_CACHE_HOME="$tmp/home-$run/.cache" \
   timeout -k 10 "$per_run_timeout" "$chromium" --headless=new --no-sandbox --disable-gpu \
     --disable-dev-shm-usage --no-first-run --no-default-browser-check --disable-extensions \
     --disable-background-networking --disable-component-update --disable-sync --hide-scrollbars \

@@ -86,6 +86,11 @@ TEST(RunPlot, TextIsEscaped) {
   const std::string html = run_html(log);
   EXPECT_EQ(html.find("<script>"), std::string::npos);
   EXPECT_NE(html.find("&lt;script&gt;alert(&#39;x&#39;)&lt;/script&gt; &amp; more"), std::string::npos);
+  // A standalone SVG is XML: bytes that are not UTF-8 would make it unreadable.
+  log.metadata["vehicle"] = "blimp\xff\xc3 \u03c8";
+  const std::string svg = run_svg(log);
+  EXPECT_EQ(svg.find('\xff'), std::string::npos);
+  EXPECT_NE(svg.find("blimp\uFFFD\uFFFD \u03c8"), std::string::npos);
 }
 
 TEST(RunPlot, AlternativeInputsAreOverlaid) {

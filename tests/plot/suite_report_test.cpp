@@ -127,10 +127,24 @@ std::string check_numbers(const std::string& html) {
   return "";
 }
 
+bool valid_utf8(const std::string& s) {
+  for (size_t i = 0; i < s.size();) {
+    const unsigned char c = static_cast<unsigned char>(s[i]);
+    const size_t n = c < 0x80 ? 1 : c >= 0xC2 && c <= 0xDF ? 2 : c >= 0xE0 && c <= 0xEF ? 3 : c >= 0xF0 && c <= 0xF4 ? 4 : 0;
+    if (n == 0 || i + n > s.size()) return false;
+    for (size_t k = 1; k < n; ++k)
+      if ((static_cast<unsigned char>(s[i + k]) & 0xC0) != 0x80) return false;
+    if (n == 3 && c == 0xED && static_cast<unsigned char>(s[i + 1]) >= 0xA0) return false;  // surrogate
+    i += n;
+  }
+  return true;
+}
+
 TEST(SuiteReport, PageIsSelfContainedAndWellFormed) {
   const SampleSuite sample;
   const std::string html = suite_report_html(sample.report);
   EXPECT_EQ(html.rfind("<!DOCTYPE html>\n<html lang=\"en\">", 0), 0u);
+  EXPECT_TRUE(valid_utf8(html));
   EXPECT_EQ(check_tags(html), "");
   EXPECT_EQ(check_numbers(html), "");
   const std::string l = lower(html);
@@ -304,7 +318,8 @@ TEST(SuiteReport, BarsAreGroupedAndNaNIsLabelled) {
 TEST(SuiteReport, HostileTextIsEscaped) {
   SampleSuite sample;
   SuiteReport& r = sample.report;
-  const std::string evil = "<script>alert(\"x\")</script></svg></style><img src=x onerror=alert(1)> & \x01\x1f";
+  const std::string evil =
+      "<script>alert(\"x\")</script></svg></style><img src=x onerror=alert(1)> & \x01\x1f \xff\xc0\xaf\xed\xa0\x80 \xe2\x82";
   r.title = evil;
   r.notes.push_back(evil);
   r.tables[0].caption = evil;
@@ -326,6 +341,8 @@ TEST(SuiteReport, HostileTextIsEscaped) {
   const std::string l = lower(html);
   EXPECT_EQ(l.find("<script"), std::string::npos);
   EXPECT_EQ(l.find("<img"), std::string::npos);
+  EXPECT_TRUE(valid_utf8(html));
+  EXPECT_NE(html.find("\uFFFD"), std::string::npos);  // the invalid bytes, replaced
   EXPECT_EQ(html.find('\x01'), std::string::npos);
   EXPECT_EQ(html.find('\x1f'), std::string::npos);
   EXPECT_EQ(check_tags(html), "");

@@ -25,7 +25,7 @@ namespace nrtrack::plot {
 
 namespace {
 
-constexpr size_t kMaxPoints = 1000;  // per series and panel: a panel is at most ~400 px wide
+constexpr size_t kMaxPoints = 800;  // per series and panel: a plot area is at most ~330 px wide
 constexpr double kRowWidth = 1200;   // the viewBox width of a section row
 constexpr double kGap = 6;
 

@@ -2,24 +2,57 @@
 #include "svg_writer.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 
 namespace nrtrack::plot {
 
+namespace {
+// Length of the well-formed UTF-8 sequence at text[i] that XML allows (no surrogates, no
+// U+FFFE/U+FFFF, nothing past U+10FFFF, no overlong forms), or 0.
+size_t utf8_sequence(std::string_view text, size_t i) {
+  const auto byte = [&](size_t k) { return static_cast<unsigned char>(text[k]); };
+  const unsigned char b0 = byte(i);
+  size_t n;
+  uint32_t cp;
+  if (b0 >= 0xC2 && b0 <= 0xDF) n = 2, cp = b0 & 0x1Fu;
+  else if (b0 >= 0xE0 && b0 <= 0xEF) n = 3, cp = b0 & 0x0Fu;
+  else if (b0 >= 0xF0 && b0 <= 0xF4) n = 4, cp = b0 & 0x07u;
+  else return 0;
+  if (i + n > text.size()) return 0;
+  for (size_t k = 1; k < n; ++k) {
+    if ((byte(i + k) & 0xC0) != 0x80) return 0;
+    cp = (cp << 6) | (byte(i + k) & 0x3Fu);
+  }
+  if ((n == 3 && cp < 0x800) || (n == 4 && (cp < 0x10000 || cp > 0x10FFFF))) return 0;
+  if ((cp >= 0xD800 && cp <= 0xDFFF) || cp == 0xFFFE || cp == 0xFFFF) return 0;
+  return n;
+}
+}  // namespace
+
 std::string escape_xml(std::string_view text) {
   std::string out;
   out.reserve(text.size());
-  for (char c : text) {
+  for (size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
     switch (c) {
       case '&': out += "&amp;"; break;
       case '<': out += "&lt;"; break;
       case '>': out += "&gt;"; break;
       case '"': out += "&quot;"; break;
       case '\'': out += "&#39;"; break;
-      default:
-        // Control characters are not allowed in XML 1.0 text; logs may hold anything.
-        if (static_cast<unsigned char>(c) < 0x20 && c != '\n' && c != '\t') out += ' ';
-        else out += c;
+      default: {
+        const unsigned char u = static_cast<unsigned char>(c);
+        if (u < 0x80) {
+          // Control characters are not allowed in XML 1.0 text; logs may hold anything.
+          out += u < 0x20 && c != '\n' && c != '\t' ? ' ' : c;
+        } else if (const size_t n = utf8_sequence(text, i)) {
+          out.append(text.substr(i, n));
+          i += n - 1;
+        } else {
+          out += "\uFFFD";  // a byte that is not (allowed) UTF-8: the replacement character
+        }
+      }
     }
   }
   return out;

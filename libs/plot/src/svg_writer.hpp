@@ -54,7 +54,8 @@ class SvgWriter {
   std::string out_;
 };
 
-// Text made safe for SVG/HTML content and attribute values.
+// Text made safe for SVG/HTML content and attribute values: markup characters escaped, control
+// characters blanked, bytes that are not valid UTF-8 replaced by U+FFFD.
 std::string escape_xml(std::string_view text);
 
 // Rough advance of `text` (UTF-8) at font `size` in a sans-serif face (DejaVu Sans, the widest
