@@ -3,6 +3,7 @@
 
 #include "replay.hpp"
 #include "resolve.hpp"
+#include "parallel_runs.hpp"
 #include "suite_output.hpp"
 #include "yaml_file.hpp"
 
@@ -173,25 +174,6 @@ Suite load_suite(const std::string& spec, const SimulateOptions& cli,
 
 namespace {
 
-struct Shard {
-  size_t index = 1, count = 1;  // 1-based index
-  bool covers(size_t entry) const { return entry % count == index - 1; }
-};
-
-Shard parse_shard(const std::string& text) {
-  Shard s;
-  if (text.empty()) return s;
-  const auto slash = text.find('/');
-  auto whole = [&](const std::string& t, size_t& v) {
-    const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
-    return ec == std::errc() && end == t.data() + t.size();
-  };
-  if (slash == std::string::npos || !whole(text.substr(0, slash), s.index) ||
-      !whole(text.substr(slash + 1), s.count) || s.count < 1 || s.index < 1 || s.index > s.count)
-    throw Failure("--shard '" + text + "': expected I/N with 1 <= I <= N, e.g. --shard 2/4");
-  return s;
-}
-
 // One entry's outcome: the JSON object plus what the report draws.
 struct EntryResult {
   Json json;
@@ -224,54 +206,34 @@ EntryResult replay_flight(const SuiteEntry& e) {
   return r;
 }
 
-// Runs entries[i] for every i in `todo` on `jobs` threads; results in `todo` order.
+// Runs entries[i] for every i in `todo`; results in `todo` order.
 std::vector<EntryResult> run_entries(const Suite& suite, const std::vector<size_t>& todo,
                                      const plugins::Registry& registry, const Platform* platform,
                                      int jobs, bool progress) {
   std::vector<EntryResult> results(todo.size());
-  std::vector<std::optional<Failure>> errors(todo.size());
-  std::atomic<size_t> next{0}, done{0};
-  std::atomic<bool> stop{false};
-  std::mutex print_mutex;
-  auto worker = [&] {
-    for (size_t k; !stop && (k = next++) < todo.size();) {
-      const SuiteEntry& e = suite.entries[todo[k]];
-      try {
-        if (e.kind == SuiteEntry::Kind::kFlight) {
-          results[k] = replay_flight(e);
-        } else {
-          RunOutput out = simulate_run(e.options, registry, platform);
-          results[k].json = Json::parse(out.json);
-          results[k].run = std::move(out);
-        }
-      } catch (const Failure& f) {
-        errors[k] = f;
-        stop = true;
-      } catch (const std::exception& ex) {
-        errors[k] = Failure(ex.what(), kRunFailed);
-        stop = true;
+  auto task = [&](size_t k) {
+    const SuiteEntry& e = suite.entries[todo[k]];
+    try {
+      if (e.kind == SuiteEntry::Kind::kFlight) {
+        results[k] = replay_flight(e);
+      } else {
+        RunOutput out = simulate_run(e.options, registry, platform);
+        results[k].json = Json::parse(out.json);
+        results[k].run = std::move(out);
       }
-      const size_t n = ++done;
-      if (progress) {
-        std::lock_guard lock(print_mutex);
-        std::fprintf(stderr, "\r  suite %s: %zu / %zu done (%s %s)      ", suite.name.c_str(), n,
-                     todo.size(), e.options.controller.c_str(), e.options.trajectory.c_str());
-      }
+    } catch (const Failure& f) {
+      throw Failure(suite.path + ": " + e.options.controller + " on " + e.options.trajectory +
+                        ": " + f.what(),
+                    f.code);
     }
   };
-  const int threads = std::max(1, std::min<int>(jobs, static_cast<int>(todo.size())));
-  std::vector<std::thread> pool;
-  for (int i = 1; i < threads; ++i) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
-  if (progress) std::fprintf(stderr, "\r%70s\r", "");
-  for (size_t k = 0; k < todo.size(); ++k)
-    if (errors[k]) {
-      const SuiteEntry& e = suite.entries[todo[k]];
-      throw Failure(suite.path + ": " + e.options.controller + " on " + e.options.trajectory +
-                        ": " + errors[k]->what(),
-                    errors[k]->code);
-    }
+  std::function<void(size_t, size_t)> show;
+  if (progress)
+    show = [&](size_t done, size_t count) {
+      std::fprintf(stderr, "\r  suite %s: %zu / %zu done      ", suite.name.c_str(), done, count);
+    };
+  run_parallel(todo.size(), jobs, task, show);
+  if (progress) std::fprintf(stderr, "\r%60s\r", "");
   return results;
 }
 
@@ -287,73 +249,15 @@ Json suite_header(const Suite& suite, const std::string& platform) {
   return j;
 }
 
-Json read_json_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Failure(path + ": cannot open");
-  try {
-    return Json::parse(in);
-  } catch (const Json::exception& e) {
-    throw Failure(path + ": not a suite part written by --out (" + std::string(e.what()) + ")");
+// The result as one run prints it: the header, then runs and flights in entry order.
+Json suite_result(Json header, const std::vector<Json>& entries) {
+  header["runs"] = Json::array();
+  header["flights"] = Json::array();
+  for (const auto& e : entries) {
+    if (e.contains("run")) header["runs"].push_back(e["run"]);
+    else header["flights"].push_back(e["flight"]);
   }
-}
-
-// The merged result of part files, as one unsharded run prints it.
-Json merge_parts(const std::vector<std::string>& paths) {
-  Json header;
-  size_t total = 0;
-  std::map<size_t, Json> by_index;
-  for (const auto& p : paths) {
-    Json part = read_json_file(p);
-    if (!part.is_object() || !part.contains("entries") || !part.contains("results"))
-      throw Failure(p + ": not a suite part written by simulate --suite --out");
-    Json h = part;
-    h.erase("entries");
-    h.erase("results");
-    h.erase("shard");
-    if (header.is_null()) {
-      header = h;
-      total = part["entries"].get<size_t>();
-    } else if (h != header || part["entries"].get<size_t>() != total) {
-      throw Failure(p + ": from another suite, platform or suite version than " + paths[0]);
-    }
-    for (auto& r : part["results"]) {
-      const size_t i = r["index"].get<size_t>();
-      if (by_index.count(i)) throw Failure(p + ": entry " + std::to_string(i) + " is in two parts");
-      by_index[i] = r;
-    }
-  }
-  std::string missing;
-  for (size_t i = 0; i < total; ++i)
-    if (!by_index.count(i)) missing += (missing.empty() ? "" : ", ") + std::to_string(i);
-  if (!missing.empty())
-    throw Failure("--merge: the parts lack entries " + missing + " of " + std::to_string(total) +
-                  " (a shard missing?)");
-  Json out = header;
-  out["runs"] = Json::array();
-  out["flights"] = Json::array();
-  for (auto& [i, r] : by_index) {
-    if (r.contains("run")) out["runs"].push_back(r["run"]);
-    else out["flights"].push_back(r["flight"]);
-  }
-  return out;
-}
-
-void check_output(const std::string& path, const std::string& option,
-                  const std::vector<std::string>& inputs) {
-  if (path.empty()) return;
-  std::error_code ec;
-  const fs::path target = fs::weakly_canonical(path, ec);
-  for (const auto& in : inputs) {
-    std::error_code e2;
-    if (fs::equivalent(path, in, e2))
-      throw Failure(option + " " + path + ": is one of the inputs; refusing to overwrite it");
-    (void)target;
-  }
-  if (fs::is_directory(path, ec)) throw Failure(option + " " + path + ": is a folder", kOutputFailed);
-  const fs::path dir = fs::path(path).has_parent_path() ? fs::path(path).parent_path() : fs::path(".");
-  if (!fs::is_directory(dir, ec) || access(dir.c_str(), W_OK) != 0)
-    throw Failure(option + " " + path + ": folder " + dir.string() + " is not writable",
-                  kOutputFailed);
+  return header;
 }
 
 }  // namespace
@@ -364,7 +268,8 @@ void run_suite_command(const SuiteCommand& c, const plugins::Registry* registry)
       throw Failure("--report needs the runs' time series: run the suite itself, not --merge");
     if (!c.out.empty() || !c.shard.empty())
       throw Failure("--merge prints the merged result; --out and --shard do not apply");
-    const Json merged = merge_parts(c.merge);
+    const Merged m = merge_shard_parts(c.merge);
+    const Json merged = suite_result(m.header, m.results);
     if (c.json) std::printf("%s\n", merged.dump().c_str());
     else print_suite_tables(merged);
     return;
@@ -379,10 +284,8 @@ void run_suite_command(const SuiteCommand& c, const plugins::Registry* registry)
   for (const auto& e : suite.entries)
     if (e.kind == SuiteEntry::Kind::kFlight) inputs.push_back(e.log_path);
     else if (!e.options.config.empty()) inputs.push_back(e.options.config);
-  check_output(c.out, "--out", inputs);
-  check_output(c.report, "--report", inputs);
-  if (!c.out.empty() && !c.report.empty() && c.out == c.report)
-    throw Failure("--out and --report name the same file");
+  check_output_path(c.out, "--out", inputs);
+  check_output_path(c.report, "--report", inputs);
 
   std::optional<Platform> platform;
   const std::string platform_spec = !c.platform.empty() ? c.platform : suite.platform;
@@ -391,41 +294,31 @@ void run_suite_command(const SuiteCommand& c, const plugins::Registry* registry)
   std::vector<size_t> todo;
   for (size_t i = 0; i < suite.entries.size(); ++i)
     if (shard.covers(i)) todo.push_back(i);
-  const int jobs = c.jobs > 0 ? c.jobs : std::max(1u, std::thread::hardware_concurrency());
-  spdlog::debug("suite {}: {} of {} entries on {} threads", suite.name, todo.size(),
-                suite.entries.size(), jobs);
-  auto results = run_entries(suite, todo, *registry, platform ? &*platform : nullptr, jobs, c.progress);
+  spdlog::debug("suite {}: {} of {} entries", suite.name, todo.size(), suite.entries.size());
+  auto results = run_entries(suite, todo, *registry, platform ? &*platform : nullptr, c.jobs, c.progress);
+  std::vector<Json> entries;
+  for (auto& r : results) entries.push_back(Json{{r.run ? "run" : "flight", r.json}});
 
-  Json header = suite_header(suite, platform ? platform->name : "");
+  const Json header = suite_header(suite, platform ? platform->name : "");
   if (!c.out.empty()) {
-    Json part = header;
-    part["shard"] = std::to_string(shard.index) + "/" + std::to_string(shard.count);
-    part["entries"] = suite.entries.size();
-    part["results"] = Json::array();
-    for (size_t k = 0; k < todo.size(); ++k) {
-      Json r;
-      r["index"] = todo[k];
-      r[results[k].run ? "run" : "flight"] = results[k].json;
-      part["results"].push_back(std::move(r));
-    }
-    write_file_atomically(c.out, part.dump() + "\n");
-    if (!c.json) std::printf("%s: entries %zu of %zu (shard %s) written to %s\n", suite.name.c_str(),
-                             todo.size(), suite.entries.size(), part["shard"].get<std::string>().c_str(),
-                             c.out.c_str());
+    write_file_atomically(c.out, shard_part(header, shard, suite.entries.size(), todo, entries).dump() + "\n");
+    if (!c.json)
+      std::printf("%s: entries %zu of %zu (shard %s) written to %s\n", suite.name.c_str(),
+                  todo.size(), suite.entries.size(), shard.text().c_str(), c.out.c_str());
     return;
   }
-  Json all = header;
-  all["runs"] = Json::array();
-  all["flights"] = Json::array();
-  for (auto& r : results) all[r.run ? "runs" : "flights"].push_back(r.json);
+  const Json all = suite_result(header, entries);
   if (c.json) std::printf("%s\n", all.dump().c_str());
   else print_suite_tables(all);
   if (!c.report.empty()) {
     std::vector<ReportInput> inputs_for_report;
-    for (auto& r : results)
-      inputs_for_report.push_back({&r.json, r.run ? &r.run->log : &r.flight_aligned,
+    size_t run_i = 0, flight_i = 0;
+    for (auto& r : results) {
+      const Json* entry = r.run ? &all["runs"][run_i++] : &all["flights"][flight_i++];
+      inputs_for_report.push_back({entry, r.run ? &r.run->log : &r.flight_aligned,
                                    r.run ? r.run->period_s : (r.flight ? r.flight->period_s : 0.0),
                                    !r.run});
+    }
     write_suite_report_file(all, inputs_for_report, suite.description, c.report);
   }
 }

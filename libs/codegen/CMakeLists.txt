@@ -4,6 +4,7 @@ add_library(nrtrack_codegen STATIC
   src/code_names.cpp
   src/model_code.cpp
   src/nr_settings.cpp
+  src/parameter_lines.cpp
   src/nr_header.cpp
   src/nr_source.cpp
   src/example_main.cpp

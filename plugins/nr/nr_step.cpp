@@ -3,10 +3,21 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace nrtrack::nr {
 
 void NrController::step(double t, const double* x, const sdk::Reference& ref, double* u) {
+  // 0. A NaN or an infinity in the measurement would silently poison the prediction and the
+  //    command; refuse it before anything changes (the host sees a failed step).
+  for (int i = 0; i < vehicle_.nx(); ++i)
+    if (!std::isfinite(x[i])) {
+      const char* const* names = vehicle_.info().state_names;
+      throw std::runtime_error("nr: the measured state is not finite (" +
+                               (names ? std::string(names[i]) : "x[" + std::to_string(i) + "]") +
+                               " = " + std::to_string(x[i]) + "); the held input is kept");
+    }
+
   // 1-2. Predict y(t+T) with the held input (ZOH), and dy/du (+ dy/dx f with the rate term),
   //      exactly through the integrator.
   predictor_->predict(x, u_.data(), prediction_);

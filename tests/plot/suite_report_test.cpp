@@ -180,7 +180,7 @@ TEST(SuiteReport, EverySectionHasItsPanels) {
     const std::string& s = secs[i];
     EXPECT_NE(s.find("id=\"run-" + std::to_string(i + 1) + "\""), std::string::npos);
     for (const char* title : {">top view (x\u2013y)<", ">side view (x\u2013height)<", ">front view (y\u2013height)<",
-                              ">position error<", ">yaw error (wrapped)<", ">compute time per step<", ">t [s]<",
+                              ">position error<", ">yaw error (wrapped)<", ">compute per step<", ">t [s]<",
                               ">x [m]<", ">height \u2212z [m]<", ">solve time [ms]<", ">yaw \u2212 yaw_ref [rad]<"})
       EXPECT_GE(count(s, title), 1u) << title;
     // Rows of panels, each its own scalable figure (path, errors, inputs four to a row: the
@@ -234,6 +234,20 @@ TEST(SuiteReport, SeriesKeepTheirControllersColourAndFlightsAreDashed) {
   // The custom controller gets the first palette colour, here and in no other section.
   const std::string broken = sections(suite_report_html(sample.report))[2];
   EXPECT_NE(broken.find("stroke=\"#9467bd\""), std::string::npos);
+}
+
+TEST(SuiteReport, DistinctPeriodsAreLabelledPerController) {
+  runlog::RunLog a = testing::blimp_circle(testing::Tracking{}, 2), b = a;
+  SuiteReport r;
+  r.sections.push_back({"periods", {{"nr", "NR (sim)", &a, false, 0.025, ""}, {"nmpc", "NMPC (sim)", &b, false, 0.04, ""},
+                                    {"nr", "NR (flight)", &b, true, 0.025, ""}}});
+  const std::string html = suite_report_html(r);
+  EXPECT_NE(html.find(">NR 25 ms<"), std::string::npos);
+  EXPECT_NE(html.find(">NMPC 40 ms<"), std::string::npos);
+  EXPECT_EQ(html.find(">period "), std::string::npos);
+  // Drawn in the runs' colours, dotted.
+  EXPECT_NE(html.find("stroke=\"#1f77b4\" stroke-width=\"1.30\" stroke-dasharray=\"2 3\""), std::string::npos);
+  EXPECT_NE(html.find("stroke=\"#ff7f0e\" stroke-width=\"1.30\" stroke-dasharray=\"2 3\""), std::string::npos);
 }
 
 TEST(SuiteReport, TablesBoldTheBestCells) {

@@ -190,8 +190,8 @@ std::string bars_svg(const ReportBars& b, Colors& colors) {
     return g < b.values.size() && c < b.values[g].size() ? b.values[g][c]
                                                          : std::numeric_limits<double>::quiet_NaN();
   };
-  const bool drawable_log = b.log_scale;
-  const auto drawable = [&](double v) { return std::isfinite(v) && (!drawable_log || v > 0); };
+  // NaN (and, on a log axis, zero or less) has no bar: it is labelled "n/a".
+  const auto drawable = [&](double v) { return std::isfinite(v) && (!b.log_scale || v > 0); };
 
   constexpr double kLeft = 64, kRight = 16, kBottom = 50, kFont = 11;
   const double width = bars_width(b);
@@ -414,7 +414,7 @@ std::vector<Panel> time_panels(const std::vector<Drawn>& runs, Colors& colors) {
   yaw.x_label = "t [s]";
   yaw.y_label = "yaw \u2212 yaw_ref [rad]";
   Panel compute;
-  compute.title = "compute time per step";
+  compute.title = "compute per step";  // short: the period legend shares its line
   compute.x_label = "t [s]";
   compute.y_label = "solve time [ms]";
   compute.log_y = true;
@@ -437,15 +437,20 @@ std::vector<Panel> time_panels(const std::vector<Drawn>& runs, Colors& colors) {
         std::none_of(periods.begin(), periods.end(), [&](const ReportSeries* s) { return s->period_s == d.s->period_s; }))
       periods.push_back(d.s);
   }
-  // One period: a neutral line. Several: each in the colour of its first run, labelled.
+  // One period: a neutral line, "period 10 ms". Several: each in the colour of its first run,
+  // "NR 25 ms", "NMPC 50 ms" (short, so the legend fits beside the title).
   for (const ReportSeries* s : periods) {
     LimitLine l{s->period_s * 1e3};
+    const std::string ms = number_text(s->period_s * 1e3, "%.3g") + " ms";
     if (periods.size() == 1) {
-      l.label = "period " + number_text(s->period_s * 1e3, "%g") + " ms";
+      l.label = "period " + ms;
       l.stroke = Stroke{kPeriodColor, 1.3, "2 3", 0.9};
     } else {
-      l.label = s->label + " period";
-      l.stroke = Stroke{colors(s->controller), 1.3, "2 3", 0.9};
+      std::string name = controller_key(s->controller);
+      std::transform(name.begin(), name.end(), name.begin(), [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
+      l.label = (name.empty() ? s->label : name) + " " + ms;
+      l.stroke = series_stroke(colors, *s, 1.3);
+      l.stroke.dash = "2 3";
     }
     compute.limits.push_back(std::move(l));
   }

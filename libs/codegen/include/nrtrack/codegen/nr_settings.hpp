@@ -18,8 +18,12 @@
 namespace nrtrack::codegen {
 
 struct NrSettings {
-  std::string source;   // where the values came from, for the generated comment
+  // Where the values came from, for the generated comments: a file's name without its folder
+  // (the same input gives the same bytes on every machine) and any --set overrides.
+  std::string source;
   std::string vehicle;  // the vehicle's name, for the generated comment
+  // "key = values unit" per parameter (parameter_lines), recorded in <prefix>nr.h.
+  std::vector<std::string> vehicle_parameters, controller_parameters;
 
   // The vehicle.
   int nx = 0, nu = 0, ny = 0;

@@ -1,0 +1,136 @@
+// cli_parallel_runs.cpp — see parallel_runs.hpp.
+#include "parallel_runs.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <charconv>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <thread>
+#include <unistd.h>
+
+namespace nrtrack::cli {
+
+namespace fs = std::filesystem;
+
+void run_parallel(size_t count, int jobs, const std::function<void(size_t)>& task,
+                  const std::function<void(size_t, size_t)>& progress) {
+  std::vector<std::optional<Failure>> errors(count);
+  std::atomic<size_t> next{0}, done{0};
+  std::atomic<bool> stop{false};
+  std::mutex progress_mutex;
+  auto worker = [&] {
+    for (size_t k; !stop && (k = next++) < count;) {
+      try {
+        task(k);
+      } catch (const Failure& f) {
+        errors[k] = f;
+        stop = true;
+      } catch (const std::exception& e) {
+        errors[k] = Failure(e.what(), kRunFailed);
+        stop = true;
+      }
+      const size_t n = ++done;
+      if (progress) {
+        std::lock_guard lock(progress_mutex);
+        progress(n, count);
+      }
+    }
+  };
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int threads = std::max(1, std::min<int>(jobs > 0 ? jobs : cores, static_cast<int>(count)));
+  std::vector<std::thread> pool;
+  for (int i = 1; i < threads; ++i) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  for (auto& e : errors)
+    if (e) throw *e;
+}
+
+Shard parse_shard(const std::string& text) {
+  Shard s;
+  if (text.empty()) return s;
+  const auto slash = text.find('/');
+  auto whole = [](const std::string& t, size_t& v) {
+    const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+    return !t.empty() && ec == std::errc() && end == t.data() + t.size();
+  };
+  if (slash == std::string::npos || !whole(text.substr(0, slash), s.index) ||
+      !whole(text.substr(slash + 1), s.count) || s.count < 1 || s.index < 1 || s.index > s.count)
+    throw Failure("--shard '" + text + "': expected I/N with 1 <= I <= N, e.g. --shard 2/4");
+  return s;
+}
+
+Json shard_part(const Json& header, const Shard& shard, size_t entries,
+                const std::vector<size_t>& indices, const std::vector<Json>& results) {
+  Json part;
+  part["header"] = header;
+  part["shard"] = shard.text();
+  part["entries"] = entries;
+  part["results"] = Json::array();
+  for (size_t k = 0; k < indices.size(); ++k)
+    part["results"].push_back({{"index", indices[k]}, {"result", results[k]}});
+  return part;
+}
+
+Merged merge_shard_parts(const std::vector<std::string>& paths) {
+  Merged m;
+  size_t total = 0;
+  std::map<size_t, Json> by_index;
+  for (const auto& p : paths) {
+    std::ifstream in(p, std::ios::binary);
+    if (!in) throw Failure(p + ": cannot open");
+    Json part;
+    try {
+      part = Json::parse(in);
+    } catch (const Json::exception&) {
+      throw Failure(p + ": not a part file written by --shard ... --out (not JSON)");
+    }
+    if (!part.is_object() || !part.contains("header") || !part["entries"].is_number_unsigned() ||
+        !part["results"].is_array())
+      throw Failure(p + ": not a part file written by --shard ... --out");
+    if (m.header.is_null()) {
+      m.header = part["header"];
+      total = part["entries"].get<size_t>();
+    } else if (part["header"] != m.header || part["entries"].get<size_t>() != total) {
+      throw Failure(p + ": from another job (other suite, grid, platform or options) than " + paths[0]);
+    }
+    for (auto& r : part["results"]) {
+      if (!r.contains("index") || !r["index"].is_number_unsigned() || !r.contains("result"))
+        throw Failure(p + ": a result without its index");
+      const size_t i = r["index"].get<size_t>();
+      if (i >= total) throw Failure(p + ": entry " + std::to_string(i) + " beyond the " +
+                                    std::to_string(total) + " of the job");
+      if (by_index.count(i)) throw Failure(p + ": entry " + std::to_string(i) + " is in two parts");
+      by_index[i] = r["result"];
+    }
+  }
+  std::string missing;
+  size_t shown = 0;
+  for (size_t i = 0; i < total; ++i)
+    if (!by_index.count(i) && shown++ < 20) missing += (missing.empty() ? "" : ", ") + std::to_string(i);
+  if (!missing.empty())
+    throw Failure("--merge: the parts lack entries " + missing + (shown > 20 ? ", ..." : "") +
+                  " of " + std::to_string(total) + " (a shard missing?)");
+  for (auto& [i, r] : by_index) m.results.push_back(std::move(r));
+  return m;
+}
+
+void check_output_path(const std::string& path, const std::string& option,
+                       const std::vector<std::string>& inputs) {
+  if (path.empty()) return;
+  std::error_code ec;
+  for (const auto& in : inputs)
+    if (!in.empty() && fs::equivalent(path, in, ec))
+      throw Failure(option + " " + path + ": is one of the inputs; refusing to overwrite it");
+  if (fs::is_directory(path, ec)) throw Failure(option + " " + path + ": is a folder", kOutputFailed);
+  const fs::path dir = fs::path(path).has_parent_path() ? fs::path(path).parent_path() : fs::path(".");
+  if (!fs::is_directory(dir, ec) || access(dir.c_str(), W_OK) != 0)
+    throw Failure(option + " " + path + ": folder " + dir.string() + " is not writable",
+                  kOutputFailed);
+}
+
+}  // namespace nrtrack::cli

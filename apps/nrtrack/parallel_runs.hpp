@@ -1,0 +1,50 @@
+// parallel_runs.hpp — many independent runs on a pool of threads (suites, tune sweeps), and the
+// shards that spread them over machines. Results come back in task order whatever the thread
+// count, so a result never depends on --jobs.
+#pragma once
+
+#include "subcommand.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace nrtrack::cli {
+
+using Json = nlohmann::ordered_json;
+
+// Calls task(i) for i in [0, count) on `jobs` threads (0: all cores). The first Failure (by
+// task index) is rethrown after every thread stopped; after a failure no new task starts.
+// `progress(done, count)` (may be empty) is called under a lock after each task.
+void run_parallel(size_t count, int jobs, const std::function<void(size_t)>& task,
+                  const std::function<void(size_t, size_t)>& progress = {});
+
+// --shard I/N: entries I-1, I-1+N, ... of a list (I from 1 to N).
+struct Shard {
+  size_t index = 1, count = 1;
+  bool covers(size_t entry) const { return entry % count == index - 1; }
+  std::string text() const { return std::to_string(index) + "/" + std::to_string(count); }
+};
+// "" is the whole list; throws Failure for anything but I/N with 1 <= I <= N.
+Shard parse_shard(const std::string& text);
+
+// A shard's file: `header` (what every part of one job shares) plus its results by entry index.
+Json shard_part(const Json& header, const Shard& shard, size_t entries,
+                const std::vector<size_t>& indices, const std::vector<Json>& results);
+
+// Reads part files and returns their shared header and every entry's result in index order;
+// refuses parts of different jobs, overlaps and missing entries (naming them).
+struct Merged {
+  Json header;
+  std::vector<Json> results;
+};
+Merged merge_shard_parts(const std::vector<std::string>& paths);
+
+// Checks an output path before any work: its folder must be writable (else exit 3) and it must
+// not be one of `inputs` (exit 2: nrtrack never overwrites an input).
+void check_output_path(const std::string& path, const std::string& option,
+                       const std::vector<std::string>& inputs);
+
+}  // namespace nrtrack::cli
