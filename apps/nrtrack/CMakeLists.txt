@@ -1,7 +1,7 @@
 # The nrtrack binary: main.cpp plus one cmd_*.cpp per subcommand (each registers itself).
 file(GLOB _commands CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cli_*.cpp)
 add_executable(nrtrack main.cpp ${_commands})
-target_link_libraries(nrtrack PRIVATE CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json yaml-cpp
+target_link_libraries(nrtrack PRIVATE CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json yaml-cpp NLopt::nlopt
                       Threads::Threads)
 foreach(lib IN ITEMS nrtrack_plugin_loader nrtrack_config nrtrack_trajectory nrtrack_metrics
                      nrtrack_runlog nrtrack_sim nrtrack_flightlog nrtrack_ulog nrtrack_plot nrtrack_codegen)

@@ -8,8 +8,10 @@
 
 #include <nrtrack/sim/simulator.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 
 namespace nrtrack::cli {
 
@@ -161,6 +163,72 @@ void set_simulate_option(SimulateOptions& o, const std::string& key, const YAML:
       throw Failure(where + ": key '" + key + "': expected a non-negative whole number");
     o.*(f->integer) = static_cast<uint64_t>(v[0]);
   }
+}
+
+std::map<std::string, CLI::Option*> add_run_options(CLI::App* cmd, SimulateOptions& r,
+                                                    const std::vector<std::string>& skip) {
+  // A run option: also a suite-file key (docs/suites.md), so remember it by that key.
+  std::map<std::string, CLI::Option*> options;
+  // Options in `skip` go to a scratch app that is thrown away, so the calls below stay one list.
+  CLI::App scratch;
+  auto add = [&](const std::string& key, auto& member, const std::string& help,
+                 const std::string& alias = "") {
+    if (std::find(skip.begin(), skip.end(), key) != skip.end())
+      return scratch.add_option("--" + key, member, help);
+    CLI::Option* opt = cmd->add_option("--" + key + alias, member, help);
+    options[key] = opt;
+    return opt;
+  };
+  add("vehicle", r.vehicle,
+      "Vehicle the controller models: a plugin name, an installed config name "
+      "(quadrotor_hw) or a YAML file")->capture_default_str();
+  add("controller", r.controller, "Controller plugin (nr, nmpc, fbl, ...)")->capture_default_str();
+  add("config", r.config,
+      "Controller config: an installed name (nr-blimp-hardware) or a YAML file (default: the "
+      "installed configs/controllers/<controller>-<vehicle>.yaml)")->type_name("NAME|FILE");
+  add("set", r.sets, "Override a controller parameter, e.g. --set alpha=20,20,20,10")
+      ->type_name("KEY=VALUE");
+  add("vehicle-set", r.vehicle_sets, "Override a vehicle model parameter, e.g. mass=1.6")
+      ->type_name("KEY=VALUE");
+  add("plant", r.plant,
+      "Simulate a different vehicle than the controller's model (model mismatch): name or YAML")
+      ->type_name("VEHICLE");
+  add("plant-set", r.plant_sets, "Override a parameter of the simulated plant only")
+      ->type_name("KEY=VALUE");
+  add("trajectory", r.trajectory,
+      "Reference: a name of the vehicle's set (see --list), set/name, or a YAML/CSV file", ",-t")
+      ->capture_default_str();
+  add("speed", r.speed, "Trajectory speed factor (2 = the papers' 2x variants)")
+      ->capture_default_str();
+  add("cushion", r.cushion, "Hover before and after the quadrotor trajectories, s "
+      "(default: the set's, 8 s)")->type_name("S");
+  add("duration", r.duration, "Simulated time, s (default: the trajectory's length)")
+      ->type_name("S");
+  add("plant-step", r.plant_step_ms, "Plant RK4 step, ms")->capture_default_str();
+  add("seed", r.seed, "Seed for noise, gusts and platform compute times (same seed, same run)")
+      ->capture_default_str();
+  add("noise", r.noise,
+      "Measurement noise standard deviation, one value for all states or one per state, in the "
+      "states' units")->type_name("SIGMA[,...]");
+  add("wind", r.wind, "Constant wind force on the vehicle, world frame (NED), N")
+      ->type_name("FX,FY,FZ");
+  add("gust", r.gust, "Gust force standard deviation per axis, N (Ornstein-Uhlenbeck)")
+      ->capture_default_str();
+  add("gust-tau", r.gust_tau, "Gust correlation time, s")->capture_default_str();
+  add("input-delay", r.input_delay_ms, "Transport delay of every command, ms")
+      ->capture_default_str();
+  add("latency", r.latency,
+      "Real-time emulation: FIXED_MS applies each command that long after its tick; "
+      "'measured' uses the controller's measured compute time (times --cpu-scale). "
+      "A controller still busy at a tick misses it and the last command stays.")
+      ->type_name("FIXED_MS|measured");
+  add("cpu-scale", r.cpu_scale,
+      "With --latency measured: how many times slower the target CPU is than this one")
+      ->capture_default_str();
+  add("x0", r.x0, "Initial state (default: at rest on the reference's first point)")
+      ->type_name("X1,...");
+  add("u0", r.u0, "Initial input (default: the vehicle's equilibrium input)")->type_name("U1,...");
+  return options;
 }
 
 void copy_simulate_option(SimulateOptions& to, const SimulateOptions& from, const std::string& key) {

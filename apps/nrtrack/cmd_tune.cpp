@@ -1,167 +1,473 @@
-// cmd_tune.cpp — `nrtrack tune alpha`: sweep NR's speed-up factor alpha, keeping the ratios
-// between its channels, and report the tracking error against it (the paper's sensitivity
-// study). Diverging runs are reported, not fatal.
-#include "json_writer.hpp"
+// cmd_tune.cpp — `nrtrack tune alpha|lookahead|map|merge`: sweep NR's speed-up alpha (all
+// channels or one), its lookahead T, or both on a grid; classify every point; find the stable
+// interval, the plateau and the best point; or search alpha (and T) with NLopt (--optimize) and
+// write the configuration found (docs/tune.md).
 #include "resolve.hpp"
+#include "tune.hpp"
+#include "tune_output.hpp"
 
-#include <nrtrack/metrics/metrics.hpp>
-#include <nrtrack/sim/simulator.hpp>
-
+#include <nlopt.hpp>
 #include <spdlog/spdlog.h>
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <iostream>
 #include <unistd.h>
 
-namespace nrtrack::cli {
+namespace nrtrack::cli::tune {
 namespace {
 
-struct TuneOptions {
-  std::string vehicle = "quadrotor";
-  std::string controller = "nr";
-  std::string config;
-  std::vector<std::string> sets;
-  std::string trajectory = "circle_horz";
-  double speed = 1.0;
-  double from = 0.25, to = 4.0;
-  int points = 9;
+struct Command {
+  std::string kind;  // alpha, lookahead, map
+  SimulateOptions run;
+  std::map<std::string, CLI::Option*> run_options;
+  std::vector<std::string> trajectories{"circle_horz"};
+  double from = 0, to = 0, t_from = 0, t_to = 0;
+  int points = 0, t_points = 0;
   bool linear = false;
-  uint64_t seed = 1;
-  std::string noise;
-  bool json = false;
-  std::string csv;
+  std::string channel = "all";
+  std::string objective = "rmse_position_clipped_m";
+  int seeds = 1;
+  std::string platform;
+  int jobs = 0;
+  std::string shard, out;
+  Outputs outputs;
+  // --optimize
+  bool optimize = false, with_lookahead = false, matrix = false;
+  std::string algorithm = "bobyqa";
+  int max_evals = 80;
+  std::string write;
+  std::vector<std::string> merge;  // tune merge
 };
 
-struct TunePoint {
-  double scale;
+std::vector<double> grid(double from, double to, int n, bool linear, const std::string& what) {
+  if (!(from > 0) || !(to > from) || !std::isfinite(to))
+    throw Failure(what + ": need 0 < --from < --to (finite)");
+  if (n < 2 || n > 10000) throw Failure(what + ": --points must be 2 to 10000");
+  std::vector<double> v(n);
+  for (int i = 0; i < n; ++i) {
+    const double f = static_cast<double>(i) / (n - 1);
+    v[i] = linear ? from + f * (to - from) : from * std::pow(to / from, f);
+  }
+  return v;
+}
+
+// What the base config says, and the names of its alpha channels.
+struct Base {
   std::vector<double> alpha;
-  bool diverged;
-  double t_end;
-  metrics::Tracking m;
+  double lookahead_s = 0;
+  std::vector<std::string> channels;
+  std::string config_path;
 };
 
-void run(const TuneOptions& o, const Globals& g) {
-  if (!(o.from > 0) || !(o.to > o.from) || o.points < 2)
-    throw Failure("tune alpha: need 0 < --from < --to and --points >= 2");
+Base read_base(const Command& c, const plugins::Registry& registry) {
+  auto model = make_vehicle(registry, c.run.vehicle, c.run.vehicle_sets);
+  auto ctrl = make_controller(registry, c.run.controller, c.run.config, c.run.sets, model);
+  Base b;
+  b.config_path = ctrl.config_path;
+  b.alpha = ctrl.params.get("alpha");
+  const auto lookahead = ctrl.params.get("lookahead_s");
+  const auto alpha_on = ctrl.params.get("alpha_on");
+  if (b.alpha.empty() || lookahead.empty() || alpha_on.empty())
+    throw Failure("tune: controller '" + c.run.controller + "' has no alpha/lookahead_s/alpha_on "
+                  "parameters (tune is for nr and plugins with the same keys)");
+  if (!ctrl.params.get("alpha_matrix").empty())
+    throw Failure("tune: the config sets alpha_matrix; tune scales the alpha vector (use "
+                  "--optimize --matrix to search a matrix)");
+  b.lookahead_s = lookahead[0];
+  const auto& info = model.vehicle.info();
+  if (alpha_on[0] == 0)
+    for (int i = 0; i < info.ny; ++i) b.channels.push_back(info.state_names[info.output_state[i]]);
+  else
+    for (int i = 0; i < info.nu; ++i) b.channels.push_back(info.input_names[i]);
+  if (b.alpha.size() == 1) b.alpha.assign(b.channels.size(), b.alpha[0]);
+  return b;
+}
+
+// --channel all|NAME|INDEX (1-based) -> the channel indices scaled.
+std::vector<size_t> channels(const std::string& spec, const Base& b) {
+  std::vector<size_t> all(b.alpha.size());
+  for (size_t i = 0; i < all.size(); ++i) all[i] = i;
+  if (spec == "all") return all;
+  for (size_t i = 0; i < b.channels.size(); ++i)
+    if (spec == b.channels[i]) return {i};
+  size_t k = 0;
+  const auto [end, ec] = std::from_chars(spec.data(), spec.data() + spec.size(), k);
+  if (ec == std::errc() && end == spec.data() + spec.size() && k >= 1 && k <= b.alpha.size())
+    return {k - 1};
+  std::string names;
+  for (const auto& n : b.channels) names += (names.empty() ? "" : ", ") + n;
+  throw Failure("--channel '" + spec + "': expected all, a channel name (" + names +
+                ") or an index 1-" + std::to_string(b.alpha.size()));
+}
+
+std::vector<Point> make_grid(const Command& c, const Base& b) {
+  const auto scaled = channels(c.channel, b);
+  auto alpha_at = [&](double s) {
+    std::vector<double> a = b.alpha;
+    for (size_t i : scaled) a[i] *= s;
+    return a;
+  };
+  std::vector<Point> pts;
+  const double a_from = c.from > 0 ? c.from : 0.25, a_to = c.to > 0 ? c.to : 4.0;
+  const int a_n = c.points > 0 ? c.points : 9;
+  if (c.kind == "alpha") {
+    for (double s : grid(a_from, a_to, a_n, c.linear, "tune alpha"))
+      pts.push_back({s, alpha_at(s), {}, b.lookahead_s});
+  } else if (c.kind == "lookahead") {
+    const double f = c.from > 0 ? c.from : b.lookahead_s / 4, t = c.to > 0 ? c.to : 4 * b.lookahead_s;
+    for (double T : grid(f, t, c.points > 0 ? c.points : 9, c.linear, "tune lookahead"))
+      pts.push_back({1.0, b.alpha, {}, T});
+  } else {
+    const double f = c.t_from > 0 ? c.t_from : b.lookahead_s / 4;
+    const double t = c.t_to > 0 ? c.t_to : 4 * b.lookahead_s;
+    for (double T : grid(f, t, c.t_points > 0 ? c.t_points : 5, c.linear, "tune map (lookahead)"))
+      for (double s : grid(a_from, a_to, a_n, c.linear, "tune map (alpha)"))
+        pts.push_back({s, alpha_at(s), {}, T});
+  }
+  return pts;
+}
+
+Job make_job(const Command& c, const Platform* platform) {
+  if (c.trajectories.empty()) throw Failure("tune: give at least one --trajectory");
+  if (c.seeds < 1 || c.seeds > 1000) throw Failure("--seeds must be 1 to 1000");
+  Job job;
+  job.base = c.run;
+  job.trajectories = c.trajectories;
+  for (int i = 0; i < c.seeds; ++i) job.seeds.push_back(c.run.seed + static_cast<uint64_t>(i));
+  job.platform = platform;
+  job.objective = c.objective;
+  return job;
+}
+
+// What every part of one sweep shares, and what the output needs besides the points.
+Json header(const Command& c, const Base& b, const std::vector<Point>& pts) {
+  Json h;
+  h["kind"] = c.kind;
+  h["vehicle"] = c.run.vehicle;
+  h["controller"] = c.run.controller;
+  h["config"] = b.config_path.empty() ? Json() : Json(b.config_path);
+  h["trajectories"] = c.trajectories;
+  h["seeds"] = c.seeds;
+  h["seed"] = c.run.seed;
+  h["objective"] = c.objective;
+  h["platform"] = c.platform.empty() ? Json() : Json(c.platform);
+  h["base_alpha"] = b.alpha;
+  h["base_lookahead_s"] = b.lookahead_s;
+  h["alpha_channels"] = b.channels;
+  h["channel"] = c.channel;
+  Json opts = Json::object();
+  for (const auto& [key, opt] : c.run_options)
+    if (opt->count() > 0 && key != "controller" && key != "vehicle") {
+      Json v = Json::array();
+      for (const auto& r : opt->results()) v.push_back(r);
+      opts[key] = v;
+    }
+  h["options"] = opts;
+  Json grid = Json::array();
+  for (const auto& p : pts) grid.push_back({p.scale, p.lookahead_s});
+  h["grid"] = grid;
+  return h;
+}
+
+// --optimize: NLopt over log(alpha) (and log T), or the matrix entries, minimising the mean
+// objective; a point that is not stable is infeasible (a penalty above any stable value).
+Json optimize(const Command& c, const Base& b, const Job& job, const plugins::Registry& registry,
+              bool progress) {
+  if (c.channel != "all") throw Failure("--optimize searches every channel; give no --channel");
+  const size_t n = b.alpha.size();
+  const double lo = c.from > 0 ? c.from : 0.1, hi = c.to > 0 ? c.to : 10.0;
+  if (!(lo < 1.0 && hi > 1.0))
+    throw Failure("--optimize: --from and --to bound alpha as multiples of the config's: need "
+                  "--from < 1 < --to");
+  const double t_lo = c.t_from > 0 ? c.t_from : b.lookahead_s / 4;
+  const double t_hi = c.t_to > 0 ? c.t_to : 4 * b.lookahead_s;
+  if (c.with_lookahead && !(t_lo < b.lookahead_s && b.lookahead_s < t_hi))
+    throw Failure("--optimize --with-lookahead: need --t-from < the config's lookahead < --t-to");
+
+  // Variables: matrix entries (diagonal from the config, off-diagonal 0), or log alpha; then log T.
+  std::vector<double> x0, xl, xu;
+  if (c.matrix) {
+    const double amax = *std::max_element(b.alpha.begin(), b.alpha.end());
+    for (size_t i = 0; i < n; ++i)
+      for (size_t j = 0; j < n; ++j) {
+        x0.push_back(i == j ? b.alpha[i] : 0.0);
+        xl.push_back(i == j ? lo * b.alpha[i] : -0.5 * amax);
+        xu.push_back(i == j ? hi * b.alpha[i] : 0.5 * amax);
+      }
+  } else {
+    for (double a : b.alpha) {
+      if (!(a > 0)) throw Failure("--optimize: the config's alpha must be positive to search log alpha");
+      x0.push_back(std::log(a));
+      xl.push_back(std::log(lo * a));
+      xu.push_back(std::log(hi * a));
+    }
+  }
+  if (c.with_lookahead) {
+    x0.push_back(std::log(b.lookahead_s));
+    xl.push_back(std::log(t_lo));
+    xu.push_back(std::log(t_hi));
+  }
+  auto point_of = [&](const std::vector<double>& x) {
+    Point p;
+    p.scale = 0;
+    if (c.matrix) p.alpha_matrix.assign(x.begin(), x.begin() + static_cast<long>(n * n));
+    else
+      for (size_t i = 0; i < n; ++i) p.alpha.push_back(std::exp(x[i]));
+    p.lookahead_s = c.with_lookahead ? std::exp(x.back()) : b.lookahead_s;
+    if (!c.matrix) p.scale = 1.0;
+    return p;
+  };
+
+  Json path = Json::array();
+  auto eval = [&](const Point& p) {
+    Json r = evaluate(job, {p}, registry, c.jobs, false)[0];
+    Json step = {{"evaluation", path.size()}, {"alpha", r["alpha"]}, {"lookahead_s", r["lookahead_s"]},
+                 {"status", r["status"]}, {"objective", r["objective"]}};
+    if (!p.alpha_matrix.empty()) step["alpha_matrix"] = p.alpha_matrix;
+    path.push_back(step);
+    if (progress)
+      std::fprintf(stderr, "\r  optimize: evaluation %zu / %d", path.size(), c.max_evals);
+    return r;
+  };
+  const Json baseline = eval(point_of(x0));
+  if (!baseline["objective"].is_number())
+    throw Failure("--optimize: the starting config is not stable (" +
+                      baseline["reason"].get<std::string>() + "); sweep first (tune alpha) to find "
+                      "a stable start",
+                  kRunFailed);
+  const double base_obj = baseline["objective"].get<double>();
+  const double penalty = 1e3 * (1.0 + base_obj);
+
+  static const std::map<std::string, nlopt::algorithm> kAlgorithms = {
+      {"bobyqa", nlopt::LN_BOBYQA}, {"cobyla", nlopt::LN_COBYLA},
+      {"neldermead", nlopt::LN_NELDERMEAD}, {"sbplx", nlopt::LN_SBPLX}};
+  const auto algo = kAlgorithms.find(c.algorithm);
+  if (algo == kAlgorithms.end())
+    throw Failure("--algorithm '" + c.algorithm + "': expected bobyqa, cobyla, neldermead or sbplx");
+  nlopt::opt opt(algo->second, static_cast<unsigned>(x0.size()));
+  opt.set_lower_bounds(xl);
+  opt.set_upper_bounds(xu);
+  opt.set_maxeval(c.max_evals - 1);  // the baseline was the first evaluation
+  opt.set_xtol_rel(1e-4);
+  std::vector<double> dx(x0.size());
+  for (size_t i = 0; i < x0.size(); ++i) dx[i] = std::min(0.5, 0.25 * (xu[i] - xl[i]));
+  opt.set_initial_step(dx);
+  Json best = baseline;
+  double best_value = base_obj;
+  auto fn = [&](const std::vector<double>& x) {
+    const Json r = eval(point_of(x));
+    if (!r["objective"].is_number()) return penalty;
+    const double v = r["objective"].get<double>();
+    if (v < best_value) {
+      best_value = v;
+      best = r;
+    }
+    return v;
+  };
+  using Fn = decltype(fn);
+  opt.set_min_objective(
+      [](const std::vector<double>& x, std::vector<double>&, void* data) {
+        return (*static_cast<Fn*>(data))(x);
+      },
+      &fn);
+  nlopt::srand(c.run.seed);  // the derivative-free methods are deterministic; this pins the rest
+  std::vector<double> x = x0;
+  double value = 0;
+  std::string stop;
+  try {
+    const auto result = opt.optimize(x, value);
+    stop = result == nlopt::MAXEVAL_REACHED ? "evaluation budget reached" : "converged";
+  } catch (const nlopt::roundoff_limited&) {
+    stop = "stopped by round-off";
+  } catch (const std::exception& e) {
+    stop = std::string("stopped: ") + e.what();
+  }
+  if (progress) std::fprintf(stderr, "\r%50s\r", "");
+  Json o;
+  o["algorithm"] = c.algorithm;
+  o["alpha"] = best["alpha"];
+  if (best.contains("alpha_matrix")) o["alpha_matrix"] = best["alpha_matrix"];
+  o["lookahead_s"] = best["lookahead_s"];
+  o["objective"] = best_value;
+  o["baseline_objective"] = base_obj;
+  o["evaluations"] = path.size();
+  o["stop"] = stop;
+  o["best_point"] = best;
+  o["path"] = path;
+  return o;
+}
+
+// Writes the best configuration as a complete controller config: every key of the plugin's
+// schema as the run used it, so `simulate --config FILE` reproduces it to the last digit.
+void write_config(const Command& c, const Json& optimized, const plugins::Registry& registry) {
+  auto sets = c.run.sets;
+  auto text = [](const Json& v) {
+    std::string s;
+    for (const auto& x : v) {
+      char buf[32];
+      const auto r = std::to_chars(buf, buf + sizeof buf, x.get<double>());
+      s += (s.empty() ? "" : ",") + std::string(buf, r.ptr);
+    }
+    return s;
+  };
+  if (optimized.contains("alpha_matrix")) sets.push_back("alpha_matrix=" + text(optimized["alpha_matrix"]));
+  else sets.push_back("alpha=" + text(optimized["alpha"]));
+  sets.push_back("lookahead_s=" + text(Json::array({optimized["lookahead_s"]})));
+  auto model = make_vehicle(registry, c.run.vehicle, c.run.vehicle_sets);
+  auto ctrl = make_controller(registry, c.run.controller, c.run.config, sets, model);
+  char head[400];
+  std::snprintf(head, sizeof head,
+                "# Written by nrtrack tune alpha --optimize (%s, %zu evaluations): mean %s %.6g over\n"
+                "# the tuned trajectories against %.6g for the starting config.\n",
+                c.algorithm.c_str(), optimized["evaluations"].get<size_t>(), c.objective.c_str(),
+                optimized["objective"].get<double>(), optimized["baseline_objective"].get<double>());
+  write_file_atomically(c.write, head + ctrl.params.to_yaml());
+}
+
+void run(Command& c, const Globals& g) {
+  const bool progress = !c.outputs.json && !g.quiet && isatty(STDERR_FILENO);
+  if (!c.merge.empty()) {
+    check_output_path(c.outputs.csv, "--csv", c.merge);
+    check_output_path(c.outputs.plot, "--plot", c.merge);
+    const Merged m = merge_shard_parts(c.merge);
+    return print_outputs(m.header, m.results, Json(), c.outputs);
+  }
+  check_output_path(c.out, "--out", {c.run.config});
+  check_output_path(c.write, "--write", {c.run.config});
+  check_output_path(c.outputs.csv, "--csv", {c.run.config});
+  check_output_path(c.outputs.plot, "--plot", {c.run.config});
+  if (!c.shard.empty() && c.out.empty()) throw Failure("--shard needs --out FILE.json");
+  if (c.optimize && (!c.shard.empty() || !c.out.empty()))
+    throw Failure("--optimize is one search; --shard/--out are for sweeps");
+  if (!c.write.empty() && !c.optimize) throw Failure("--write goes with --optimize");
+  if (c.optimize && (!c.outputs.csv.empty() || !c.outputs.plot.empty()))
+    throw Failure("--csv and --plot draw sweeps; --optimize prints its search path");
+  if (c.matrix && !c.optimize) throw Failure("--matrix goes with --optimize");
+  if (c.with_lookahead && !c.optimize) throw Failure("--with-lookahead goes with --optimize");
+  const Shard shard = parse_shard(c.shard);
   auto registry = open_registry(g);
-  auto model = make_vehicle(*registry, o.vehicle);
-  // The base alpha is whatever the config (plus --set) says.
-  auto base = make_controller(*registry, o.controller, o.config, o.sets, model);
-  const auto alpha0 = base.params.get("alpha");
-  if (alpha0.empty()) throw Failure("controller '" + o.controller + "' has no 'alpha' parameter");
-  trajectory::Options topt;
-  topt.speed = o.speed;
-  auto traj = make_trajectory(o.trajectory, model.vehicle.info().trajectory_set, topt);
-  sim::Options sopt;
-  sopt.seed = o.seed;
-  if (!o.noise.empty()) {
-    auto v = parse_numbers(o.noise, 0, "--noise");
-    if (v.size() == 1) v.assign(model.vehicle.nx(), v[0]);
-    if (static_cast<int>(v.size()) != model.vehicle.nx())
-      throw Failure("--noise: give 1 or " + std::to_string(model.vehicle.nx()) + " values");
-    sopt.noise_std = v;
-  }
+  std::optional<Platform> platform;
+  if (!c.platform.empty() && c.platform != "none") platform = load_platform(c.platform);
+  const Base base = read_base(c, *registry);
+  const Job job = make_job(c, platform ? &*platform : nullptr);
 
-  std::vector<TunePoint> points;
-  const bool tty = !o.json && !g.quiet && isatty(STDERR_FILENO);
-  for (int i = 0; i < o.points; ++i) {
-    const double f = static_cast<double>(i) / (o.points - 1);
-    const double scale = o.linear ? o.from + f * (o.to - o.from)
-                                  : o.from * std::pow(o.to / o.from, f);
-    std::vector<double> alpha(alpha0);
-    std::string set = "alpha=";
-    for (size_t k = 0; k < alpha.size(); ++k) {
-      alpha[k] *= scale;
-      set += (k ? "," : "") + std::to_string(alpha[k]);
-    }
-    auto sets = o.sets;
-    sets.push_back(set);
-    auto ctrl = make_controller(*registry, o.controller, o.config, sets, model);
-    if (tty) std::fprintf(stderr, "\r  tune alpha: run %d/%d (scale %.3g)   ", i + 1, o.points, scale);
-    else spdlog::info("tune alpha: run {}/{} (scale {:.3g})", i + 1, o.points, scale);
-    const auto res = sim::simulate(model.vehicle, ctrl.controller, *traj, sopt);
-    points.push_back({scale, alpha, res.diverged, res.t_end,
-                      metrics::tracking(res.log, traj->track_begin(), traj->track_end())});
+  if (c.optimize) {
+    const auto pts = std::vector<Point>{{1.0, base.alpha, {}, base.lookahead_s}};
+    Json h = header(c, base, pts);
+    h["kind"] = "optimize";
+    const Json o = optimize(c, base, job, *registry, progress);
+    if (!c.write.empty()) write_config(c, o, *registry);
+    return print_outputs(h, {}, o, c.outputs);
   }
-  if (tty) std::fprintf(stderr, "\r%60s\r", "");
-
-  const TunePoint* best = nullptr;
-  for (const auto& p : points)
-    if (!p.diverged && (!best || p.m.rmse_position_clipped_m < best->m.rmse_position_clipped_m)) best = &p;
-
-  if (!o.csv.empty()) {
-    std::string text = "scale,alpha,diverged,rmse_position_m,rmse_position_clipped_m,rmse_yaw_rad,rmse_combined\n";
-    for (const auto& p : points) {
-      char buf[256];
-      std::string a;
-      for (size_t k = 0; k < p.alpha.size(); ++k) a += (k ? " " : "") + std::to_string(p.alpha[k]);
-      std::snprintf(buf, sizeof buf, "%.6g,%s,%d,%.8g,%.8g,%.8g,%.8g\n", p.scale, a.c_str(),
-                    p.diverged ? 1 : 0, p.m.rmse_position_m, p.m.rmse_position_clipped_m,
-                    p.m.rmse_yaw_rad, p.m.rmse_combined);
-      text += buf;
+  const auto pts = make_grid(c, base);
+  std::vector<size_t> mine;
+  std::vector<Point> todo;
+  for (size_t i = 0; i < pts.size(); ++i)
+    if (shard.covers(i)) {
+      mine.push_back(i);
+      todo.push_back(pts[i]);
     }
-    write_file_atomically(o.csv, text);
-  }
-  if (o.json) {
-    JsonWriter j;
-    j.begin_object().field("vehicle", model.vehicle.name()).field("controller", o.controller)
-        .field("trajectory", traj->name());
-    j.key("points").begin_array();
-    for (const auto& p : points) {
-      j.begin_object().field("scale", p.scale).array("alpha", p.alpha).field("diverged", p.diverged)
-          .field("rmse_position_m", p.m.rmse_position_m)
-          .field("rmse_position_clipped_m", p.m.rmse_position_clipped_m)
-          .field("rmse_yaw_rad", p.m.rmse_yaw_rad).field("rmse_combined", p.m.rmse_combined)
-          .end_object();
-    }
-    j.end_array();
-    if (best) j.field("best_scale", best->scale);
-    j.end_object();
-    std::cout << j.str() << "\n";
+  const Json h = header(c, base, pts);
+  auto results = evaluate(job, todo, *registry, c.jobs, progress);
+  if (!c.out.empty()) {
+    write_file_atomically(c.out, shard_part(h, shard, pts.size(), mine, results).dump() + "\n");
+    if (!c.outputs.json)
+      std::printf("tune %s: points %zu of %zu (shard %s) written to %s\n", c.kind.c_str(),
+                  mine.size(), pts.size(), shard.text().c_str(), c.out.c_str());
     return;
   }
-  std::printf("tune alpha: %s on %s, %s (alpha = scale x [", o.controller.c_str(),
-              model.vehicle.name().c_str(), traj->name().c_str());
-  for (size_t k = 0; k < alpha0.size(); ++k) std::printf("%s%g", k ? ", " : "", alpha0[k]);
-  std::printf("])\n\n%8s  %-28s %14s %14s %12s\n", "scale", "alpha", "pos RMSE m", "clipped m", "yaw rad");
-  for (const auto& p : points) {
-    std::string a;
-    for (size_t k = 0; k < p.alpha.size(); ++k) {
-      char buf[16];
-      std::snprintf(buf, sizeof buf, "%s%.3g", k ? "," : "", p.alpha[k]);
-      a += buf;
-    }
-    if (p.diverged)
-      std::printf("%8.3g  %-28s %14s   (diverged at %.1f s)\n", p.scale, a.c_str(), "-", p.t_end);
-    else
-      std::printf("%8.3g  %-28s %14.5f %14.5f %12.5f%s\n", p.scale, a.c_str(), p.m.rmse_position_m,
-                  p.m.rmse_position_clipped_m, p.m.rmse_yaw_rad, &p == best ? "  <- best" : "");
-  }
+  print_outputs(h, results, Json(), c.outputs);
+}
+
+void add_sweep_options(CLI::App* cmd, Command& c) {
+  c.run_options = add_run_options(cmd, c.run, {"trajectory"});
+  cmd->add_option("--trajectory,-t", c.trajectories,
+                  "Reference(s): several are combined (mean RMSE, stable only where all are)")
+      ->capture_default_str()->expected(1, -1);
+  cmd->add_option("--platform", c.platform, "Emulated computer (docs/platforms.md)")->type_name("NAME|FILE");
+  cmd->add_option("--objective", c.objective,
+                  "The figure minimised and compared: rmse_position_clipped_m, rmse_position_m, "
+                  "rmse_yaw_rad or rmse_combined")->capture_default_str()
+      ->check(CLI::IsMember({"rmse_position_clipped_m", "rmse_position_m", "rmse_yaw_rad", "rmse_combined"}));
+  cmd->add_option("--seeds", c.seeds, "Runs per trajectory with seeds --seed, --seed+1, ... (noise, gusts)")
+      ->capture_default_str();
+  cmd->add_option("--jobs,-j", c.jobs, "Runs in parallel (default: all cores)")->type_name("N")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--shard", c.shard, "Run only points I, I+N, ... (1-based); needs --out")->type_name("I/N");
+  cmd->add_option("--out", c.out, "Write this shard's points for `tune merge`")->type_name("FILE.json");
+  cmd->add_option("--csv", c.outputs.csv, "Also write the points as CSV")->type_name("FILE.csv");
+  cmd->add_option("--plot", c.outputs.plot,
+                  "Draw RMSE against the swept value (log axis), unstable and diverged regions "
+                  "shaded, the plateau marked; a heat map for `map`")->type_name("FILE.svg|FILE.html");
+  cmd->add_flag("--json", c.outputs.json, "Print the points and the summary as JSON");
+  cmd->add_flag("--linear", c.linear, "Space the grid linearly (default: geometrically)");
 }
 
 const Registration reg{"tune", 20, [](CLI::App& parent, Globals& g) {
-  auto* tune = parent.add_subcommand("tune", "Parameter sweeps");
+  auto* tune = parent.add_subcommand("tune", "Tune NR's speed-up alpha and lookahead T: sweeps, "
+                                             "the alpha x T stability map, an optimiser");
   tune->require_subcommand(1);
-  auto o = std::make_shared<TuneOptions>();
-  auto* cmd = tune->add_subcommand(
-      "alpha", "Sweep the speed-up factor alpha (all channels scaled together) and report RMSE");
-  cmd->add_option("--vehicle", o->vehicle, "Vehicle plugin, config name or YAML")->capture_default_str();
-  cmd->add_option("--controller", o->controller, "Controller with an 'alpha' parameter")->capture_default_str();
-  cmd->add_option("--config", o->config, "Controller YAML (default: the installed paper config)")->type_name("FILE");
-  cmd->add_option("--set", o->sets, "Override a controller parameter")->type_name("KEY=VALUE");
-  cmd->add_option("--trajectory,-t", o->trajectory, "Reference trajectory")->capture_default_str();
-  cmd->add_option("--speed", o->speed, "Trajectory speed factor")->capture_default_str();
-  cmd->add_option("--from", o->from, "Smallest scale of the config's alpha")->capture_default_str();
-  cmd->add_option("--to", o->to, "Largest scale of the config's alpha")->capture_default_str();
-  cmd->add_option("--points", o->points, "Number of runs")->capture_default_str();
-  cmd->add_flag("--linear", o->linear, "Space the scales linearly (default: geometrically)");
-  cmd->add_option("--seed", o->seed, "Seed for --noise")->capture_default_str();
-  cmd->add_option("--noise", o->noise, "Measurement noise std, one or nx values")->type_name("SIGMA[,...]");
-  cmd->add_option("--csv", o->csv, "Also write the sweep as CSV")->type_name("FILE");
-  cmd->add_flag("--json", o->json, "Print {points: [{scale, alpha, diverged, rmse_*}], best_scale}");
-  cmd->callback([o, &g] { run(*o, g); });
+  auto make = [&](const char* name, const char* help) {
+    auto c = std::make_shared<Command>();
+    c->kind = name;
+    c->run.vehicle = "quadrotor";
+    auto* cmd = tune->add_subcommand(name, help);
+    cmd->callback([c, &g] { run(*c, g); });
+    return std::make_pair(cmd, c);
+  };
+  {
+    auto [cmd, c] = make("alpha", "Sweep the speed-up alpha (scale x the config's; all channels or "
+                                  "--channel) and classify each point, or --optimize it");
+    add_sweep_options(cmd, *c);
+    cmd->add_option("--from", c->from, "Smallest scale of the config's alpha (default 0.25; "
+                    "--optimize: lower bound, default 0.1)")->type_name("SCALE");
+    cmd->add_option("--to", c->to, "Largest scale (default 4; --optimize: upper bound, default 10)")
+        ->type_name("SCALE");
+    cmd->add_option("--points", c->points, "Grid points (default 9)")->type_name("N");
+    cmd->add_option("--channel", c->channel, "Scale all channels, or one: a name (thrust, x, ...) or "
+                    "an index from 1")->capture_default_str();
+    cmd->add_flag("--optimize", c->optimize, "Search alpha with NLopt instead of sweeping");
+    cmd->add_option("--algorithm", c->algorithm, "bobyqa, cobyla, neldermead or sbplx")->capture_default_str();
+    cmd->add_flag("--with-lookahead", c->with_lookahead, "Also search the lookahead T (bounds "
+                  "--t-from, --t-to; default T/4 to 4T)");
+    cmd->add_option("--t-from", c->t_from, "Lower bound of T, s")->type_name("S");
+    cmd->add_option("--t-to", c->t_to, "Upper bound of T, s")->type_name("S");
+    cmd->add_flag("--matrix", c->matrix, "Search a full alpha_matrix (diagonal start from the config)");
+    cmd->add_option("--max-evals", c->max_evals, "Evaluation budget of --optimize")->capture_default_str()
+        ->check(CLI::Range(2, 100000));
+    cmd->add_option("--write", c->write, "Write the best configuration as a complete controller "
+                    "YAML (--optimize)")->type_name("FILE.yaml");
+  }
+  {
+    auto [cmd, c] = make("lookahead", "Sweep the lookahead T (s) with the config's alpha");
+    add_sweep_options(cmd, *c);
+    cmd->add_option("--from", c->from, "Shortest T, s (default: the config's T / 4)")->type_name("S");
+    cmd->add_option("--to", c->to, "Longest T, s (default: 4 x the config's T)")->type_name("S");
+    cmd->add_option("--points", c->points, "Grid points (default 9)")->type_name("N");
+  }
+  {
+    auto [cmd, c] = make("map", "Sweep alpha x T on a grid: the stability map (a heat map with --plot)");
+    add_sweep_options(cmd, *c);
+    cmd->add_option("--from", c->from, "Smallest alpha scale (default 0.25)")->type_name("SCALE");
+    cmd->add_option("--to", c->to, "Largest alpha scale (default 4)")->type_name("SCALE");
+    cmd->add_option("--points", c->points, "Alpha grid points (default 9)")->type_name("N");
+    cmd->add_option("--t-from", c->t_from, "Shortest T, s (default: the config's T / 4)")->type_name("S");
+    cmd->add_option("--t-to", c->t_to, "Longest T, s (default: 4 x the config's T)")->type_name("S");
+    cmd->add_option("--t-points", c->t_points, "T grid points (default 5)")->type_name("N");
+    cmd->add_option("--channel", c->channel, "Scale all alpha channels, or one")->capture_default_str();
+  }
+  {
+    auto c = std::make_shared<Command>();
+    auto* cmd = tune->add_subcommand("merge", "Print the whole result of shard files written by "
+                                              "tune ... --shard I/N --out FILE");
+    cmd->add_option("parts", c->merge, "Part files")->required()->expected(1, -1)->type_name("PART.json");
+    cmd->add_option("--csv", c->outputs.csv, "Also write the points as CSV")->type_name("FILE.csv");
+    cmd->add_option("--plot", c->outputs.plot, "Draw the sweep")->type_name("FILE.svg|FILE.html");
+    cmd->add_flag("--json", c->outputs.json, "Print JSON");
+    cmd->callback([c, &g] { run(*c, g); });
+  }
 }};
 
 }  // namespace
-}  // namespace nrtrack::cli
+}  // namespace nrtrack::cli::tune

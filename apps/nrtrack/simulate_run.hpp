@@ -5,12 +5,15 @@
 #include "platform.hpp"
 #include "subcommand.hpp"
 
+#include <CLI/CLI.hpp>
+
 #include <nrtrack/metrics/metrics.hpp>
 #include <nrtrack/plugin_loader/registry.hpp>
 #include <nrtrack/runlog/run_log.hpp>
 
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -48,6 +51,12 @@ const std::vector<std::string>& simulate_option_keys();
 // ("file:line") prefixes errors. Throws Failure for an unknown key or a bad value.
 void set_simulate_option(SimulateOptions& o, const std::string& key, const YAML::Node& value,
                          const std::string& where);
+// Declares every run option (--<key> of simulate_option_keys(), with units and defaults in the
+// help) on `cmd`, bound to `o`; returns them by key, so a caller can tell which were given.
+// Keys in `skip` are not declared (a command that spells one differently, e.g. tune's list of
+// trajectories).
+std::map<std::string, CLI::Option*> add_run_options(CLI::App* cmd, SimulateOptions& o,
+                                                    const std::vector<std::string>& skip = {});
 // Copies option `key` from `from` into `to`.
 void copy_simulate_option(SimulateOptions& to, const SimulateOptions& from, const std::string& key);
 

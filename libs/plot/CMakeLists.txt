@@ -1,5 +1,5 @@
 # Run figures (SVG, or HTML with inline SVG) for simulate --plot and replay --plot, and the suite
-# report page (simulate --suite --report).
+# report page (simulate --suite --report) and the tune figures (tune --plot).
 add_library(nrtrack_plot STATIC
   src/svg_writer.cpp
   src/axis_ticks.cpp
@@ -8,7 +8,8 @@ add_library(nrtrack_plot STATIC
   src/run_figure.cpp
   src/run_plot.cpp
   src/document_file.cpp
-  src/suite_report.cpp)
+  src/suite_report.cpp
+  src/tune_plot.cpp)
 add_library(nrtrack::plot ALIAS nrtrack_plot)
 target_include_directories(nrtrack_plot PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

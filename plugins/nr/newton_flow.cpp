@@ -31,7 +31,14 @@ FlowEvents NewtonFlow::advance(const Prediction& p, const double* r, const doubl
     e_(i) = s_.output_is_angle(i) ? wrap_angle(e) : e;
     if (s_.rate_term) edot_(i) = rdot[i] - p.rate(i);
   }
-  target_ = on_outputs ? ChannelVector(s_.alpha.cwiseProduct(e_) + edot_) : ChannelVector(e_ + edot_);
+  if (!on_outputs) {
+    target_ = e_ + edot_;
+  } else if (s_.alpha_matrix) {
+    target_.noalias() = *s_.alpha_matrix * e_;
+    target_ += edot_;
+  } else {
+    target_ = s_.alpha.cwiseProduct(e_) + edot_;
+  }
 
   events.damped_pinv = inverse_.apply(p.J, target_, phi_);
 
@@ -42,7 +49,12 @@ FlowEvents NewtonFlow::advance(const Prediction& p, const double* r, const doubl
   }
 
   udot_ = phi_ + v_;
-  if (!on_outputs) udot_ = s_.alpha.cwiseProduct(udot_);
+  if (!on_outputs && s_.alpha_matrix) {
+    target_.noalias() = *s_.alpha_matrix * udot_;  // target_ is free once phi is computed
+    udot_ = target_;
+  } else if (!on_outputs) {
+    udot_ = s_.alpha.cwiseProduct(udot_);
+  }
   for (int j = 0; j < nu; ++j) u[j] += s_.dt * udot_(j);
   return events;
 }

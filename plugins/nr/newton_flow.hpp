@@ -21,6 +21,7 @@ enum class AlphaOn { kOutputs, kInputs };
 
 struct NewtonFlowSettings {
   ChannelVector alpha;                 // ny (on outputs) or nu (on inputs), 1/s
+  std::optional<ChannelMatrix> alpha_matrix;  // replaces alpha . (...) by alpha_matrix (...)
   AlphaOn alpha_on = AlphaOn::kOutputs;
   bool rate_term = false;              // add edot = rdot - (dy/dx) f
   double dt = 0.01;                    // control period, s

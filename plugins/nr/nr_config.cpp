@@ -42,6 +42,7 @@ NrConfig config_from_params(const sdk::Params& p) {
   c.predictor = p.choice("predictor") == 0 ? Integrator::kEuler : Integrator::kRk4;
   c.predictor_step_s = p.real("predictor_step_s");
   c.alpha = p.vector("alpha");
+  c.alpha_matrix = p.vector("alpha_matrix");
   c.alpha_on = p.choice("alpha_on") == 0 ? AlphaOn::kOutputs : AlphaOn::kInputs;
   c.rate_term = p.flag("rate_term");
   c.rate_term_method = static_cast<RateTermMethod>(p.choice("rate_term_method"));
@@ -107,9 +108,22 @@ NrSetup resolve(const NrConfig& c, const sdk::Vehicle& vehicle) {
   NewtonFlowSettings& f = s.flow;
   f.alpha_on = c.alpha_on;
   const bool on_outputs = c.alpha_on == AlphaOn::kOutputs;
-  if (c.alpha.empty()) throw ParamError("alpha", "required: the flow's speed-up gains");
-  f.alpha = per_channel("alpha", c.alpha, on_outputs ? ny : nu,
-                        on_outputs ? "one per output" : "one per input", true);
+  const int n_alpha = on_outputs ? ny : nu;
+  if (!c.alpha_matrix.empty()) {
+    if (static_cast<int>(c.alpha_matrix.size()) != n_alpha * n_alpha)
+      throw ParamError("alpha_matrix", "expected " + std::to_string(n_alpha * n_alpha) + " values (" +
+                                           std::to_string(n_alpha) + " x " + std::to_string(n_alpha) +
+                                           ", row-major), got " + std::to_string(c.alpha_matrix.size()));
+    ChannelMatrix a(n_alpha, n_alpha);
+    for (int i = 0; i < n_alpha; ++i)
+      for (int j = 0; j < n_alpha; ++j) a(i, j) = c.alpha_matrix[i * n_alpha + j];
+    f.alpha_matrix = a;
+    f.alpha = a.diagonal();
+  } else {
+    if (c.alpha.empty()) throw ParamError("alpha", "required: the flow's speed-up gains");
+    f.alpha = per_channel("alpha", c.alpha, n_alpha,
+                          on_outputs ? "one per output" : "one per input", true);
+  }
   if (!on_outputs && nu != ny)
     throw ParamError("alpha_on", "inputs needs as many inputs as outputs");
   f.rate_term = c.rate_term;

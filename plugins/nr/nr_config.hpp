@@ -24,6 +24,7 @@ struct NrConfig {
   Integrator predictor = Integrator::kRk4;
   double predictor_step_s = 0.05;
   std::vector<double> alpha;  // required: ny (on outputs) or nu (on inputs) values, or one
+  std::vector<double> alpha_matrix;  // n x n row-major, replaces alpha when given
   AlphaOn alpha_on = AlphaOn::kOutputs;
   bool rate_term = false;
   RateTermMethod rate_term_method = RateTermMethod::kAuto;

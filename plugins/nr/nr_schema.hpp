@@ -34,6 +34,9 @@ inline constexpr nrtrack_param_spec kParams[] = {
      "predictor step h; round(T/h) steps are taken"},
     {"alpha", NRTRACK_PARAM_REAL, 0, kNone, 0, 0.0, 1e6, nullptr, "1/s",
      "speed-up gains, one per output (alpha_on: outputs) or input (inputs); one value = all"},
+    {"alpha_matrix", NRTRACK_PARAM_REAL, 0, kNone, 0, -1e6, 1e6, nullptr, "1/s",
+     "instead of alpha: an n x n gain matrix, row-major (n = outputs or inputs as alpha_on); "
+     "cross-channel speed-up; [] = the alpha vector"},
     {"alpha_on", NRTRACK_PARAM_CHOICE, 1, kZero, 1, 0, 1, "outputs|inputs", "",
      "outputs: phi = J^-1 (alpha.e + edot) (blimp); inputs: u' = alpha.(J^-1 e + v) (quad)"},
     {"rate_term", NRTRACK_PARAM_BOOL, 1, kZero, 1, 0, 1, nullptr, "",

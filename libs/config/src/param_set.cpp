@@ -45,6 +45,13 @@ std::string format_number(double v) {
   return buf;
 }
 
+// Shortest text that reads back as the same double: a written config reproduces a run exactly.
+std::string exact_number(double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
 }  // namespace
 
 ParamSet::ParamSet(const nrtrack_plugin& plugin) : plugin_(&plugin) {
@@ -174,9 +181,9 @@ std::string ParamSet::to_yaml() const {
       if (s.type == NRTRACK_PARAM_BOOL) return v != 0 ? "true" : "false";
       if (s.type == NRTRACK_PARAM_CHOICE) {
         const auto c = static_cast<size_t>(v);
-        return c < choices.size() ? choices[c] : format_number(v);
+        return c < choices.size() ? choices[c] : exact_number(v);
       }
-      return format_number(v);
+      return exact_number(v);
     };
     out += s.key;
     out += ": ";

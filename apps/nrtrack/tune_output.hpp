@@ -1,0 +1,22 @@
+// tune_output.hpp — a tune result (the header every shard shares, the points, the optimiser's
+// search) as a table, JSON, CSV and a plot; the same for a sweep and for `tune merge`.
+#pragma once
+
+#include "parallel_runs.hpp"
+
+#include <string>
+#include <vector>
+
+namespace nrtrack::cli::tune {
+
+struct Outputs {
+  bool json = false;
+  std::string csv, plot;
+};
+
+// Prints (and writes) the result; throws Failure(kRunFailed) after printing when a sweep found
+// no stable point.
+void print_outputs(const Json& header, const std::vector<Json>& points, const Json& optimized,
+                   const Outputs& outputs);
+
+}  // namespace nrtrack::cli::tune
