@@ -12,11 +12,17 @@ namespace {
 
 // A run with inputs at their limits this much of the time is not tracking by feedback.
 constexpr double kSaturatedFraction = 0.5;
-// Off by more than this share of the reference's size: bounded, but not tracking.
-constexpr double kUnstableShareOfSize = 0.5;
+// Off by more than twice the reference's size (its RMS distance from its centroid): the vehicle
+// is farther from the path than the path is wide, flying somewhere else — bounded, but not
+// tracking. A steady offset from a model mismatch (the 1.5 kg model flying the 1.75 kg plant
+// sags 0.46 m on a 0.35 m figure-8) stays below it and counts as stable, with its RMSE.
+constexpr double kUnstableShareOfSize = 2.0;
 // Error in the last quarter of the tracked window this many times that of the second quarter
-// (and above a tenth of the size): growing, a slow instability that has not diverged yet.
-constexpr double kGrowthFactor = 3.0;
+// (and above a quarter of the size): growing, a slow instability that has not diverged yet.
+// Generous on purpose: a stable loop's error also varies along a trajectory (by 4x on the
+// quadrotor circle for a first-order lag).
+constexpr double kGrowthFactor = 10.0;
+constexpr double kGrowthShareOfSize = 0.25;
 constexpr double kMinSize_m = 0.1;
 
 int rank(const std::string& status) {
@@ -68,8 +74,8 @@ Verdict classify(const RunOutput& run) {
   const double size = std::max(kMinSize_m, std::sqrt(spread / static_cast<double>(rows.size())));
   const double rmse = run.tracking.rmse_position_clipped_m;
   if (!(rmse <= kUnstableShareOfSize * size))
-    return {"unstable", fmt("clipped position RMSE %.4g m is over half the reference's size "
-                            "(%.3g m)", rmse, size)};
+    return {"unstable", fmt("clipped position RMSE %.4g m exceeds twice the reference's size "
+                            "(%.3g m): not following it", rmse, size)};
   auto rms_error = [&](size_t from, size_t to) {
     double s = 0;
     const int nx = log.nx();
@@ -82,7 +88,7 @@ Verdict classify(const RunOutput& run) {
   };
   const size_t q = rows.size() / 4;
   const double second = rms_error(q, 2 * q), last = rms_error(3 * q, rows.size());
-  if (last > kGrowthFactor * second && last > 0.1 * size)
+  if (last > kGrowthFactor * second && last > kGrowthShareOfSize * size)
     return {"unstable", fmt("error growing: %.3g m RMS in the last quarter against %.3g m in the "
                             "second", last, second)};
   if (run.tracking.saturation_fraction > kSaturatedFraction)
@@ -152,18 +158,22 @@ std::vector<Json> evaluate(const Job& job, const std::vector<Point>& points,
     }
     j["status"] = status;
     j["reason"] = reason.empty() ? Json() : Json(reason);
-    // Figures only for stable points: a diverged or unstable run's RMSE is no result.
+    // Figures only for stable points: a diverged or unstable run's RMSE is no result. (Every run
+    // of a stable point is stable and carries its figures.)
+    const bool stable = status == "stable";
     for (const char* f : kFigures) {
       double sum = 0;
-      for (const auto& r : list) sum += r[f].get<double>();
-      j[f] = status == "stable" ? Json(sum / static_cast<double>(per_point)) : Json();
+      if (stable)
+        for (const auto& r : list) sum += r[f].get<double>();
+      j[f] = stable ? Json(sum / static_cast<double>(per_point)) : Json();
     }
     double objective = 0;
-    bool have = status == "stable";
-    for (const auto& r : list) {
-      if (!r["objective"].is_number()) have = false;
-      else objective += r["objective"].get<double>();
-    }
+    bool have = stable;
+    if (stable)
+      for (const auto& r : list) {
+        if (!r["objective"].is_number()) have = false;
+        else objective += r["objective"].get<double>();
+      }
     j["objective"] = have ? Json(objective / static_cast<double>(per_point)) : Json();
     j["runs"] = std::move(list);
     out.push_back(std::move(j));

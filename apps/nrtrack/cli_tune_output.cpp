@@ -78,13 +78,19 @@ void print_table(const Json& r) {
                   p["lookahead_s"].get<double>(), p["status"].get<std::string>().c_str(),
                   p["objective"].is_number() ? std::to_string(p["objective"].get<double>()).c_str() : "n/a");
     }
-    std::printf("\n  start   alpha [%s], T %.4g s: %.6g\n", numbers(r["base_alpha"], "%g", ", ").c_str(),
-                r["base_lookahead_s"].get<double>(), o["baseline_objective"].get<double>());
-    std::printf("  best    %s [%s], T %.6g s: %.6g (%+.1f %%), %zu evaluations, %s\n",
+    const bool base_ok = o["baseline_objective"].is_number();
+    std::printf("\n  start   alpha [%s], T %.4g s: %s\n", numbers(r["base_alpha"], "%g", ", ").c_str(),
+                r["base_lookahead_s"].get<double>(),
+                base_ok ? std::to_string(o["baseline_objective"].get<double>()).c_str()
+                        : ("n/a (" + o["baseline_status"].get<std::string>() + ")").c_str());
+    char change[48] = "";
+    if (base_ok)
+      std::snprintf(change, sizeof change, " (%+.1f %%)",
+                    100.0 * (o["objective"].get<double>() / o["baseline_objective"].get<double>() - 1.0));
+    std::printf("  best    %s [%s], T %.6g s: %.6g%s, %zu evaluations, %s\n",
                 o.contains("alpha_matrix") ? "alpha_matrix" : "alpha",
                 numbers(o.contains("alpha_matrix") ? o["alpha_matrix"] : o["alpha"], "%.5g", ", ").c_str(),
-                o["lookahead_s"].get<double>(), o["objective"].get<double>(),
-                100.0 * (o["objective"].get<double>() / o["baseline_objective"].get<double>() - 1.0),
+                o["lookahead_s"].get<double>(), o["objective"].get<double>(), change,
                 o["evaluations"].get<size_t>(), o["stop"].get<std::string>().c_str());
     return;
   }

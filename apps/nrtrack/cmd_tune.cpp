@@ -230,15 +230,21 @@ Json optimize(const Command& c, const Base& b, const Job& job, const plugins::Re
       std::fprintf(stderr, "\r  optimize: evaluation %zu / %d", path.size(), c.max_evals);
     return r;
   };
+  // A point that is not stable is infeasible: its value lies above every stable one, graded by
+  // its own RMSE (when it has one) so that a search started outside the stable region still
+  // finds its way in; a diverged point is worse still.
+  constexpr double kInfeasible = 1e3, kDiverged = 1e6;
+  auto value_of = [&](const Json& r) {
+    if (r["objective"].is_number()) return r["objective"].get<double>();
+    double raw = 0;
+    for (const auto& run : r["runs"]) {
+      if (!run.contains("objective") || !run["objective"].is_number()) return kDiverged;
+      raw += run["objective"].get<double>() / static_cast<double>(r["runs"].size());
+    }
+    return kInfeasible + raw;
+  };
   const Json baseline = eval(point_of(x0));
-  if (!baseline["objective"].is_number())
-    throw Failure("--optimize: the starting config is not stable (" +
-                      baseline["reason"].get<std::string>() + "); sweep first (tune alpha) to find "
-                      "a stable start",
-                  kRunFailed);
-  const double base_obj = baseline["objective"].get<double>();
-  const double penalty = 1e3 * (1.0 + base_obj);
-
+  const double base_value = value_of(baseline);
   static const std::map<std::string, nlopt::algorithm> kAlgorithms = {
       {"bobyqa", nlopt::LN_BOBYQA}, {"cobyla", nlopt::LN_COBYLA},
       {"neldermead", nlopt::LN_NELDERMEAD}, {"sbplx", nlopt::LN_SBPLX}};
@@ -254,11 +260,10 @@ Json optimize(const Command& c, const Base& b, const Job& job, const plugins::Re
   for (size_t i = 0; i < x0.size(); ++i) dx[i] = std::min(0.5, 0.25 * (xu[i] - xl[i]));
   opt.set_initial_step(dx);
   Json best = baseline;
-  double best_value = base_obj;
+  double best_value = base_value;
   auto fn = [&](const std::vector<double>& x) {
     const Json r = eval(point_of(x));
-    if (!r["objective"].is_number()) return penalty;
-    const double v = r["objective"].get<double>();
+    const double v = value_of(r);
     if (v < best_value) {
       best_value = v;
       best = r;
@@ -284,13 +289,18 @@ Json optimize(const Command& c, const Base& b, const Job& job, const plugins::Re
     stop = std::string("stopped: ") + e.what();
   }
   if (progress) std::fprintf(stderr, "\r%50s\r", "");
+  if (!best["objective"].is_number())
+    throw Failure("--optimize: no stable point found in " + std::to_string(path.size()) +
+                      " evaluations (best: " + best["reason"].get<std::string>() + ")",
+                  kRunFailed);
   Json o;
   o["algorithm"] = c.algorithm;
   o["alpha"] = best["alpha"];
   if (best.contains("alpha_matrix")) o["alpha_matrix"] = best["alpha_matrix"];
   o["lookahead_s"] = best["lookahead_s"];
-  o["objective"] = best_value;
-  o["baseline_objective"] = base_obj;
+  o["objective"] = best["objective"];
+  o["baseline_objective"] = baseline["objective"];  // null when the start was not stable
+  o["baseline_status"] = baseline["status"];
   o["evaluations"] = path.size();
   o["stop"] = stop;
   o["best_point"] = best;
