@@ -34,13 +34,10 @@ void print_tracking(const flightlog::FlightLog& log, const flightlog::Report& r)
   if (log.reference_lead_s > 0)
     std::printf("    (the logged reference leads by %.1f s: each reference is paired with the state "
                 "%.1f s later, %zu pairs)\n", log.reference_lead_s, log.reference_lead_s, r.tracking_rows);
-  std::printf("    position RMSE      %10.5f m\n", m.rmse_position_m);
-  std::printf("    position RMSE      %10.5f m   (t in [%.2f, %.2f] s%s)\n", m.rmse_position_clipped_m,
-              r.clip_begin_s, r.clip_end_s, log.vehicle == "quadrotor" ? ", hover segments clipped" : ", whole run");
-  std::printf("    yaw RMSE           %10.5f rad\n", m.rmse_yaw_rad);
-  std::printf("    combined RMSE      %10.5f     (x, y, z, yaw together, yaw unwrapped)\n", m.rmse_combined);
-  std::printf("    max position error %10.5f m\n", m.max_position_error_m);
-  std::printf("    input saturated    %9.2f %%   of rows\n", 100.0 * m.saturation_fraction);
+  char window[96];
+  std::snprintf(window, sizeof window, "t in [%.2f, %.2f] s%s", r.clip_begin_s, r.clip_end_s,
+                log.vehicle == "quadrotor" ? ", hover segments clipped" : ", whole run");
+  print_tracking_figures(m, window, "x, y, z, yaw together, yaw unwrapped", "rows");
 }
 
 void print_compute(const flightlog::FlightLog& log, const flightlog::Report& r) {

@@ -56,6 +56,9 @@ sim::Options sim_options(const SimulateOptions& o, int nx, int nu) {
   sim::Options s;
   if (!(o.plant_step_ms > 0)) throw Failure("--plant-step must be positive");
   s.plant_step_s = o.plant_step_ms * 1e-3;
+  // --duration: unset (-1, the trajectory's length) or a finite positive time.
+  if (o.duration != -1.0 && !(o.duration > 0 && std::isfinite(o.duration)))
+    throw Failure("--duration must be a positive, finite time in s (got " + std::to_string(o.duration) + ")");
   s.duration_s = o.duration;
   s.seed = o.seed;
   if (!o.noise.empty()) {
@@ -302,6 +305,8 @@ RunOutput simulate_run(const SimulateOptions& o, const plugins::Registry& regist
   log.metadata["nrtrack_version"] = NRTRACK_VERSION;
 
   out.tracking = metrics::tracking(log, out.track_begin_s, out.track_end_s);
+  // A diverged run's figures over its partial log are no result.
+  if (res.diverged) metrics::mark_undefined(out.tracking, "the run stopped early: " + res.message);
   out.compute = metrics::compute(metrics::solve_times_us(log), 0.0);
   out.compute.deadline_misses = res.deadline_misses;
 
@@ -350,18 +355,16 @@ void print_run_table(const RunOutput& run) {
   std::printf("  simulated            %8.2f s, %zu ticks at %.0f Hz%s\n", t_end, run.log.rows(),
               1.0 / run.period_s, run.diverged ? "  ** STOPPED EARLY **" : "");
   std::printf("\n  tracking\n");
-  std::printf("    position RMSE      %10.5f m\n", m.rmse_position_m);
-  std::printf("    position RMSE      %10.5f m   (cushions/holds clipped)\n", m.rmse_position_clipped_m);
-  std::printf("    yaw RMSE           %10.5f rad\n", m.rmse_yaw_rad);
-  std::printf("    combined RMSE      %10.5f     (x, y, z, yaw together: the paper's blimp figure)\n",
-              m.rmse_combined);
-  std::printf("    max position error %10.5f m\n", m.max_position_error_m);
-  std::printf("    input saturated    %9.2f %%   of ticks\n", 100.0 * m.saturation_fraction);
+  print_tracking_figures(m, "cushions/holds clipped", "x, y, z, yaw together: the paper's blimp figure",
+                         "ticks");
   const bool emulated = meta("compute_model") != "instantaneous";
   std::printf("\n  controller compute (%s)\n",
               emulated ? ("emulated: " + meta("compute_model")).c_str() : "wall clock per step");
-  std::printf("    median %.2f us, mean %.2f us, p99 %.2f us, max %.2f us over %zu steps\n",
-              c.median_us, c.mean_us, c.p99_us, c.max_us, c.samples);
+  if (c.samples == 0)
+    std::printf("    n/a (no controller step ran)\n");
+  else
+    std::printf("    median %.2f us, mean %.2f us, p99 %.2f us, max %.2f us over %zu steps\n",
+                c.median_us, c.mean_us, c.p99_us, c.max_us, c.samples);
   std::printf("    deadline misses    %zu   (period %.1f ms)\n", c.deadline_misses, run.period_s * 1e3);
   if (!run.events.empty()) {
     std::printf("    events             ");

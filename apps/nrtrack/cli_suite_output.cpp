@@ -75,8 +75,12 @@ double run_value(const Json& run, const std::string& key, std::string& why) {
     why = "diverged";
     return kNaN;
   }
-  const double v = number_or_nan(run["metrics"], key);
-  if (std::isnan(v)) why = "n/a (no " + key + ")";
+  const Json& m = run["metrics"];
+  const double v = number_or_nan(m, key);
+  if (std::isnan(v))
+    why = "n/a (" + (m.contains("reason") ? m["reason"].get<std::string>()
+                     : m.contains("clipped_reason") ? m["clipped_reason"].get<std::string>()
+                                                    : "no " + key) + ")";
   return v;
 }
 

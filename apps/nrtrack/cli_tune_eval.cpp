@@ -73,6 +73,7 @@ Verdict classify(const RunOutput& run) {
     for (int i = 0; i < 3; ++i) spread += std::pow(log.ref[r * 4 + i] - c[i], 2);
   const double size = std::max(kMinSize_m, std::sqrt(spread / static_cast<double>(rows.size())));
   const double rmse = run.tracking.rmse_position_clipped_m;
+  if (std::isnan(rmse)) return {"invalid", "no figure: " + run.tracking.clipped_why_not};
   if (!(rmse <= kUnstableShareOfSize * size))
     return {"unstable", fmt("clipped position RMSE %.4g m exceeds twice the reference's size "
                             "(%.3g m): not following it", rmse, size)};

@@ -4,8 +4,12 @@
 #include "resolve.hpp"
 
 #include <nrtrack/codegen/example_project.hpp>
+#include <nrtrack/codegen/in_the_loop.hpp>
 #include <nrtrack/codegen/model_code.hpp>
 #include <nrtrack/codegen/nr_code.hpp>
+#include <nrtrack/codegen/parameter_lines.hpp>
+#include <nrtrack/codegen/target.hpp>
+#include <nrtrack/codegen/target_files.hpp>
 
 #include <spdlog/spdlog.h>
 
@@ -27,6 +31,7 @@ struct CodegenOptions {
   bool single = false;
   bool double_precision = false;
   std::string prefix;  // empty: "<vehicle plugin>_"
+  std::string target = "host";
   std::string out;
 };
 
@@ -34,18 +39,53 @@ int count_lines(const std::string& text) {
   return static_cast<int>(std::count(text.begin(), text.end(), '\n'));
 }
 
-std::vector<std::string> c_sources(const codegen::GeneratedFiles& files) {
+// The generated library: the model's .c files and the controller's, not the programs around it.
+std::vector<std::string> library_sources(const codegen::GeneratedFiles& files,
+                                         const codegen::CodeNames& names) {
   std::vector<std::string> sources;
   for (const auto& f : files)
-    if (f.name.ends_with(".c") && f.name != "main.c") sources.push_back(f.name);
+    if (f.name.ends_with(".c") && f.name.starts_with(names.prefix) &&
+        f.name != names.prefix + "nr_plugin.c")
+      sources.push_back(f.name);
   return sources;
+}
+
+// The model's numbers are folded from the instance's parameters: its header says which.
+void record_vehicle_parameters(const CodegenOptions& o, const VehicleSetup& vehicle,
+                               const codegen::CodeNames& names, codegen::GeneratedFiles& files) {
+  std::string origin = vehicle.config_path.empty()
+                           ? "defaults"
+                           : fs::path(vehicle.config_path).filename().string();
+  for (std::size_t i = 0; i < o.vehicle_sets.size(); ++i)
+    origin += (i ? ", " : " with --vehicle-set ") + o.vehicle_sets[i];
+  for (auto& f : files)
+    if (f.name == names.prefix + "model.h")
+      f = codegen::with_parameter_comment(
+          std::move(f),
+          "Vehicle parameters (" + vehicle.vehicle.name() + " plugin, " + origin +
+              "); every numeric constant of " + names.prefix +
+              "model.c is folded from these, in double, and rounded once:",
+          codegen::parameter_lines(vehicle.params));
+}
+
+// What builds, runs and measures the code on the target: the step counter, the Cortex-M4's
+// start-up and memory map, the stack report, the build files.
+void add_project_files(codegen::Target target, bool controller, const codegen::CodeNames& names,
+                       codegen::GeneratedFiles& files) {
+  const auto sources = library_sources(files, names);
+  files.push_back(codegen::counter_header(target, names));
+  if (target == codegen::Target::kCortexM4)
+    for (auto& f : codegen::bare_metal_files(names)) files.push_back(std::move(f));
+  files.push_back(codegen::stack_usage_script());
+  if (target == codegen::Target::kHost) files.push_back(codegen::cmake_lists(sources, names, controller));
+  files.push_back(codegen::makefile(sources, names, target, controller));
 }
 
 // The NR controller's files, configured exactly as `simulate` would configure the plugin.
 void add_controller(const plugins::Registry& registry, const CodegenOptions& o,
                     const VehicleSetup& vehicle, const std::vector<double>& rest_x,
                     const std::vector<double>& rest_u, const codegen::CodeNames& names,
-                    codegen::GeneratedFiles& files) {
+                    codegen::Target target, codegen::GeneratedFiles& files) {
   if (!o.controller.empty() && o.controller != "nr")
     throw Failure("codegen generates the nr controller only, not '" + o.controller + "'");
   // Creating the controller runs the plugin's own checks, with file and line in the errors.
@@ -62,12 +102,23 @@ void add_controller(const plugins::Registry& registry, const CodegenOptions& o,
     throw Failure(e.what());
   }
   settings.vehicle = vehicle.vehicle.name();
-  settings.source = setup.config_path.empty() ? "the nr plugin's defaults" : setup.config_path;
-  if (!o.sets.empty()) settings.source += " with --set overrides";
+  // The file's name, not its path: the same config gives the same bytes on every machine.
+  settings.source = setup.config_path.empty()
+                        ? "the nr plugin's defaults"
+                        : fs::path(setup.config_path).filename().string();
+  for (std::size_t i = 0; i < o.sets.size(); ++i)
+    settings.source += (i ? ", " : " with --set ") + o.sets[i];
+  settings.vehicle_parameters = codegen::parameter_lines(vehicle.params);
+  settings.controller_parameters = codegen::parameter_lines(setup.params);
   for (const auto& note : settings.notes) spdlog::warn("{}", note);
   files.push_back(codegen::nr_header(settings, names));
   files.push_back(codegen::nr_source(settings, names));
   files.push_back(codegen::example_main_nr(settings, names));
+  files.push_back(codegen::pil_main(settings, names));
+  if (target == codegen::Target::kHost) {  // software in the loop: a plugin nrtrack loads
+    files.push_back(codegen::plugin_adapter(settings, names));
+    files.push_back(codegen::abi_header());
+  }
 }
 
 void run(const CodegenOptions& o, const Globals& g) {
@@ -77,35 +128,42 @@ void run(const CodegenOptions& o, const Globals& g) {
 
   codegen::GeneratedFiles files;
   codegen::CodeNames names;
+  codegen::Target target;
   try {
+    target = codegen::parse_target(o.target);
     names = codegen::CodeNames::make(o.prefix.empty() ? v.name() + "_" : o.prefix, o.single);
     files = codegen::model_code(v.model(), v.name(), names);
   } catch (const codegen::CodegenError& e) {
     throw Failure(e.what());
   }
+  record_vehicle_parameters(o, vehicle, names, files);
 
   // The rest point at outputs 0: where reset starts without a u0, and the example begins.
   std::vector<double> y0(static_cast<std::size_t>(v.ny()), 0.0), rest_x(v.nx()), rest_u(v.nu());
   v.equilibrium(y0.data(), rest_x.data(), rest_u.data());
 
-  if (!o.controller.empty() || !o.config.empty() || !o.sets.empty()) {
-    add_controller(*registry, o, vehicle, rest_x, rest_u, names, files);
+  const bool controller = !o.controller.empty() || !o.config.empty() || !o.sets.empty();
+  if (controller) {
+    add_controller(*registry, o, vehicle, rest_x, rest_u, names, target, files);
   } else {
     files.push_back(codegen::example_main_model(rest_x, rest_u, names));
   }
-  const auto sources = c_sources(files);
-  files.push_back(codegen::cmake_lists(sources, names));
-  files.push_back(codegen::makefile(sources));
+  add_project_files(target, controller, names, files);
 
   std::error_code ec;
   fs::create_directories(o.out, ec);
   if (ec || !fs::is_directory(o.out))
     throw Failure("--out " + o.out + ": cannot create the folder (" + ec.message() + ")",
                   kOutputFailed);
-  for (const auto& f : files) write_file_atomically((fs::path(o.out) / f.name).string(), f.text);
+  for (const auto& f : files) {
+    const fs::path path = fs::path(o.out) / f.name;
+    fs::create_directories(path.parent_path(), ec);  // nrtrack/abi.h
+    write_file_atomically(path.string(), f.text);
+  }
 
-  std::printf("%s: %s C99, prefix '%s', in %s\n", v.name().c_str(),
-              names.precision.single ? "float" : "double", names.prefix.c_str(), o.out.c_str());
+  std::printf("%s: %s C99 for %s, prefix '%s', in %s\n", v.name().c_str(),
+              names.precision.single ? "float" : "double", codegen::target_name(target),
+              names.prefix.c_str(), o.out.c_str());
   for (const auto& f : files) std::printf("  %-20s %6d lines\n", f.name.c_str(), count_lines(f.text));
 }
 
@@ -117,9 +175,11 @@ const Registration reg{"codegen", 60, [](CLI::App& parent, Globals& g) {
       "Jacobians and the NR controller, for embedded targets");
   cmd->footer(
       "Writes <prefix>model.h/.c (f, jacobian, jvp), with --controller nr also <prefix>nr.h/.c "
-      "(one NR step, parameters compiled in, state in a caller-owned struct), plus main.c, "
-      "CMakeLists.txt and a Makefile. States and inputs keep the vehicle's order and SI units "
-      "(docs/models.md; <prefix>nr.h lists them). See docs/codegen.md.");
+      "(one NR step, parameters compiled in, state in a caller-owned struct), pil.c and, on the "
+      "host, <prefix>nr_plugin.c; plus the self-test main.c and a Makefile for the target "
+      "(make, make test, make size, make run-pil, make plugin). States and inputs keep the "
+      "vehicle's order and SI units (docs/models.md; <prefix>nr.h lists them). See "
+      "docs/codegen.md.");
   cmd->add_option("--vehicle", o->vehicle, "Vehicle plugin, installed config name or YAML file")
       ->required();
   cmd->add_option("--vehicle-set", o->vehicle_sets,
@@ -142,6 +202,12 @@ const Registration reg{"codegen", 60, [](CLI::App& parent, Globals& g) {
   cmd->add_option("--prefix", o->prefix,
                   "Prefix of every generated symbol and file name (default: '<vehicle>_')")
       ->type_name("P");
+  cmd->add_option("--target", o->target,
+                  "Where the folder builds and runs: host (cc, plus the controller as an nrtrack "
+                  "plugin), cortex-m4 (arm-none-eabi-gcc, QEMU mps2-an386) or aarch64 "
+                  "(static, qemu-aarch64)")
+      ->capture_default_str()
+      ->type_name("T");
   cmd->add_option("--out", o->out, "Folder to write into (created if missing; files replaced "
                                    "atomically)")
       ->required()

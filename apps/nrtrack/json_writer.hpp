@@ -2,6 +2,8 @@
 // arrays, numbers, strings; non-finite numbers become null, as JSON has no NaN).
 #pragma once
 
+#include "terminal_text.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -94,9 +96,10 @@ class JsonWriter {
       first_.back() = false;
     }
   }
-  void quote(const std::string& s) {
+  void quote(const std::string& text) {
     out_ += '"';
-    for (unsigned char c : s) {
+    // JSON is UTF-8: bytes from files or names that are not valid UTF-8 become U+FFFD.
+    for (unsigned char c : valid_utf8(text)) {
       switch (c) {
         case '"': out_ += "\\\""; break;
         case '\\': out_ += "\\\\"; break;

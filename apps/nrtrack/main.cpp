@@ -1,6 +1,7 @@
 // main.cpp — the `nrtrack` binary: global options, the registered subcommands, and the one place
 // where failures become messages and exit codes.
 #include "subcommand.hpp"
+#include "terminal_text.hpp"
 
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
@@ -20,12 +21,57 @@ Registration::Registration(std::string name, int order, Setup setup) {
   registered_commands().push_back({std::move(name), order, std::move(setup)});
 }
 
+// CLI11's message, with the subcommand the user did not name spelled out.
+std::string parse_error_text(const CLI::App& app, const CLI::ParseError& e, int argc, char** argv) {
+  std::string what = e.what();
+  if (what != "A subcommand is required") return what + " (see --help)";
+  // The deepest command the user named, and the subcommands it has.
+  const CLI::App* at = &app;
+  std::string path = "nrtrack", unknown;
+  for (int i = 1; i < argc && argv[i][0] != '-'; ++i) {
+    const auto subs = at->get_subcommands([&](const CLI::App* s) { return s->get_name() == argv[i]; });
+    if (subs.empty()) {
+      unknown = argv[i];
+      break;
+    }
+    at = subs.front();
+    path += " " + at->get_name();
+  }
+  std::string known;
+  for (const auto* s : at->get_subcommands([](const CLI::App*) { return true; }))
+    known += (known.empty() ? "" : ", ") + s->get_name();
+  if (!unknown.empty())
+    return "unknown command '" + unknown + "' for " + path + " (commands: " + known + "; see --help)";
+  return path + ": a command is required (" + known + "; see --help)";
+}
+
+// Forwards each message to `inner` with its text made terminal-safe.
+class TerminalSafeSink : public spdlog::sinks::sink {
+ public:
+  explicit TerminalSafeSink(std::shared_ptr<spdlog::sinks::sink> inner) : inner_(std::move(inner)) {}
+  void log(const spdlog::details::log_msg& msg) override {
+    const std::string safe = terminal_safe(std::string_view(msg.payload.data(), msg.payload.size()));
+    spdlog::details::log_msg copy = msg;
+    copy.payload = safe;
+    inner_->log(copy);
+  }
+  void flush() override { inner_->flush(); }
+  void set_pattern(const std::string& pattern) override { inner_->set_pattern(pattern); }
+  void set_formatter(std::unique_ptr<spdlog::formatter> f) override { inner_->set_formatter(std::move(f)); }
+
+ private:
+  std::shared_ptr<spdlog::sinks::sink> inner_;
+};
+
 }  // namespace nrtrack::cli
 
 int main(int argc, char** argv) {
   using namespace nrtrack::cli;
   // Logs go to stderr so stdout stays clean for tables and JSON.
-  auto logger = spdlog::stderr_color_mt("nrtrack");
+  // Every message passes terminal_safe: names, cells and arguments from outside can hold ESC,
+  // BEL or invalid UTF-8, and none of it reaches the terminal raw.
+  auto sink = std::make_shared<TerminalSafeSink>(std::make_shared<spdlog::sinks::stderr_color_sink_mt>());
+  auto logger = std::make_shared<spdlog::logger>("nrtrack", sink);
   spdlog::set_default_logger(logger);
   spdlog::set_pattern("%^%l%$: %v");
 
@@ -58,8 +104,16 @@ int main(int argc, char** argv) {
 
   try {
     app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);  // --help: the help on stdout, exit 0
+  } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    // Bad command lines are bad input like any other: one error line, exit 2.
+    spdlog::error("{}", parse_error_text(app, e, argc, argv));
+    return kBadInput;
   } catch (const Failure& e) {
     spdlog::error("{}", e.what());
     return e.code;

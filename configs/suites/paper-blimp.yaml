@@ -1,20 +1,23 @@
 # The paper's blimp comparison (§V, Tables I and II): NR, NMPC and FBL on the eight blimp
-# trajectories, configured as flown (docs/fidelity.md), next to the 24 flights behind Table I.
+# trajectories, configured as flown (the *-hardware configs), the controllers on the paper's
+# nominal blimp and the simulated plant fitted to the flights (blimp_flown: the hull's yaw
+# response), as the flights were (docs/fidelity.md); next to the 24 flights behind Table I.
 #   nrtrack simulate --suite paper-blimp --report blimp.html
 name: paper-blimp
 description: "Paper §V: NR vs NMPC vs FBL on the miniature blimp (Tables I, II), simulation beside the flights"
 platform: paper-blimp-laptop
 notes:
-  - "The simulated plant is the paper's nominal blimp; flights carry what no model has (air currents, mocap noise, the hull's real yaw response): compare rankings, not absolute values."
+  - "Controllers model the paper's nominal blimp; the simulated plant is the blimp fitted to the flights (blimp_flown, docs/fidelity.md). Flights also carry what no simulation here has (air currents, mocap noise, each flight's net weight): compare rankings, not absolute values."
   - "The NR flight logs record about 68 ms of CPU per step (the flight build); the paper's NR timing, and this platform's, come from separate timing runs (Table II: 0.84 ms)."
   - "FBL's compute is heavy-tailed: in the Circle A flight 142 of 2116 steps took over 25 ms, so FBL misses deadlines in the flights and here too."
 figures:
   - {label: "combined RMSE (x, y, z [m], yaw [rad])", run: rmse_combined, flight: rmse_blimp}
 defaults:
   vehicle: blimp
+  plant: blimp_flown
 runs:
   - controllers: [nr, nmpc, fbl]
-    configs: {nr: nr-blimp-hardware}
+    configs: {nr: nr-blimp-hardware, nmpc: nmpc-blimp-hardware, fbl: fbl-blimp-hardware}
     trajectories: [circle_horz, circle_vert, fig8_horz, fig8_vert_short, fig8_vert_tall, helix, helix_spin, circle_horz_spin]
 logs:
   - {controller: nr, trajectory: circle_horz, file: ../../data/blimp/official_NR_CH.log}

@@ -27,6 +27,7 @@ struct BlimpParams {
   double r_z = 0.05;           // CB -> CG along body +z, m
   double thrust_lever = 0.245; // lever arm of fx, fy about the CB as the authors use it, m (§10.12)
   double g = 9.8;              // m/s^2
+  double yaw_torque_gain = 1.0;  // tau_z reaching the hull per commanded N m (flights: 2.90)
 };
 
 class BlimpModel {
@@ -61,7 +62,7 @@ class BlimpModel {
     using std::sin;
     using std::tan;
     const S vx = x[0], vy = x[1], vz = x[2], wx = x[3], wy = x[4], wz = x[5];
-    const S fx = u[0], fy = u[1], fz = u[2], tau_z = u[3];
+    const S fx = u[0], fy = u[1], fz = u[2], tau_z = p_.yaw_torque_gain * u[3];
     S sphi, cphi, sth, cth, spsi, cpsi;
     sincos(x[9], sphi, cphi);
     sincos(x[10], sth, cth);

@@ -17,6 +17,7 @@ const double kDamping[] = {0.0125, 0.0125, 0.0480, 0.000862, 0.000862, 0.000862}
 const double kRz[] = {0.05};
 const double kLever[] = {0.245};
 const double kG[] = {9.8};
+const double kYawTorqueGain[] = {1.0};
 // The actuators: +-0.035 N surge/sway, +-0.4 N heave (the widest any of the paper's controllers
 // was allowed: NR's I-CBF bound), +-0.001 N m yaw (paper §V; docs/models.md).
 const double kInputLower[] = {-0.035, -0.035, -0.4, -0.001};
@@ -35,6 +36,9 @@ const nrtrack_param_spec kParams[] = {
     {"thrust_lever", NRTRACK_PARAM_REAL, 1, kLever, 1, -10.0, 10.0, nullptr, "m",
      "moment arm of fx, fy about the CB (the authors use CG->thrust point 0.245)"},
     {"g", NRTRACK_PARAM_REAL, 1, kG, 1, 0.0, 100.0, nullptr, "m/s^2", "gravity"},
+    {"yaw_torque_gain", NRTRACK_PARAM_REAL, 1, kYawTorqueGain, 1, 1e-3, 1e3, nullptr, "",
+     "yaw torque on the hull per commanded tau_z (1 nominal; 2.90 fitted to the flights, "
+     "docs/fidelity.md)"},
     {"input_lower", NRTRACK_PARAM_REAL, 4, kInputLower, 4, -1e4, 1e4, nullptr, "N, N, N, N m",
      "actuator limits: the simulated blimp saturates every command here"},
     {"input_upper", NRTRACK_PARAM_REAL, 4, kInputUpper, 4, -1e4, 1e4, nullptr, "N, N, N, N m",
@@ -67,6 +71,7 @@ struct BlimpPlugin : BlimpModel, nrtrack::sdk::InputLimits<4> {
     b.r_z = p.real("r_z");
     b.thrust_lever = p.real("thrust_lever");
     b.g = p.real("g");
+    b.yaw_torque_gain = p.real("yaw_torque_gain");
     return b;
   }
 };

@@ -18,9 +18,10 @@ set_target_properties(codegen_point_mass_vehicle PROPERTIES
 
 nrtrack_add_test(codegen_test
   SOURCES trace_test.cpp derivative_test.cpp all_ops_c_test.cpp generated_c_test.cpp
-          codegen_cli_test.cpp c_toolchain.cpp
+          codegen_cli_test.cpp firmware_test.cpp target_test.cpp sil_test.cpp drift_test.cpp
+          c_toolchain.cpp
   LIBRARIES nrtrack_blimp_model nrtrack_quadrotor_model nrtrack_plugin_loader nrtrack_config
-            nrtrack_codegen)
+            nrtrack_codegen nrtrack_sim nrtrack_trajectory nlohmann_json::nlohmann_json)
 target_compile_definitions(codegen_test PRIVATE
   NRTRACK_C_COMPILER="${CMAKE_C_COMPILER}"
   NRTRACK_CODEGEN_TEST_PLUGIN_DIR="${_codegen_plugin_dir}")

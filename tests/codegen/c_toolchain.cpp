@@ -142,6 +142,23 @@ std::map<std::string, std::vector<double>> parse_named_numbers(const std::string
   return out;
 }
 
+CommandOutput nrtrack(const std::string& args) {
+  return run(std::string(NRTRACK_BINARY_DIR) + "/bin/nrtrack " + args);
+}
+
+std::string missing_tool(const std::vector<std::pair<std::string, std::string>>& tools) {
+  for (const auto& [program, package] : tools)
+    if (run("command -v " + program + " >/dev/null").code != 0)
+      return "needs " + program + " (Debian package " + package + ")";
+  return "";
+}
+
+double number_after(const std::string& text, const std::string& key) {
+  const auto at = text.find(key);
+  if (at == std::string::npos) return -1;
+  return std::strtod(text.c_str() + at + key.size(), nullptr);
+}
+
 std::string c_doubles(const std::vector<double>& v) {
   std::string s = "{";
   char buf[40];

@@ -48,6 +48,16 @@ CommandOutput build_and_run(const std::string& dir, const std::string& program,
 // Lines "name v1 v2 ..." of a program's output as name -> values.
 std::map<std::string, std::vector<double>> parse_named_numbers(const std::string& text);
 
+// `nrtrack ARGS`, the binary of this build tree.
+CommandOutput nrtrack(const std::string& args);
+
+// Empty when every program in `tools` (program -> the Debian package that provides it) is on
+// PATH; else "needs PROGRAM (Debian package PACKAGE)" for the first one missing, for GTEST_SKIP.
+std::string missing_tool(const std::vector<std::pair<std::string, std::string>>& tools);
+
+// The number after `key` in `text` ("stack blimp_nr_step 1680 bytes" -> 1680), or -1.
+double number_after(const std::string& text, const std::string& key);
+
 // "{1.5, -2, ...}" with every double spelled exactly.
 std::string c_doubles(const std::vector<double>& v);
 

@@ -11,10 +11,6 @@ namespace {
 using namespace codegen_test;
 namespace fs = std::filesystem;
 
-CommandOutput nrtrack(const std::string& args) {
-  return run(std::string(NRTRACK_BINARY_DIR) + "/bin/nrtrack " + args);
-}
-
 bool contains(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
 }

@@ -30,11 +30,13 @@ TEST(Compute, EvenCountMedianAveragesTheMiddlePair) {
 TEST(Compute, OneAndNoSamples) {
   const Compute one = compute({7}, 1);
   EXPECT_DOUBLE_EQ(one.mean_us, 7.0);
-  EXPECT_EQ(one.std_us, 0.0);
+  EXPECT_TRUE(std::isnan(one.std_us));  // a sample standard deviation needs two samples
   EXPECT_EQ(one.deadline_misses, 1u);
   const Compute none = compute({}, 1);
   EXPECT_EQ(none.samples, 0u);
-  EXPECT_EQ(none.mean_us, 0.0);
+  // Nothing measured is no statistic, never a zero time.
+  for (double v : {none.mean_us, none.std_us, none.median_us, none.p99_us, none.max_us})
+    EXPECT_TRUE(std::isnan(v));
 }
 
 TEST(Percentile, NearestRank) {

@@ -48,9 +48,26 @@ TEST(Tracking, HandComputedThreeRows) {
   EXPECT_NEAR(m.saturation_fraction, 2.0 / 3.0, 1e-15);
 }
 
-TEST(Tracking, ClipWindowBoundsAreInclusiveAndEmptyWindowIsZero) {
+TEST(Tracking, ClipWindowBoundsAreInclusiveAndAnEmptyWindowIsNoFigure) {
   EXPECT_NEAR(tracking(three_rows(), 1.0, 1.0).rmse_position_clipped_m, 2.0, 1e-15);
-  EXPECT_EQ(tracking(three_rows(), 5.0, 6.0).rmse_position_clipped_m, 0.0);
+  const Tracking empty = tracking(three_rows(), 5.0, 6.0);
+  EXPECT_TRUE(std::isnan(empty.rmse_position_clipped_m));
+  EXPECT_EQ(empty.clipped_rows, 0u);
+  EXPECT_EQ(empty.clipped_why_not, "no row in the tracked window [5, 6] s");
+  EXPECT_FALSE(std::isnan(empty.rmse_position_m));  // the other figures still stand
+}
+
+TEST(Tracking, NonFiniteRowsAreLeftOutOfEveryFigureAndCounted) {
+  runlog::RunLog log = three_rows();
+  const Tracking all = tracking(log, 0, 2);
+  log.x[0] = NAN;  // row 0's x
+  const Tracking m = tracking(log, 0, 2);
+  EXPECT_EQ(m.non_finite_rows, 1u);
+  EXPECT_EQ(m.rows, 2u);
+  for (double v : {m.rmse_position_m, m.rmse_yaw_rad, m.rmse_combined, m.rmse_position_clipped_m})
+    EXPECT_TRUE(std::isfinite(v));
+  EXPECT_NEAR(m.rmse_position_m, 2.0, 1e-15);  // rows 1 and 2: sqrt((4 + 4) / 2)
+  EXPECT_NEAR(all.rmse_position_m, std::sqrt(3.0), 1e-15);
 }
 
 TEST(Tracking, InfiniteLimitsNeverSaturate) {
@@ -70,7 +87,7 @@ TEST(Tracking, ToleranceScalesWithTheLimit) {
   EXPECT_NEAR(tracking(log, 0, 2).saturation_fraction, 2.0 / 3.0, 1e-15);
 }
 
-TEST(Tracking, EmptyLogIsAllZero) {
+TEST(Tracking, AnEmptyLogHasNoFigures) {
   runlog::RunLog log = three_rows();
   log.t.clear();
   log.x.clear();
@@ -79,8 +96,11 @@ TEST(Tracking, EmptyLogIsAllZero) {
   log.solve_ns.clear();
   log.flags.clear();
   const Tracking m = tracking(log, 0, 1);
-  EXPECT_EQ(m.rmse_position_m, 0.0);
-  EXPECT_EQ(m.saturation_fraction, 0.0);
+  for (double v : {m.rmse_position_m, m.rmse_yaw_rad, m.rmse_combined, m.rmse_position_clipped_m,
+                   m.max_position_error_m, m.saturation_fraction})
+    EXPECT_TRUE(std::isnan(v));
+  EXPECT_EQ(m.why_not, "no rows");
+  EXPECT_EQ(m.rows, 0u);
 }
 
 TEST(Tracking, RejectsInconsistentLog) {

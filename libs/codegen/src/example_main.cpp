@@ -7,117 +7,154 @@
 namespace nrtrack::codegen {
 namespace {
 
-const char* const kClosedLoop = R"(/* main.c: the generated @vehicle@ model and NR controller in a closed loop.
+const char* const kClosedLoop = R"(/* main.c: the generated @vehicle@ model and NR controller in a closed loop, as a self-test.
  *
  * The plant is the generated model itself, integrated with RK4 between control ticks; the
  * reference is a unit step of the first output (@first_output@) from the vehicle's rest point.
- * Prints the response once a second and the measured time per controller step.
- * Build with `make` or `cmake -S . -B build && cmake --build build`.
+ * Prints the response once a second and what a step costs (@p@counter.h: nanoseconds on a
+ * host, cycles or instructions on the Cortex-M4). Exits non-zero if a step fails, the step is
+ * not approached, or a non-finite state is accepted: `make test` runs it on the target.
  */
+#define _POSIX_C_SOURCE 199309L /* clock_gettime, on hosted targets */
+#include "@p@counter.h"
 #include "@p@nr.h"
 
+#include <math.h>
 #include <stdio.h>
-#include <time.h>
+#include <string.h>
 
-static const @real@ rest_state[@M@NX] = @rest_state@;
-static const int output_state[@M@NY] = @output_state@;
+static const @real@ @s@rest_state[@NX@] = @rest_state@;
+static const int @s@output_state[@NY@] = @output_state@;
 
 /* One RK4 step of length h of the plant with the input held. */
-static void plant_step(@real@* x, const @real@* u, @real@ h) {
-  @real@ k1[@M@NX], k2[@M@NX], k3[@M@NX], k4[@M@NX], s[@M@NX];
+static void @s@plant_step(@real@* x, const @real@* u, @real@ h) {
+  @real@ k1[@NX@], k2[@NX@], k3[@NX@], k4[@NX@], s[@NX@];
+  const @real@ half = h / 2, sixth = h / 6;
   int i;
   @p@f(x, u, k1);
-  for (i = 0; i < @M@NX; ++i) s[i] = x[i] + h / 2 * k1[i];
+  for (i = 0; i < @NX@; ++i) s[i] = x[i] + half * k1[i];
   @p@f(s, u, k2);
-  for (i = 0; i < @M@NX; ++i) s[i] = x[i] + h / 2 * k2[i];
+  for (i = 0; i < @NX@; ++i) s[i] = x[i] + half * k2[i];
   @p@f(s, u, k3);
-  for (i = 0; i < @M@NX; ++i) s[i] = x[i] + h * k3[i];
+  for (i = 0; i < @NX@; ++i) s[i] = x[i] + h * k3[i];
   @p@f(s, u, k4);
-  for (i = 0; i < @M@NX; ++i) x[i] += h / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
+  for (i = 0; i < @NX@; ++i) x[i] += sixth * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
+}
+
+/* A NaN in the measurement must be refused and leave the controller exactly as it was. */
+static int @s@refuses_bad_state(const @p@nr_state* s, const @real@* x, const @real@* r,
+                                const @real@* rdot) {
+  @p@nr_state copy = *s;
+  @real@ bad[@NX@], u[@NU@];
+  memcpy(bad, x, sizeof bad);
+  bad[0] = NAN;
+  return @p@nr_step(&copy, bad, r, rdot, u) == @M@NR_BAD_STATE && memcmp(&copy, s, sizeof copy) == 0;
 }
 
 int main(void) {
-  const int ticks_per_second = (int)(1.0 / @M@NR_PERIOD_S + 0.5);
+  const int ticks_per_second = (int)(1 / @M@NR_PERIOD_S + (@real@)0.5);
   const int ticks = 10 * ticks_per_second;
   const int substeps = 10;
-  const @real@ h = (@real@)(@M@NR_PERIOD_S / substeps);
+  const @real@ h = @M@NR_PERIOD_S / substeps;
   @p@nr_state controller;
-  @real@ x[@M@NX], u[@M@NU], r[@M@NY], rdot[@M@NY];
-  double busy = 0.0;
+  @real@ x[@NX@], u[@NU@], r[@NY@], rdot[@NY@];
+  @p@count total = 0, worst = 0;
+  double start_error, end_error;
   int n, i;
 
-  for (i = 0; i < @M@NX; ++i) x[i] = rest_state[i];
-  for (i = 0; i < @M@NY; ++i) {
-    r[i] = rest_state[output_state[i]] + (i == 0 ? 1 : 0);
+  @p@count_init();
+  for (i = 0; i < @NX@; ++i) x[i] = @s@rest_state[i];
+  for (i = 0; i < @NY@; ++i) {
+    r[i] = @s@rest_state[@s@output_state[i]] + (i == 0 ? 1 : 0);
     rdot[i] = 0;
   }
+  start_error = (double)(r[0] - x[@s@output_state[0]]);
   @p@nr_reset(&controller, NULL);
 
   printf("%6s", "t [s]");
-  for (i = 0; i < @M@NY; ++i) printf("   y[%d]    ", i);
-  for (i = 0; i < @M@NU; ++i) printf("   u[%d]    ", i);
+  for (i = 0; i < @NY@; ++i) printf("   y[%d]    ", i);
+  for (i = 0; i < @NU@; ++i) printf("   u[%d]    ", i);
   printf("\n");
   for (n = 1; n <= ticks; ++n) {
-    const clock_t start = clock();
+    const @p@count begin = @p@count_now();
+    @p@count spent;
     if (@p@nr_step(&controller, x, r, rdot, u) != @M@NR_OK) {
-      fprintf(stderr, "the command is not finite at tick %d\n", n);
+      printf("FAILED: the command is not finite at tick %d\n", n);
       return 1;
     }
-    busy += (double)(clock() - start);
-    for (i = 0; i < substeps; ++i) plant_step(x, u, h);
+    spent = @p@count_now() - begin;
+    total += spent;
+    if (spent > worst) worst = spent;
+    for (i = 0; i < substeps; ++i) @s@plant_step(x, u, h);
     if (n % ticks_per_second == 0) {
-      printf("%6.2f", n * @M@NR_PERIOD_S);
-      for (i = 0; i < @M@NY; ++i) printf(" %11.4g", (double)x[output_state[i]]);
-      for (i = 0; i < @M@NU; ++i) printf(" %11.4g", (double)u[i]);
+      printf("%6.2f", (double)n / ticks_per_second);
+      for (i = 0; i < @NY@; ++i) printf(" %11.4g", (double)x[@s@output_state[i]]);
+      for (i = 0; i < @NU@; ++i) printf(" %11.4g", (double)u[i]);
       printf("\n");
     }
   }
-  printf("nr step: %.1f us on average over %d steps (%lu near-singular, %lu barrier)\n",
-         1e6 * busy / CLOCKS_PER_SEC / ticks, ticks, controller.damped_pinv,
-         controller.cbf_active);
+  printf("nr step: %.1f %s on average, %llu at most, over %d steps (%lu near-singular, %lu barrier)\n",
+         (double)total / ticks, @p@count_unit(), (unsigned long long)worst, ticks,
+         controller.damped_pinv, controller.cbf_active);
+
+  end_error = (double)(r[0] - x[@s@output_state[0]]);
+  if (!(end_error < 0.5 * start_error && end_error > -0.5 * start_error)) {
+    printf("FAILED: after 10 s the first output is still %g from the step's %g\n", end_error,
+           start_error);
+    return 1;
+  }
+  if (!@s@refuses_bad_state(&controller, x, r, rdot)) {
+    printf("FAILED: a NaN in the state was not refused with @M@NR_BAD_STATE\n");
+    return 1;
+  }
+  printf("self-test passed\n");
   return 0;
 }
 )";
 
-const char* const kModelOnly = R"(/* main.c: the generated model at its rest point: f, the Jacobians, and their cost.
+const char* const kModelOnly = R"(/* main.c: the generated model at its rest point: f, the Jacobians, and their cost
+ * (@p@counter.h: nanoseconds on a host, cycles or instructions on the Cortex-M4).
  * Build with `make` or `cmake -S . -B build && cmake --build build`.
  */
+#define _POSIX_C_SOURCE 199309L /* clock_gettime, on hosted targets */
+#include "@p@counter.h"
 #include "@p@model.h"
 
 #include <stdio.h>
-#include <time.h>
 
-static const @real@ rest_state[@M@NX] = @rest_state@;
-static const @real@ rest_input[@M@NU] = @rest_input@;
+static const @real@ @s@rest_state[@NX@] = @rest_state@;
+static const @real@ @s@rest_input[@NU@] = @rest_input@;
 
 int main(void) {
-  @real@ x[@M@NX], xdot[@M@NX], A[@M@NX * @M@NX], B[@M@NX * @M@NU];
-  const int repeats = 100000;
-  clock_t start;
-  double f_time, jacobian_time;
+  @real@ x[@NX@], xdot[@NX@], A[@NX@ * @NX@], B[@NX@ * @NU@];
+  const int repeats = 1000;
+  const @real@ nudge = (@real@)1e-9;
+  @p@count start, f_cost, jacobian_cost;
   int i, n;
 
-  for (i = 0; i < @M@NX; ++i) x[i] = rest_state[i];
-  @p@jacobian(x, rest_input, xdot, A, B);
+  @p@count_init();
+  for (i = 0; i < @NX@; ++i) x[i] = @s@rest_state[i];
+  @p@jacobian(x, @s@rest_input, xdot, A, B);
   printf("xdot at rest:");
-  for (i = 0; i < @M@NX; ++i) printf(" %.6g", (double)xdot[i]);
-  printf("\nnon-zeros: A %d of %d, B %d of %d\n", @M@A_NONZEROS, @M@NX * @M@NX,
-         @M@B_NONZEROS, @M@NX * @M@NU);
+  for (i = 0; i < @NX@; ++i) printf(" %.6g", (double)xdot[i]);
+  printf("\nnon-zeros: A %d of %d, B %d of %d\n", @M@A_NONZEROS, @NX@ * @NX@,
+         @M@B_NONZEROS, @NX@ * @NU@);
 
   /* The state moves a little each call so nothing can be hoisted out of the loops. */
-  start = clock();
+  start = @p@count_now();
   for (n = 0; n < repeats; ++n) {
-    @p@f(x, rest_input, xdot);
-    x[0] += (@real@)1e-9 * xdot[0];
+    @p@f(x, @s@rest_input, xdot);
+    x[0] += nudge * xdot[0];
   }
-  f_time = (double)(clock() - start) / CLOCKS_PER_SEC / repeats;
-  start = clock();
+  f_cost = @p@count_now() - start;
+  start = @p@count_now();
   for (n = 0; n < repeats; ++n) {
-    @p@jacobian(x, rest_input, xdot, A, B);
-    x[0] += (@real@)1e-9 * A[0];
+    @p@jacobian(x, @s@rest_input, xdot, A, B);
+    x[0] += nudge * A[0];
   }
-  jacobian_time = (double)(clock() - start) / CLOCKS_PER_SEC / repeats;
-  printf("f: %.3f us, jacobian: %.3f us per call\n", 1e6 * f_time, 1e6 * jacobian_time);
+  jacobian_cost = @p@count_now() - start;
+  printf("f: %.1f %s, jacobian: %.1f %s per call\n", (double)f_cost / repeats, @p@count_unit(),
+         (double)jacobian_cost / repeats, @p@count_unit());
   return 0;
 }
 )";
@@ -129,6 +166,10 @@ GeneratedFile example_main_nr(const NrSettings& s, const CodeNames& n) {
       {"p", n.prefix},
       {"M", n.macro},
       {"real", n.real},
+      {"s", n.prefix + "example_"},
+      {"NX", n.macro + "NX"},
+      {"NU", n.macro + "NU"},
+      {"NY", n.macro + "NY"},
       {"vehicle", s.vehicle},
       {"first_output", comment_safe(s.output_names.empty() ? "" : s.output_names[0])},
       {"rest_state", real_list(s.rest_state, n.precision)},
@@ -143,6 +184,9 @@ GeneratedFile example_main_model(const std::vector<double>& rest_state,
       {"p", n.prefix},
       {"M", n.macro},
       {"real", n.real},
+      {"s", n.prefix + "example_"},
+      {"NX", n.macro + "NX"},
+      {"NU", n.macro + "NU"},
       {"rest_state", real_list(rest_state, n.precision)},
       {"rest_input", real_list(rest_input, n.precision)},
   };

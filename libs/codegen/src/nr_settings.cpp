@@ -113,6 +113,8 @@ NrSettings nr_settings(const config::ParamSet& p, const nrtrack_vehicle_info& v,
   s.rate_by_sensitivity = rate_method == "sensitivity" || (rate_method == "auto" && !s.rk4);
 
   s.alpha_on_inputs = choice(p, "alpha_on") == "inputs";
+  if (!values(p, "alpha_matrix").empty())
+    throw CodegenError("alpha_matrix: not generated yet; give the alpha vector", "alpha_matrix");
   const auto alpha = values(p, "alpha");
   if (alpha.empty()) throw CodegenError("alpha: required: the flow's speed-up gains", "alpha");
   if (s.alpha_on_inputs && s.nu != s.ny)

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace nrtrack::metrics {
 
@@ -19,7 +20,12 @@ double percentile_nearest_rank(const std::vector<double>& sorted, double p) {
 Compute compute(std::vector<double> samples_us, double period_us) {
   Compute out;
   out.samples = samples_us.size();
-  if (samples_us.empty()) return out;
+  if (samples_us.empty()) {
+    // No step measured: no statistic (NaN, null in JSON), not a zero time.
+    out.mean_us = out.std_us = out.median_us = out.p99_us = out.max_us =
+        std::numeric_limits<double>::quiet_NaN();
+    return out;
+  }
   std::sort(samples_us.begin(), samples_us.end());
   const size_t n = samples_us.size();
 
@@ -29,7 +35,7 @@ Compute compute(std::vector<double> samples_us, double period_us) {
   // Two-pass variance: exact enough for microsecond samples, no cancellation.
   double sq = 0;
   for (double v : samples_us) sq += (v - out.mean_us) * (v - out.mean_us);
-  out.std_us = n > 1 ? std::sqrt(sq / static_cast<double>(n - 1)) : 0.0;
+  out.std_us = n > 1 ? std::sqrt(sq / static_cast<double>(n - 1)) : std::numeric_limits<double>::quiet_NaN();
   out.median_us = n % 2 ? samples_us[n / 2] : 0.5 * (samples_us[n / 2 - 1] + samples_us[n / 2]);
   out.p99_us = percentile_nearest_rank(samples_us, 99.0);
   out.max_us = samples_us.back();

@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <limits>
 #include <numbers>
 
 namespace nrtrack::metrics {
@@ -46,13 +48,20 @@ Tracking tracking(const runlog::RunLog& log, double clip_begin, double clip_end)
                iyaw = log.output_state[3];
 
   double sum_pos2 = 0, sum_yaw2 = 0, sum_combined = 0, sum_clipped2 = 0, max_pos = 0;
-  size_t clipped_rows = 0, saturated_rows = 0;
+  size_t used = 0, clipped_rows = 0, saturated_rows = 0, non_finite = 0;
   const size_t rows = log.rows();
   for (size_t r = 0; r < rows; ++r) {
     const double* x = &log.x[r * nx];
     const double* ref = &log.ref[r * 4];
     const double ex = x[ix] - ref[0], ey = x[iy] - ref[1], ez = x[iz] - ref[2];
     const double eyaw_raw = x[iyaw] - ref[3];
+    // A row with a NaN or infinite cell in what the figures read is left out of every figure
+    // alike, and counted: no figure skips it while another propagates it.
+    if (!std::isfinite(ex) || !std::isfinite(ey) || !std::isfinite(ez) || !std::isfinite(eyaw_raw)) {
+      ++non_finite;
+      continue;
+    }
+    ++used;
     const double eyaw = wrap_angle(eyaw_raw);
     const double pos2 = ex * ex + ey * ey + ez * ez;
     sum_pos2 += pos2;
@@ -68,16 +77,40 @@ Tracking tracking(const runlog::RunLog& log, double clip_begin, double clip_end)
   }
 
   Tracking out;
-  if (rows == 0) return out;
-  const double n = static_cast<double>(rows);
+  out.rows = used;
+  out.clipped_rows = clipped_rows;
+  out.non_finite_rows = non_finite;
+  constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+  if (used == 0) {
+    // Nothing measured is no figure: NaN (null in JSON, n/a in tables) with the reason.
+    out.rmse_position_m = out.rmse_yaw_rad = out.rmse_combined = out.rmse_position_clipped_m = nan;
+    out.max_position_error_m = out.saturation_fraction = nan;
+    out.why_not = rows == 0 ? "no rows" : "no row with finite state and reference";
+    out.clipped_why_not = out.why_not;
+    return out;
+  }
+  const double n = static_cast<double>(used);
   out.rmse_position_m = std::sqrt(sum_pos2 / n);
   out.rmse_yaw_rad = std::sqrt(sum_yaw2 / n);
   out.rmse_combined = std::sqrt(sum_combined / n);
-  out.rmse_position_clipped_m =
-      clipped_rows ? std::sqrt(sum_clipped2 / static_cast<double>(clipped_rows)) : 0.0;
   out.max_position_error_m = max_pos;
   out.saturation_fraction = static_cast<double>(saturated_rows) / n;
+  if (clipped_rows) {
+    out.rmse_position_clipped_m = std::sqrt(sum_clipped2 / static_cast<double>(clipped_rows));
+  } else {
+    out.rmse_position_clipped_m = nan;
+    char buf[120];
+    std::snprintf(buf, sizeof buf, "no row in the tracked window [%.3g, %.3g] s", clip_begin, clip_end);
+    out.clipped_why_not = buf;
+  }
   return out;
+}
+
+void mark_undefined(Tracking& t, const std::string& why) {
+  constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+  t.rmse_position_m = t.rmse_yaw_rad = t.rmse_combined = t.rmse_position_clipped_m = nan;
+  t.max_position_error_m = t.saturation_fraction = nan;
+  t.why_not = t.clipped_why_not = why;
 }
 
 }  // namespace nrtrack::metrics

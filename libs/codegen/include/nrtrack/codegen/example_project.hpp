@@ -1,10 +1,11 @@
 // nrtrack/codegen/example_project.hpp — what turns the generated files into a runnable folder:
-// an example main.c, a CMakeLists.txt and a Makefile.
+// the self-test main.c, a CMakeLists.txt and a Makefile per target.
 #pragma once
 
 #include <nrtrack/codegen/code_names.hpp>
 #include <nrtrack/codegen/generated_file.hpp>
 #include <nrtrack/codegen/nr_settings.hpp>
+#include <nrtrack/codegen/target.hpp>
 
 #include <string>
 #include <vector>
@@ -18,8 +19,15 @@ GeneratedFile example_main_nr(const NrSettings& settings, const CodeNames& names
 GeneratedFile example_main_model(const std::vector<double>& rest_state,
                                  const std::vector<double>& rest_input, const CodeNames& names);
 
-// CMakeLists.txt and Makefile building `sources` (.c files) and main.c with -lm.
-GeneratedFile cmake_lists(const std::vector<std::string>& sources, const CodeNames& names);
-GeneratedFile makefile(const std::vector<std::string>& sources);
+// CMakeLists.txt (host: the library, the example and, with the controller, its plugin) and the
+// Makefile of `target` (example, test, size; with the controller run-pil, and plugin on the
+// host), building `sources` (the generated .c files) with -lm.
+GeneratedFile cmake_lists(const std::vector<std::string>& sources, const CodeNames& names,
+                          bool controller);
+GeneratedFile makefile(const std::vector<std::string>& sources, const CodeNames& names,
+                       Target target, bool controller);
+
+// The file `make plugin` builds: lib + "nrtrack_<prefix>nr.so", as the plugin loader expects.
+std::string plugin_file_name(const CodeNames& names);
 
 }  // namespace nrtrack::codegen

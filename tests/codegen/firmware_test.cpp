@@ -1,0 +1,181 @@
+// What a firmware engineer asks of the generated C before putting it on a flight controller:
+// it refuses -ffast-math, refuses a non-finite state, computes float in float, keeps every
+// internal name to its prefix (two controllers in one unity build), records where its numbers
+// came from, is written like any other file (0666 & ~umask), is the same bytes on any machine,
+// and has a measured stack.
+#include "c_toolchain.hpp"
+
+#include <gtest/gtest.h>
+
+#include <sys/stat.h>
+
+#include <filesystem>
+
+namespace {
+
+using namespace codegen_test;
+namespace fs = std::filesystem;
+
+bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+// `nrtrack codegen ARGS --out DIR` in a fresh folder; returns DIR.
+std::string generate(const std::string& name, const std::string& args) {
+  const std::string dir = fresh_folder(name) + "/gen";
+  const auto r = nrtrack("codegen " + args + " --out " + dir);
+  EXPECT_EQ(r.code, 0) << r.text;
+  return dir;
+}
+
+TEST(CodegenFirmware, FastMathIsRefusedAtCompileTime) {
+  const std::string dir = generate("fw_fast_math", "--vehicle quadrotor --controller nr --float");
+  for (const char* flag : {"-ffast-math", "-ffinite-math-only"}) {
+    const auto r = run(c_compiler() + " -std=c99 -O2 " + flag + " -c " + dir +
+                       "/quadrotor_nr.c -o " + dir + "/fast.o");
+    EXPECT_NE(r.code, 0) << flag;
+    EXPECT_TRUE(contains(r.text, "must not be compiled with -ffast-math")) << flag << "\n" << r.text;
+  }
+  // Without the flag it compiles (the guard is not always on).
+  EXPECT_EQ(compile_objects(dir, {"quadrotor_nr.c"}, true), "");
+}
+
+TEST(CodegenFirmware, NonFiniteStateIsRefusedWithAStatusAndNothingChanges) {
+  const std::string dir = generate("fw_bad_state", "--vehicle quadrotor --controller nr");
+  write_text(dir + "/check.c", R"(#include "quadrotor_nr.h"
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+int main(void) {
+  quadrotor_real x[QUADROTOR_NX] = {0, 0, -1, 0, 0, 0, 0, 0, 0}, r[4] = {0.5, 0, -1, 0}, u[4];
+  quadrotor_nr_state s, before;
+  int i, rc_nan, rc_inf, rc_ok;
+  quadrotor_nr_reset(&s, NULL);
+  quadrotor_nr_step(&s, x, r, NULL, u);
+  before = s;
+  x[3] = NAN;
+  rc_nan = quadrotor_nr_step(&s, x, r, NULL, u);
+  x[3] = -INFINITY;
+  rc_inf = quadrotor_nr_step(&s, x, r, NULL, u);
+  printf("rc %d %d\nunchanged %d\n", rc_nan, rc_inf, memcmp(&s, &before, sizeof s) == 0);
+  x[3] = 0;
+  rc_ok = quadrotor_nr_step(&s, x, r, NULL, u);
+  printf("ok %d\nticks %lu\n", rc_ok, s.ticks);
+  for (i = 0; i < 4; ++i) if (!isfinite(u[i])) return 1;
+  return 0;
+}
+)");
+  const auto ran = build_and_run(dir, "check.c", {"quadrotor_model.c", "quadrotor_nr.c"}, dir);
+  ASSERT_EQ(ran.code, 0) << ran.text;
+  const auto out = parse_named_numbers(ran.text);
+  // QUADROTOR_NR_BAD_STATE is 2 (quadrotor_nr.h).
+  EXPECT_EQ(out.at("rc"), (std::vector<double>{2, 2}));
+  EXPECT_EQ(out.at("unchanged"), std::vector<double>{1});
+  EXPECT_EQ(out.at("ok"), std::vector<double>{0});
+  EXPECT_EQ(out.at("ticks"), std::vector<double>{2});  // the refused steps did not count
+  EXPECT_TRUE(contains(read_text(dir + "/quadrotor_nr.h"), "#define QUADROTOR_NR_BAD_STATE 2"));
+}
+
+TEST(CodegenFirmware, FloatModeHasNoDoubleConstants) {
+  const std::string dir = generate("fw_float", "--vehicle blimp --controller nr --float");
+  const std::string h = read_text(dir + "/blimp_nr.h");
+  EXPECT_TRUE(contains(h, "#define BLIMP_NR_PERIOD_S 0.025f")) << h;
+  EXPECT_TRUE(contains(h, "#define BLIMP_NR_REFERENCE_LEAD_S 1.2f")) << h;
+  // A firmware's own float arithmetic with the macros, and every generated program: nothing is
+  // promoted to double behind the programmer's back.
+  write_text(dir + "/use.c", "#include \"blimp_nr.h\"\nfloat next_tick(float t) { return t + "
+                             "BLIMP_NR_PERIOD_S + BLIMP_NR_REFERENCE_LEAD_S; }\n");
+  EXPECT_EQ(compile_objects(dir, {"use.c", "blimp_model.c", "blimp_nr.c", "main.c", "pil.c"}, true), "");
+}
+
+TEST(CodegenFirmware, TwoControllersShareOneUnityBuild) {
+  const std::string blimp = generate("fw_unity_blimp", "--vehicle blimp --controller nr --float");
+  const std::string quad = generate("fw_unity_quad", "--vehicle quadrotor --controller nr --float");
+  const std::string left = generate("fw_unity_left", "--vehicle quadrotor --controller nr --prefix left_");
+  const std::string dir = fresh_folder("fw_unity");
+  std::string unity;
+  for (const auto& [folder, p] : {std::pair{blimp, "blimp_"}, {quad, "quadrotor_"}, {left, "left_"}})
+    unity += "#include \"" + folder + "/" + p + "model.c\"\n#include \"" + folder + "/" + p + "nr.c\"\n";
+  write_text(dir + "/unity.c", unity);
+  EXPECT_EQ(compile_objects(dir, {"unity.c"}, true), "");
+  EXPECT_EQ(writable_data(dir + "/unity.c.o"), std::vector<std::string>{});
+}
+
+TEST(CodegenFirmware, HeadersRecordTheParametersUsed) {
+  const std::string dir =
+      generate("fw_params", "--vehicle quadrotor --vehicle-set mass=1.6 --controller nr --set alpha=10");
+  const std::string model = read_text(dir + "/quadrotor_model.h"), nr = read_text(dir + "/quadrotor_nr.h");
+  for (const auto* text : {&model, &nr}) {
+    EXPECT_TRUE(contains(*text, " *   mass = 1.6 kg\n")) << *text;
+    EXPECT_TRUE(contains(*text, " *   g = 9.806 m/s^2\n")) << *text;
+  }
+  EXPECT_TRUE(contains(model, "quadrotor.yaml with --vehicle-set mass=1.6")) << model;
+  EXPECT_TRUE(contains(nr, "from nr-quadrotor.yaml with --set alpha=10")) << nr;
+  EXPECT_TRUE(contains(nr, " *   alpha = 10.0 1/s\n")) << nr;
+  EXPECT_TRUE(contains(nr, " *   predictor = euler\n")) << nr;
+  // Per-input constants say their units.
+  EXPECT_TRUE(contains(read_text(dir + "/quadrotor_nr.c"), "bounds per input, N, rad/s, rad/s, rad/s"));
+}
+
+TEST(CodegenFirmware, FilesFollowTheUmask) {
+  for (const auto& [mask, mode] : {std::pair{"022", 0644}, {"027", 0640}}) {
+    const std::string dir = fresh_folder(std::string("fw_umask_") + mask) + "/gen";
+    const auto r = run(std::string("umask ") + mask + " && " + NRTRACK_BINARY_DIR +
+                       "/bin/nrtrack codegen --vehicle quadrotor --controller nr --out " + dir);
+    ASSERT_EQ(r.code, 0) << r.text;
+    for (const auto& entry : fs::recursive_directory_iterator(dir)) {
+      if (!entry.is_regular_file()) continue;
+      struct stat st {};
+      ASSERT_EQ(stat(entry.path().c_str(), &st), 0);
+      EXPECT_EQ(st.st_mode & 0777, static_cast<unsigned>(mode)) << entry.path() << " umask " << mask;
+    }
+  }
+}
+
+TEST(CodegenFirmware, SameInputGivesTheSameBytesWherever) {
+  const std::string a = fresh_folder("fw_bytes_a"), b = fresh_folder("fw_bytes_b") + "/deeper/still";
+  fs::create_directories(b);
+  const std::string config = read_text(std::string(NRTRACK_SOURCE_DIR) + "/configs/controllers/nr-blimp.yaml");
+  write_text(a + "/mine.yaml", config);
+  write_text(b + "/mine.yaml", config);
+  for (const auto& d : {a, b}) {
+    const auto r = nrtrack("codegen --vehicle blimp --config " + d + "/mine.yaml --out " + d + "/gen");
+    ASSERT_EQ(r.code, 0) << r.text;
+  }
+  int files = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(a + "/gen")) {
+    if (!entry.is_regular_file()) continue;
+    const auto relative = fs::relative(entry.path(), a + "/gen");
+    const std::string text = read_text(entry.path().string());
+    EXPECT_EQ(text, read_text((fs::path(b) / "gen" / relative).string())) << relative;
+    EXPECT_FALSE(contains(text, NRTRACK_BINARY_DIR)) << relative << " names a machine path";
+    EXPECT_FALSE(contains(text, NRTRACK_SOURCE_DIR)) << relative << " names a machine path";
+    ++files;
+  }
+  EXPECT_GE(files, 10);
+  EXPECT_TRUE(contains(read_text(a + "/gen/blimp_nr.h"), "from mine.yaml."));
+}
+
+// The stack a step needs, as gcc reports it (-fstack-usage along the deepest call path), not an
+// estimate: at least the prediction's work arrays, and for these vehicles well under 4 KB.
+TEST(CodegenFirmware, StackIsMeasuredByMakeSize) {
+  struct Case { const char* vehicle; const char* precision; double arrays; };
+  // Euler: z and k, NX x (1 + NU) reals each; RK4 with the end-state rate term: z, k, stage,
+  // sum and the end state's f.
+  for (const Case c : {Case{"quadrotor", "--double", 2 * 9 * 5 * 8.0}, Case{"quadrotor", "--float", 2 * 9 * 5 * 4.0},
+                       Case{"blimp", "--double", (4 * 5 + 1) * 12 * 8.0}, Case{"blimp", "--float", (4 * 5 + 1) * 12 * 4.0}}) {
+    const std::string dir = generate(std::string("fw_stack_") + c.vehicle + c.precision,
+                                     std::string("--vehicle ") + c.vehicle + " --controller nr " + c.precision);
+    const auto r = run("make -s -C " + dir + " size CC=" + c_compiler());
+    ASSERT_EQ(r.code, 0) << r.text;
+    const double stack = number_after(r.text, std::string("stack ") + c.vehicle + "_nr_step ");
+    EXPECT_GE(stack, c.arrays) << r.text;
+    EXPECT_LE(stack, 4096) << r.text;
+    EXPECT_TRUE(contains(r.text, c.vehicle + std::string("_nr_step > ") + c.vehicle + "_jvp")) << r.text;
+    EXPECT_TRUE(contains(r.text, "size/" + std::string(c.vehicle) + "_nr.o")) << r.text;
+    if (std::getenv("NRTRACK_CODEGEN_REPORT"))
+      std::printf("stack %s %s: %g bytes\n", c.vehicle, c.precision, stack);
+  }
+}
+
+}  // namespace

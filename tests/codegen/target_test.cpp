@@ -1,0 +1,120 @@
+// `codegen --target cortex-m4|aarch64`: the folder's own Makefile builds the self-test with the
+// cross compiler and runs it under QEMU (`make test`), and `make size` reports the sections and
+// the deepest stack. Each test is skipped, naming the Debian package, where a tool is missing.
+#include "c_toolchain.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+
+namespace {
+
+using namespace codegen_test;
+
+bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+const std::vector<std::pair<std::string, std::string>> kCortexM4Tools = {
+    {"arm-none-eabi-gcc", "gcc-arm-none-eabi"},
+    {"qemu-system-arm", "qemu-system-arm"}};
+const std::vector<std::pair<std::string, std::string>> kAarch64Tools = {
+    {"aarch64-linux-gnu-gcc", "gcc-aarch64-linux-gnu"}, {"qemu-aarch64", "qemu-user"}};
+
+// newlib (and its semihosting library) comes in its own package, next to the compiler.
+std::string missing_newlib() {
+  const auto r = run("arm-none-eabi-gcc -print-file-name=librdimon.a");
+  return r.text.find('/') == std::string::npos ? "needs librdimon.a (Debian package libnewlib-arm-none-eabi)" : "";
+}
+
+std::string generate(const std::string& name, const std::string& args) {
+  const std::string dir = fresh_folder(name) + "/gen";
+  const auto r = nrtrack("codegen " + args + " --out " + dir);
+  EXPECT_EQ(r.code, 0) << r.text;
+  return dir;
+}
+
+// The response table of the self-test: the numbers of the lines that start with a time, up to
+// its "nr step" summary.
+std::vector<double> response(const std::string& text) {
+  std::vector<double> out;
+  std::istringstream lines(text);
+  std::string line;
+  while (std::getline(lines, line) && line.find("nr step") == std::string::npos) {
+    std::istringstream words(line);
+    double t = 0;
+    if (!(words >> t)) continue;
+    out.push_back(t);
+    for (double v; words >> v;) out.push_back(v);
+  }
+  return out;
+}
+
+// The same program on the host, for the cross targets to agree with.
+std::vector<double> host_response(const std::string& name, const std::string& args) {
+  const std::string dir = generate(name + "_host", args);
+  const auto r = run("make -s -C " + dir + " test CC=" + c_compiler());
+  EXPECT_EQ(r.code, 0) << r.text;
+  return response(r.text);
+}
+
+void expect_same_response(const std::vector<double>& target, const std::vector<double>& host) {
+  ASSERT_EQ(target.size(), host.size());
+  ASSERT_GT(target.size(), 10u);
+  // Printed to 4 significant digits; the targets' libm may differ from the host's in the last
+  // bit of a sinf, nothing more.
+  for (size_t i = 0; i < host.size(); ++i)
+    EXPECT_NEAR(target[i], host[i], 2e-3 * std::max(1.0, std::abs(host[i]))) << "entry " << i;
+}
+
+TEST(CodegenTargets, CortexM4SelfTestRunsUnderQemuAndReportsSizes) {
+  if (const auto why = missing_tool(kCortexM4Tools); !why.empty()) GTEST_SKIP() << why;
+  if (const auto why = missing_newlib(); !why.empty()) GTEST_SKIP() << why;
+  const std::string args = "--vehicle quadrotor --controller nr --float";
+  const std::string dir = generate("target_m4", args + " --target cortex-m4");
+  const std::string makefile = read_text(dir + "/Makefile");
+  EXPECT_TRUE(contains(makefile, "-mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16")) << makefile;
+  EXPECT_TRUE(contains(makefile, "qemu-system-arm -M mps2-an386")) << makefile;
+
+  const auto r = run("make -s -C " + dir + " test size");
+  ASSERT_EQ(r.code, 0) << r.text;
+  EXPECT_TRUE(contains(r.text, "self-test passed")) << r.text;
+  // QEMU has no DWT: the count is instructions (SysTick under -icount), and a step is thousands.
+  const double per_step = number_after(r.text, "nr step: ");
+  EXPECT_TRUE(contains(r.text, " instructions on average")) << r.text;
+  EXPECT_GT(per_step, 2000) << r.text;
+  EXPECT_LT(per_step, 50000) << r.text;
+  const double stack = number_after(r.text, "stack quadrotor_nr_step ");
+  EXPECT_GE(stack, 2 * 9 * 5 * 4.0) << r.text;  // z and k of the Euler prediction, in float
+  EXPECT_TRUE(contains(r.text, "size/quadrotor_nr.o")) << r.text;
+  if (std::getenv("NRTRACK_CODEGEN_REPORT"))
+    std::printf("cortex-m4 quadrotor float: %g instructions per step, stack %g bytes\n", per_step, stack);
+
+  // Float really float: the objects call none of the soft-float double routines.
+  const auto symbols = run("arm-none-eabi-nm " + dir + "/size/quadrotor_nr.o " + dir + "/size/quadrotor_model.o");
+  EXPECT_FALSE(contains(symbols.text, "__aeabi_d")) << symbols.text;
+
+  expect_same_response(response(r.text), host_response("target_m4", args));
+}
+
+TEST(CodegenTargets, Aarch64SelfTestRunsUnderQemuUser) {
+  if (const auto why = missing_tool(kAarch64Tools); !why.empty()) GTEST_SKIP() << why;
+  const std::string args = "--vehicle blimp --controller nr --set predictor_step_s=0.1";
+  const std::string dir = generate("target_aarch64", args + " --target aarch64");
+  const auto r = run("make -s -C " + dir + " test size");
+  ASSERT_EQ(r.code, 0) << r.text;
+  EXPECT_TRUE(contains(r.text, "self-test passed")) << r.text;
+  // Static: no program interpreter, so qemu-aarch64 needs no Arm sysroot.
+  EXPECT_FALSE(contains(run("aarch64-linux-gnu-readelf -l " + dir + "/example").text, "INTERP"));
+  EXPECT_GT(number_after(r.text, "stack blimp_nr_step "), 0) << r.text;
+  expect_same_response(response(r.text), host_response("target_aarch64", args));
+}
+
+TEST(CodegenTargets, UnknownTargetIsRefused) {
+  const auto r = nrtrack("codegen --vehicle blimp --target avr --out " + fresh_folder("target_bad"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(contains(r.text, "unknown target (host, cortex-m4 or aarch64)")) << r.text;
+}
+
+}  // namespace
