@@ -115,6 +115,8 @@ void run(const Options& o, const Globals& g) {
   if (!o.plot.empty()) write_plot(o, log, report, extras);
   if (o.json) std::cout << report_json(log, report, extras) << "\n";
   else print_table(log, report, extras);
+  // A log that gave nothing to measure is a failed replay, whatever was printed.
+  if (log.log.rows() == 0) throw Failure(log.path + ": no data rows: nothing to replay", kRunFailed);
 }
 
 const Registration reg{"replay", 30, [](CLI::App& parent, Globals& g) {

@@ -88,6 +88,8 @@ PaperBlock paper_block(const FlightLog& flight) {
     p.why_not = "the log does not say which vehicle flew (blimp or quadrotor), so no paper rule applies";
   } else if (flight.vehicle != "blimp" && flight.vehicle != "quadrotor") {
     p.why_not = "the paper analysed blimp and quadrotor logs only";
+  } else if (flight.log.rows() == 0) {
+    p.why_not = "the log has no data rows";
   } else if (flight.vehicle == "blimp") {
     p.rule = "blimp";
     p.rmse_blimp = metrics::paper_blimp_rmse(flight.log);

@@ -2,6 +2,7 @@
 #include <nrtrack/metrics/paper.hpp>
 
 #include <cmath>
+#include <limits>
 
 namespace nrtrack::metrics {
 
@@ -33,7 +34,7 @@ void check_outputs(const runlog::RunLog& log) {
 double paper_blimp_rmse(const runlog::RunLog& log) {
   check_outputs(log);
   const size_t nx = log.state_names.size(), rows = log.rows();
-  if (rows == 0) return 0.0;
+  if (rows == 0) return std::numeric_limits<double>::quiet_NaN();  // no rows, no figure
   double sum = 0;
   for (size_t r = 0; r < rows; ++r) {
     const double* x = &log.x[r * nx];

@@ -26,7 +26,7 @@ struct MeanStd {
 MeanStd mean_std(const std::vector<double>& values, size_t skip_first = 0);
 
 // sqrt(mean over all rows of ex^2 + ey^2 + ez^2 + (yaw - yaw_ref)^2), raw yaw difference.
-// 0 for an empty log. Throws runlog::LogError on an inconsistent log.
+// NaN (no figure) for an empty log. Throws runlog::LogError on an inconsistent log.
 double paper_blimp_rmse(const runlog::RunLog& log);
 
 struct QuadRule {
