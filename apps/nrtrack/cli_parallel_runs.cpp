@@ -133,4 +133,16 @@ void check_output_path(const std::string& path, const std::string& option,
                   kOutputFailed);
 }
 
+void check_distinct_outputs(const std::vector<std::pair<std::string, std::string>>& outputs) {
+  for (size_t i = 0; i < outputs.size(); ++i)
+    for (size_t j = i + 1; j < outputs.size(); ++j) {
+      const auto& [a, pa] = outputs[i];
+      const auto& [b, pb] = outputs[j];
+      if (pa.empty() || pb.empty()) continue;
+      std::error_code ec;
+      if (pa == pb || fs::weakly_canonical(pa, ec) == fs::weakly_canonical(pb, ec))
+        throw Failure(a + " and " + b + " name the same file " + pa + "; give each its own");
+    }
+}
+
 }  // namespace nrtrack::cli

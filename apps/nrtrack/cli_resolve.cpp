@@ -1,6 +1,9 @@
 // cli_resolve.cpp — names and files to instances (see resolve.hpp).
 #include "resolve.hpp"
 
+#include <nrtrack/runlog/atomic_file.hpp>
+#include <nrtrack/runlog/run_log.hpp>
+
 #include <spdlog/spdlog.h>
 
 #include <charconv>
@@ -185,25 +188,12 @@ std::vector<double> parse_numbers(const std::string& text, size_t n, const std::
 }
 
 void write_file_atomically(const std::string& path, const std::string& text) {
-  const fs::path target(path);
-  const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  std::string tmpl = (dir / (target.filename().string() + ".tmp-XXXXXX")).string();
-  const int fd = mkstemp(tmpl.data());
-  if (fd < 0) throw Failure(path + ": cannot write (" + std::strerror(errno) + ")", kOutputFailed);
-  // mkstemp makes 0600; a file the user asked for gets the usual 0666 & ~umask.
-  const mode_t mask = umask(0);
-  umask(mask);
-  fchmod(fd, 0666 & ~mask);
-  FILE* f = fdopen(fd, "wb");
-  bool ok = f && std::fwrite(text.data(), 1, text.size(), f) == text.size();
-  ok = f && std::fflush(f) == 0 && ok;
-  ok = f && std::fclose(f) == 0 && ok;
-  if (!f) ::close(fd);
-  std::error_code ec;
-  if (ok) fs::rename(tmpl, target, ec);
-  if (!ok || ec) {
-    fs::remove(tmpl, ec);
-    throw Failure(path + ": cannot write", kOutputFailed);
+  try {
+    runlog::AtomicFile file(path, "file");
+    file.write(text);
+    file.commit();
+  } catch (const runlog::LogError& e) {
+    throw Failure(e.what(), kOutputFailed);
   }
 }
 

@@ -1,6 +1,7 @@
 // cmd_replay.cpp — `nrtrack replay LOG`: a flight log turned into the numbers and pictures a
 // user needs (docs/replay.md): how well it tracked, how long the controller took, how well the
 // model predicts the vehicle, and what another controller would have commanded.
+#include "parallel_runs.hpp"
 #include "replay.hpp"
 #include "resolve.hpp"
 
@@ -72,6 +73,11 @@ void write_plot(const Options& o, const flightlog::FlightLog& log, const flightl
 
 void run(const Options& o, const Globals& g) {
   if (o.topics) return list_topics(o);
+  // Outputs before any work: writable, never the log or a config, never each other.
+  const std::vector<std::string> inputs{o.log, o.mapping, o.config, o.vehicle};
+  check_output_path(o.plot, "--plot", inputs);
+  check_output_path(o.commands_csv, "--commands-csv", inputs);
+  check_distinct_outputs({{"--plot", o.plot}, {"--commands-csv", o.commands_csv}});
   const flightlog::FlightLog log = read(o);
   for (const auto& w : log.warnings) spdlog::debug("{}: {}", log.path, w);
   flightlog::Report report;

@@ -1,5 +1,6 @@
 // cmd_simulate.cpp — `nrtrack simulate`: fly a controller on a vehicle along a trajectory and
 // report tracking and compute statistics.
+#include "parallel_runs.hpp"
 #include "resolve.hpp"
 #include "simulate_run.hpp"
 #include "suite.hpp"
@@ -74,6 +75,11 @@ void run(CommandOptions& o, const Globals& g) {
   if (!o.suite.suite.empty() || !o.suite.merge.empty()) return run_suite(o, g);
   if (o.suite.jobs || !o.suite.shard.empty() || !o.suite.out.empty() || !o.suite.report.empty())
     throw Failure("--jobs, --shard, --out and --report go with --suite");
+  // Outputs before any work: writable, never an input, never each other.
+  const std::vector<std::string> inputs{o.run.trajectory, o.run.config, o.run.vehicle, o.run.plant, o.platform};
+  check_output_path(o.log, "--log", inputs);
+  check_output_path(o.plot, "--plot", inputs);
+  check_distinct_outputs({{"--log", o.log}, {"--plot", o.plot}});
   auto registry = open_registry(g);
   std::optional<Platform> platform;
   if (!o.platform.empty() && o.platform != "none") platform = load_platform(o.platform);

@@ -46,5 +46,7 @@ Merged merge_shard_parts(const std::vector<std::string>& paths);
 // not be one of `inputs` (exit 2: nrtrack never overwrites an input).
 void check_output_path(const std::string& path, const std::string& option,
                        const std::vector<std::string>& inputs);
+// Refuses two outputs (option, path) that name the same file (one would overwrite the other).
+void check_distinct_outputs(const std::vector<std::pair<std::string, std::string>>& outputs);
 
 }  // namespace nrtrack::cli

@@ -7,9 +7,8 @@
 namespace nrtrack::plot {
 
 // Writes `bytes` to `path` through a temporary file in the same folder and a rename
-// (runlog::AtomicFile), so a failure never leaves a half-written document under the real name.
-// The file gets mode 0666 & ~umask, like any file a program creates. Throws runlog::LogError
-// "cannot write <kind> '<path>': ...".
+// (runlog::AtomicFile: mode 0666 & ~umask), so a failure never leaves a half-written document
+// under the real name. Throws runlog::LogError "cannot write <kind> '<path>': ...".
 void write_document(const std::string& path, const std::string& kind, std::string_view bytes);
 
 }  // namespace nrtrack::plot

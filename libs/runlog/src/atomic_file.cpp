@@ -4,6 +4,7 @@
 #include <nrtrack/runlog/run_log.hpp>
 
 #include <cerrno>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <sys/stat.h>
@@ -11,6 +12,27 @@
 #include <vector>
 
 namespace nrtrack::runlog {
+
+namespace {
+
+// The process umask without changing it: Linux reports it in /proc/self/status (4.7+). The
+// fallback sets and restores it, which another thread creating a file at that instant could see.
+mode_t current_umask() {
+  if (std::FILE* f = std::fopen("/proc/self/status", "r")) {
+    char line[256];
+    while (std::fgets(line, sizeof line, f))
+      if (std::strncmp(line, "Umask:", 6) == 0) {
+        std::fclose(f);
+        return static_cast<mode_t>(std::strtoul(line + 6, nullptr, 8)) & 0777;
+      }
+    std::fclose(f);
+  }
+  const mode_t mask = ::umask(022);
+  ::umask(mask);
+  return mask;
+}
+
+}  // namespace
 
 AtomicFile::AtomicFile(std::string path, std::string kind)
     : path_(std::move(path)), kind_(std::move(kind)) {
@@ -25,8 +47,9 @@ AtomicFile::AtomicFile(std::string path, std::string kind)
                    std::strerror(e));
   }
   temp_path_.assign(name.data());
-  // mkstemp creates the file 0600; a log is a normal document others may read.
-  ::fchmod(fd, 0644);
+  // mkstemp creates the file 0600; what a user asked for gets what open(O_CREAT, 0666) would
+  // give. The temporary is ours alone, so changing it before the rename races nothing.
+  ::fchmod(fd, 0666 & ~current_umask());
   file_ = ::fdopen(fd, "wb");
   if (!file_) {
     const int e = errno;
