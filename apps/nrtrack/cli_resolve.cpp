@@ -43,11 +43,11 @@ bool looks_like_file(const std::string& spec) {
 }
 
 config::ParamSet configured(const nrtrack_plugin& plugin, const std::optional<config::ConfigFile>& file,
-                            const std::vector<std::string>& sets) {
+                            const std::vector<std::string>& sets, const std::string& sets_option) {
   config::ParamSet params(plugin);
   try {
     if (file) params.apply(*file);
-    for (const auto& s : sets) params.set(s);
+    for (const auto& s : sets) params.set(s, sets_option);
   } catch (const config::ConfigError& e) {
     throw Failure(e.what());
   }
@@ -65,7 +65,7 @@ std::optional<config::ConfigFile> load_config(const std::string& path) {
 }  // namespace
 
 VehicleSetup make_vehicle(const plugins::Registry& registry, const std::string& spec,
-                          const std::vector<std::string>& sets) {
+                          const std::vector<std::string>& sets, const std::string& sets_option) {
   std::string path, plugin_name = spec;
   if (looks_like_file(spec)) {
     path = spec;
@@ -88,7 +88,7 @@ VehicleSetup make_vehicle(const plugins::Registry& registry, const std::string& 
   } catch (const plugins::PluginError& e) {
     throw Failure(file ? file->where("plugin") + ": " + e.what() : std::string(e.what()));
   }
-  auto params = configured(*plugin->desc, file, sets);
+  auto params = configured(*plugin->desc, file, sets, sets_option);
   try {
     plugins::Vehicle v(*plugin, params.values());
     spdlog::debug("vehicle '{}' from {}", plugin_name, path.empty() ? "plugin defaults" : path);
@@ -140,7 +140,7 @@ ControllerSetup make_controller(const plugins::Registry& registry, const std::st
                    plugin_name, model.vehicle.name());
     }
   }
-  auto params = configured(*plugin->desc, file, sets);
+  auto params = configured(*plugin->desc, file, sets, "--set");
   try {
     plugins::Controller c(*plugin, params.values(), model.vehicle);
     spdlog::debug("controller '{}' from {}", plugin_name, path.empty() ? "plugin defaults" : path);

@@ -24,7 +24,14 @@ struct OptionField {
   double SimulateOptions::*number = nullptr;
   uint64_t SimulateOptions::*integer = nullptr;
   std::vector<std::string> SimulateOptions::*texts = nullptr;
+  std::optional<double> SimulateOptions::*optional_number = nullptr;
 };
+// For the optional numbers (given or not, no sentinel value).
+OptionField optional_field(const char* key, std::optional<double> SimulateOptions::*member) {
+  OptionField f{key};
+  f.optional_number = member;
+  return f;
+}
 
 const std::vector<OptionField>& option_fields() {
   using O = SimulateOptions;
@@ -34,7 +41,7 @@ const std::vector<OptionField>& option_fields() {
       {"vehicle-set", nullptr, nullptr, nullptr, &O::vehicle_sets},
       {"plant", &O::plant},              {"plant-set", nullptr, nullptr, nullptr, &O::plant_sets},
       {"trajectory", &O::trajectory},    {"speed", nullptr, &O::speed},
-      {"cushion", nullptr, &O::cushion}, {"duration", nullptr, &O::duration},
+      optional_field("cushion", &O::cushion), optional_field("duration", &O::duration),
       {"plant-step", nullptr, &O::plant_step_ms},
       {"seed", nullptr, nullptr, &O::seed},
       {"noise", &O::noise},              {"wind", &O::wind},
@@ -56,10 +63,10 @@ sim::Options sim_options(const SimulateOptions& o, int nx, int nu) {
   sim::Options s;
   if (!(o.plant_step_ms > 0)) throw Failure("--plant-step must be positive");
   s.plant_step_s = o.plant_step_ms * 1e-3;
-  // --duration: unset (-1, the trajectory's length) or a finite positive time.
-  if (o.duration != -1.0 && !(o.duration > 0 && std::isfinite(o.duration)))
-    throw Failure("--duration must be a positive, finite time in s (got " + std::to_string(o.duration) + ")");
-  s.duration_s = o.duration;
+  // --duration: unset (the trajectory's length) or a finite positive time.
+  if (o.duration && !(*o.duration > 0 && std::isfinite(*o.duration)))
+    throw Failure("--duration must be a positive, finite time in s (got " + std::to_string(*o.duration) + ")");
+  s.duration_s = o.duration.value_or(-1.0);
   s.seed = o.seed;
   if (!o.noise.empty()) {
     auto v = parse_numbers(o.noise, 0, "--noise");
@@ -94,6 +101,29 @@ sim::Options sim_options(const SimulateOptions& o, int nx, int nu) {
   if (!o.x0.empty()) s.x0 = parse_numbers(o.x0, nx, "--x0");
   if (!o.u0.empty()) s.u0 = parse_numbers(o.u0, nu, "--u0");
   return s;
+}
+
+// Bounded work: a run that would not fit in memory or not finish in reasonable time is refused
+// before it starts, with the numbers.
+void check_work(const sim::Options& s, double trajectory_s, double period_s, int nx, int nu) {
+  const double t_end = s.duration_s > 0 ? s.duration_s : trajectory_s;
+  const double ticks = t_end / period_s + 1;
+  const double bytes_per_tick = 8.0 * (nx + nu + 4 + 2) + 4;  // x, u, ref, t, solve_ns, flags
+  const double gib = ticks * bytes_per_tick / (1024.0 * 1024 * 1024);
+  constexpr double kMaxGiB = 4.0, kMaxPlantSteps = 2e9;
+  char buf[240];
+  if (gib > kMaxGiB) {
+    std::snprintf(buf, sizeof buf, "the run would log %.3g ticks (%.1f GiB, more than %.0f GiB): "
+                  "shorten --duration (%.4g s)", ticks, gib, kMaxGiB, t_end);
+    throw Failure(buf);
+  }
+  const double plant_steps = t_end / s.plant_step_s;
+  if (plant_steps > kMaxPlantSteps) {
+    std::snprintf(buf, sizeof buf, "the run would take %.3g plant steps (more than %.0e, hours of "
+                  "work): lengthen --plant-step (%.3g ms) or shorten --duration", plant_steps,
+                  kMaxPlantSteps, s.plant_step_s * 1e3);
+    throw Failure(buf);
+  }
 }
 
 void write_energy(JsonWriter& j, const runlog::RunLog& log, const ComputeEntry* entry) {
@@ -161,6 +191,8 @@ void set_simulate_option(SimulateOptions& o, const std::string& key, const YAML:
   const auto v = parse_numbers(joined, 1, where + ": key '" + key + "'");
   if (f->number) {
     o.*(f->number) = v[0];
+  } else if (f->optional_number) {
+    o.*(f->optional_number) = v[0];
   } else {
     if (!(v[0] >= 0) || v[0] != std::floor(v[0]) || v[0] > 1.8e19)
       throw Failure(where + ": key '" + key + "': expected a non-negative whole number");
@@ -240,6 +272,7 @@ void copy_simulate_option(SimulateOptions& to, const SimulateOptions& from, cons
   if (f->text) to.*(f->text) = from.*(f->text);
   if (f->number) to.*(f->number) = from.*(f->number);
   if (f->integer) to.*(f->integer) = from.*(f->integer);
+  if (f->optional_number) to.*(f->optional_number) = from.*(f->optional_number);
   if (f->texts) to.*(f->texts) = from.*(f->texts);
 }
 
@@ -248,7 +281,7 @@ RunOutput simulate_run(const SimulateOptions& o, const plugins::Registry& regist
   auto model = make_vehicle(registry, o.vehicle, o.vehicle_sets);
   std::optional<VehicleSetup> plant_setup;
   if (!o.plant.empty() || !o.plant_sets.empty())
-    plant_setup.emplace(make_vehicle(registry, o.plant.empty() ? o.vehicle : o.plant, o.plant_sets));
+    plant_setup.emplace(make_vehicle(registry, o.plant.empty() ? o.vehicle : o.plant, o.plant_sets, "--plant-set"));
   const auto& plant = plant_setup ? plant_setup->vehicle : model.vehicle;
   if (plant.nx() != model.vehicle.nx() || plant.nu() != model.vehicle.nu())
     throw Failure("--plant '" + plant.name() + "' has a different state or input size than the "
@@ -258,10 +291,15 @@ RunOutput simulate_run(const SimulateOptions& o, const plugins::Registry& regist
   trajectory::Options topt;
   if (!(o.speed > 0)) throw Failure("--speed must be positive");
   topt.speed = o.speed;
-  if (o.cushion >= 0) topt.cushion_s = o.cushion;
+  if (o.cushion) {
+    if (!(*o.cushion >= 0 && std::isfinite(*o.cushion)))
+      throw Failure("--cushion must be a finite time >= 0 s");
+    topt.cushion_s = *o.cushion;
+  }
   auto traj = make_trajectory(o.trajectory, model.vehicle.info().trajectory_set, topt);
 
   auto sopt = sim_options(o, plant.nx(), plant.nu());
+  check_work(sopt, traj->duration(), ctrl.controller.period(), plant.nx(), plant.nu());
   const ComputeEntry* entry = nullptr;
   if (platform) {
     if (!o.latency.empty())

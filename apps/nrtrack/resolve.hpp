@@ -28,9 +28,10 @@ struct VehicleSetup {
 
 // `spec` is a plugin name ("blimp"), the name of an installed vehicle config
 // ("quadrotor_hw" -> configs/vehicles/quadrotor_hw.yaml) or a path to a YAML file with
-// `plugin: <name>`. `sets` are key=value overrides.
+// `plugin: <name>`. `sets` are key=value overrides, reported as coming from `sets_option`.
 VehicleSetup make_vehicle(const plugins::Registry& registry, const std::string& spec,
-                          const std::vector<std::string>& sets = {});
+                          const std::vector<std::string>& sets = {},
+                          const std::string& sets_option = "--vehicle-set");
 
 struct ControllerSetup {
   std::string config_path;

@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -34,8 +35,8 @@ struct SimulateOptions {
   std::vector<std::string> sets, vehicle_sets, plant_sets;
   std::string trajectory = "circle_horz";
   double speed = 1.0;
-  double cushion = -1.0;
-  double duration = -1.0;
+  std::optional<double> cushion;   // unset: the trajectory set's
+  std::optional<double> duration;  // unset: the trajectory's length
   double plant_step_ms = 1.0;
   uint64_t seed = 1;
   std::string noise, wind, x0, u0;

@@ -1,2 +1,2 @@
-nrtrack_add_test(cli_test SOURCES cli_test.cpp simulate_cli_test.cpp)
-add_dependencies(cli_test nrtrack blimp quadrotor nr fbl)
+nrtrack_add_test(cli_test SOURCES cli_test.cpp simulate_cli_test.cpp contract_test.cpp)
+add_dependencies(cli_test nrtrack blimp quadrotor nr nmpc fbl)
