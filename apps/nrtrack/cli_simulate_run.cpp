@@ -8,12 +8,19 @@
 
 #include <nrtrack/sim/simulator.hpp>
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
+#include <charconv>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <cstdio>
 #include <map>
 
 namespace nrtrack::cli {
+
+using Json = nlohmann::ordered_json;
 
 namespace {
 
@@ -124,6 +131,16 @@ void check_work(const sim::Options& s, double trajectory_s, double period_s, int
                   kMaxPlantSteps, s.plant_step_s * 1e3);
     throw Failure(buf);
   }
+}
+
+// FNV-1a of a file's bytes: enough to tell that a rerun's trajectory file is not the one flown.
+std::string file_fingerprint(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  uint64_t h = 1469598103934665603ull;
+  for (char c; in.get(c);) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ull;
+  char buf[24];
+  std::snprintf(buf, sizeof buf, "fnv1a64:%016llx", static_cast<unsigned long long>(h));
+  return buf;
 }
 
 void write_energy(JsonWriter& j, const runlog::RunLog& log, const ComputeEntry* entry) {
@@ -266,6 +283,25 @@ std::map<std::string, CLI::Option*> add_run_options(CLI::App* cmd, SimulateOptio
   return options;
 }
 
+std::vector<std::string> simulate_option_values(const SimulateOptions& o, const std::string& key) {
+  const OptionField* f = field_of(key);
+  if (!f) return {};
+  auto exact = [](double v) {
+    char buf[32];
+    const auto r = std::to_chars(buf, buf + sizeof buf, v);
+    return std::string(buf, r.ptr);
+  };
+  if (f->text) {
+    const std::string& v = o.*(f->text);
+    return v.empty() ? std::vector<std::string>{} : std::vector<std::string>{v};
+  }
+  if (f->texts) return o.*(f->texts);
+  if (f->number) return {exact(o.*(f->number))};
+  if (f->integer) return {std::to_string(o.*(f->integer))};
+  if (f->optional_number && o.*(f->optional_number)) return {exact(*(o.*(f->optional_number)))};
+  return {};
+}
+
 void copy_simulate_option(SimulateOptions& to, const SimulateOptions& from, const std::string& key) {
   const OptionField* f = field_of(key);
   if (!f) return;
@@ -339,8 +375,20 @@ RunOutput simulate_run(const SimulateOptions& o, const plugins::Registry& regist
   log.metadata["seed"] = std::to_string(o.seed);
   log.metadata["period_s"] = std::to_string(out.period_s);
   log.metadata["compute_model"] = describe(sopt.latency);
-  if (platform) log.metadata["platform"] = platform->name;
+  if (platform) {
+    log.metadata["platform"] = platform->name;
+    const bool installed = find_installed("platforms", platform->name) == platform->path;
+    log.metadata["option.platform"] = Json::array({installed ? platform->name : platform->path}).dump();
+  }
   log.metadata["nrtrack_version"] = NRTRACK_VERSION;
+  // Every option that shaped the run, so the log describes it and `simulate --rerun` repeats it.
+  for (const auto& key : simulate_option_keys()) {
+    const auto values = simulate_option_values(o, key);
+    if (!values.empty()) log.metadata["option." + key] = Json(values).dump(-1, ' ', false, Json::error_handler_t::replace);
+  }
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(o.trajectory, ec))
+    log.metadata["trajectory_file_hash"] = file_fingerprint(o.trajectory);
 
   out.tracking = metrics::tracking(log, out.track_begin_s, out.track_end_s);
   // A diverged run's figures over its partial log are no result.

@@ -8,6 +8,9 @@
 #include <nrtrack/plot/run_plot.hpp>
 #include <nrtrack/runlog/run_log.hpp>
 
+#include <nlohmann/json.hpp>
+#include <yaml-cpp/yaml.h>
+
 #include <spdlog/spdlog.h>
 
 #include <cmath>
@@ -21,6 +24,7 @@ namespace {
 
 struct CommandOptions {
   SimulateOptions run;
+  std::string rerun;  // a log whose recorded options are the starting point
   std::map<std::string, CLI::Option*> run_options;  // by suite-file key, to see which were given
   bool list = false;
   std::string log, plot;
@@ -70,8 +74,47 @@ void run_suite(CommandOptions& o, const Globals& g) {
   run_suite_command(c, registry.get());
 }
 
+// --rerun LOG: the options the log recorded (option.<key> metadata), then what the command
+// line gives on top.
+void apply_rerun(CommandOptions& o) {
+  runlog::RunLog log;
+  try {
+    log = runlog::read_csv(o.rerun);
+  } catch (const runlog::LogError& e) {
+    throw Failure(e.what());
+  }
+  SimulateOptions recorded;
+  bool any = false;
+  for (const auto& [key, value] : log.metadata) {
+    if (!key.starts_with("option.")) continue;
+    any = true;
+    YAML::Node list(YAML::NodeType::Sequence);
+    try {
+      for (const auto& v : nlohmann::json::parse(value)) list.push_back(v.get<std::string>());
+    } catch (const nlohmann::json::exception&) {
+      throw Failure(o.rerun + ": metadata '" + key + "' is not a list of option values");
+    }
+    const std::string name = key.substr(7);
+    if (name == "platform") {
+      if (o.platform.empty()) o.platform = list[0].as<std::string>();
+      continue;
+    }
+    set_simulate_option(recorded, name, list.size() == 1 && name != "set" && name != "vehicle-set" &&
+                                            name != "plant-set" ? list[0] : list,
+                        o.rerun + ": metadata '" + key + "'");
+  }
+  if (!any) throw Failure(o.rerun + ": the log records no run options (written by an older nrtrack, "
+                          "or not by simulate)");
+  for (const auto& key : given_keys(o)) copy_simulate_option(recorded, o.run, key);
+  o.run = recorded;
+}
+
 void run(CommandOptions& o, const Globals& g) {
   if (o.list) return list_trajectories();
+  if (!o.rerun.empty()) {
+    if (!o.suite.suite.empty() || !o.suite.merge.empty()) throw Failure("--rerun repeats one run; not with --suite/--merge");
+    apply_rerun(o);
+  }
   if (!o.suite.suite.empty() || !o.suite.merge.empty()) return run_suite(o, g);
   if (o.suite.jobs || !o.suite.shard.empty() || !o.suite.out.empty() || !o.suite.report.empty())
     throw Failure("--jobs, --shard, --out and --report go with --suite");
@@ -135,6 +178,9 @@ const Registration reg{"simulate", 10, [](CLI::App& parent, Globals& g) {
   cmd->add_option("--plot", o->plot, "Draw the run: trajectory vs reference, errors, inputs with limits")
       ->type_name("FILE.svg|FILE.html");
   cmd->add_flag("--json", o->json, "Print the summary as JSON instead of a table");
+  cmd->add_option("--rerun", o->rerun,
+                  "Repeat the run a log recorded (its options; any given here apply on top)")
+      ->type_name("LOG.csv");
 
   auto& su = o->suite;
   cmd->add_option("--suite", su.suite,

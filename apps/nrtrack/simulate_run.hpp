@@ -58,6 +58,8 @@ void set_simulate_option(SimulateOptions& o, const std::string& key, const YAML:
 // trajectories).
 std::map<std::string, CLI::Option*> add_run_options(CLI::App* cmd, SimulateOptions& o,
                                                     const std::vector<std::string>& skip = {});
+// The value(s) of option `key` as the command line would spell them; empty when unset.
+std::vector<std::string> simulate_option_values(const SimulateOptions& o, const std::string& key);
 // Copies option `key` from `from` into `to`.
 void copy_simulate_option(SimulateOptions& to, const SimulateOptions& from, const std::string& key);
 

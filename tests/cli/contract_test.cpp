@@ -123,3 +123,35 @@ TEST(Contract, JsonIsValidUtf8WhateverTheNames) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Contract, WritingToADeviceWritesThroughItAndLeavesItADevice) {
+  // Renaming a finished temporary over /dev/null would replace the device with a file.
+  const auto s = nrtrack("simulate --vehicle quadrotor --duration 1 --log /dev/null --json");
+  EXPECT_EQ(s.code, 0) << s.err;
+  EXPECT_TRUE(std::filesystem::is_character_file("/dev/null"));
+}
+
+}  // namespace
+
+namespace {
+
+TEST(Contract, ALogRecordsItsOptionsAndRerunRepeatsItByteForByte) {
+  // --latency 0 (a deterministic compute model) makes the log byte-identical from run to run.
+  const std::string a = scratch_path("contract_rerun_a.csv"), b = scratch_path("contract_rerun_b.csv");
+  ASSERT_EQ(nrtrack("simulate --vehicle quadrotor -t helix --duration 12 --noise 0.001 --seed 9 "
+                    "--gust 0.05 --set alpha=20,20,20,10 --plant quadrotor_hw --latency 0 --log " + a).code, 0);
+  const std::string log = slurp(a);
+  for (const char* key : {"# option.noise: [\"0.001\"]", "# option.seed: [\"9\"]", "# option.gust: [\"0.05\"]",
+                          "# option.set: [\"alpha=20,20,20,10\"]", "# option.plant: [\"quadrotor_hw\"]"})
+    EXPECT_NE(log.find(key), std::string::npos) << key;
+  ASSERT_EQ(nrtrack("simulate --rerun " + a + " --log " + b).code, 0);
+  EXPECT_EQ(slurp(b), log);
+  // Options given with --rerun apply on top.
+  ASSERT_EQ(nrtrack("simulate --rerun " + a + " --seed 10 --log " + b).code, 0);
+  EXPECT_NE(slurp(b), log);
+  EXPECT_NE(slurp(b).find("# option.seed: [\"10\"]"), std::string::npos);
+}
+
+}  // namespace

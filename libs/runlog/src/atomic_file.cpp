@@ -37,6 +37,16 @@ mode_t current_umask() {
 AtomicFile::AtomicFile(std::string path, std::string kind)
     : path_(std::move(path)), kind_(std::move(kind)) {
   if (path_.empty()) throw LogError("cannot write a " + kind_ + ": empty output path");
+  struct stat st {};
+  if (::stat(path_.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
+    if (S_ISDIR(st.st_mode)) throw LogError("cannot write " + kind_ + " '" + path_ + "': it is a folder");
+    file_ = std::fopen(path_.c_str(), "wb");
+    if (!file_) {
+      const int e = errno;
+      throw LogError("cannot write " + kind_ + " '" + path_ + "': " + std::strerror(e));
+    }
+    return;  // no temporary: commit() only flushes and closes
+  }
   std::string pattern = path_ + ".tmp-XXXXXX";
   std::vector<char> name(pattern.begin(), pattern.end());
   name.push_back('\0');
@@ -90,12 +100,17 @@ void AtomicFile::commit() {
   if (!file_) throw LogError("cannot write " + kind_ + " '" + path_ + "': file already closed");
   errno = 0;
   if (std::fflush(file_) != 0 || std::ferror(file_)) fail("write failed", errno);
+  const bool direct = temp_path_.empty();
   // Data on disk before the rename makes it visible: otherwise a power cut could leave an empty
   // file under the final name.
-  if (::fsync(::fileno(file_)) != 0) fail("fsync failed", errno);
+  if (!direct && ::fsync(::fileno(file_)) != 0) fail("fsync failed", errno);
   std::FILE* f = file_;
   file_ = nullptr;
   if (std::fclose(f) != 0) fail("close failed", errno);
+  if (direct) {
+    committed_ = true;
+    return;
+  }
   if (std::rename(temp_path_.c_str(), path_.c_str()) != 0) fail("rename failed", errno);
   temp_path_.clear();
   committed_ = true;

@@ -3,7 +3,8 @@
 // The bytes go to `<path>.tmp-XXXXXX` in the same folder (so the final rename stays on one file
 // system and is atomic); commit() flushes, syncs, closes and renames. Any failure, or destruction
 // without commit(), removes the temporary file, so a crash or a full disk never leaves a
-// half-written log under the real name.
+// half-written log under the real name. A path that exists and is not a regular file (/dev/null,
+// /dev/stdout, a FIFO) is written directly: renaming over it would replace the device.
 #pragma once
 
 #include <cstdio>
