@@ -66,9 +66,19 @@ const OptionField* field_of(const std::string& key) {
   return nullptr;
 }
 
+// Every number an option gives is finite and in its documented range (--help states them).
+void check_range(double v, const char* option, double lo, const char* range, bool open_lo = false) {
+  if (!std::isfinite(v) || (open_lo ? !(v > lo) : !(v >= lo)))
+    throw Failure(std::string(option) + " must be " + range + " (got " + std::to_string(v) + ")");
+}
+
 sim::Options sim_options(const SimulateOptions& o, int nx, int nu) {
   sim::Options s;
-  if (!(o.plant_step_ms > 0)) throw Failure("--plant-step must be positive");
+  check_range(o.plant_step_ms, "--plant-step", 0, "a positive, finite time in ms", true);
+  check_range(o.gust, "--gust", 0, "a finite force >= 0 N");
+  check_range(o.gust_tau, "--gust-tau", 0, "a positive, finite time in s", true);
+  check_range(o.input_delay_ms, "--input-delay", 0, "a finite time >= 0 ms");
+  check_range(o.cpu_scale, "--cpu-scale", 0, "a positive, finite factor", true);
   s.plant_step_s = o.plant_step_ms * 1e-3;
   // --duration: unset (the trajectory's length) or a finite positive time.
   if (o.duration && !(*o.duration > 0 && std::isfinite(*o.duration)))
@@ -325,13 +335,22 @@ RunOutput simulate_run(const SimulateOptions& o, const plugins::Registry& regist
   auto ctrl = make_controller(registry, o.controller, o.config, o.sets, model);
 
   trajectory::Options topt;
-  if (!(o.speed > 0)) throw Failure("--speed must be positive");
+  check_range(o.speed, "--speed", 0, "a positive, finite factor", true);
   topt.speed = o.speed;
   if (o.cushion) {
     if (!(*o.cushion >= 0 && std::isfinite(*o.cushion)))
       throw Failure("--cushion must be a finite time >= 0 s");
     topt.cushion_s = *o.cushion;
   }
+  // An option that cannot act is refused rather than silently ignored.
+  std::error_code file_ec;
+  const bool from_file = std::filesystem::is_regular_file(o.trajectory, file_ec);
+  if (from_file && o.speed != 1.0)
+    throw Failure("--speed does not apply to a trajectory file (" + o.trajectory + " is flown as written)");
+  if (from_file && o.cushion)
+    throw Failure("--cushion does not apply to a trajectory file (" + o.trajectory + " is flown as written)");
+  if (o.cushion && std::string(model.vehicle.info().trajectory_set) == "blimp")
+    throw Failure("--cushion applies to the quadrotor trajectories; the blimp's hold is part of each path");
   auto traj = make_trajectory(o.trajectory, model.vehicle.info().trajectory_set, topt);
 
   auto sopt = sim_options(o, plant.nx(), plant.nu());

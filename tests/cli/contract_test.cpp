@@ -52,6 +52,12 @@ TEST(Contract, EveryBadInputExitsWithItsCodeAndOneCleanErrorLine) {
       {"simulate --duration inf --log {out}", 2, "--duration"},
       {"simulate --duration nan --log {out}", 2, "--duration"},
       {"simulate --plant-step 0 --log {out}", 2, "--plant-step"},
+      {"simulate --gust nan --log {out}", 2, "--gust must be a finite force"},
+      {"simulate --input-delay nan --log {out}", 2, "--input-delay"},
+      {"simulate --speed 0 --log {out}", 2, "--speed"},
+      // options that cannot act are refused, not ignored
+      {"simulate --cushion 2 --log {out}", 2, "--cushion applies to the quadrotor trajectories"},
+      {"simulate --vehicle quadrotor -t {in} --speed 2 --log {out}", 2, "--speed does not apply to a trajectory file"},
       // bounded work
       {"simulate --duration 1e9 --log {out}", 2, "shorten --duration"},
       {"simulate --plant-step 1e-9 --log {out}", 2, "lengthen --plant-step"},
