@@ -92,15 +92,54 @@ double flight_value(const Json& flight, const std::string& key, std::string& why
   return v;
 }
 
+// A table with a trajectory column and one column per controller.
+plot::ReportTable controller_table(const std::string& caption, const std::vector<std::string>& controllers) {
+  plot::ReportTable t;
+  t.caption = caption;
+  t.columns.push_back("trajectory");
+  for (const auto& c : controllers) t.columns.push_back(upper(c));
+  return t;
+}
+
+// Index of the smallest finite value, or values.size() when there is none.
+size_t smallest(const std::vector<double>& values) {
+  size_t arg = values.size();
+  for (size_t i = 0; i < values.size(); ++i)
+    if (!std::isnan(values[i]) && (arg == values.size() || values[i] < values[arg])) arg = i;
+  return arg;
+}
+
+// Appends the row, its best cell marked, and counts whether the first controller won it.
+void add_row(plot::ReportTable& t, std::vector<std::string> cells, const std::vector<double>& values,
+             size_t& first_wins, size_t& rows) {
+  std::vector<bool> best(cells.size(), false);
+  const size_t arg = smallest(values);
+  if (arg < values.size()) {
+    best[arg + 1] = true;
+    ++rows;
+    if (arg == 0) ++first_wins;
+  }
+  t.cells.push_back(std::move(cells));
+  t.best.push_back(std::move(best));
+}
+
+void count_note(plot::ReportTable& t, const std::vector<std::string>& controllers, const char* verb,
+                size_t first_wins, size_t rows) {
+  if (rows && !controllers.empty())
+    t.footnotes.push_back(upper(controllers[0]) + " " + verb + " on " + std::to_string(first_wins) +
+                          " of " + std::to_string(rows) + " trajectories.");
+}
+
+bool any_value(const std::vector<double>& values) {
+  return smallest(values) < values.size();
+}
+
 // Rows x controllers of one figure; marks the smallest of each row.
 plot::ReportTable figure_table(const Json& result, const std::string& caption, bool flights,
                                const std::string& key, const std::vector<RowKey>& rows,
                                std::vector<std::vector<double>>* values_out) {
   const auto controllers = result["controllers"].get<std::vector<std::string>>();
-  plot::ReportTable t;
-  t.caption = caption;
-  t.columns.push_back("trajectory");
-  for (const auto& c : controllers) t.columns.push_back(upper(c));
+  plot::ReportTable t = controller_table(caption, controllers);
   const bool with_speed = show_speed(rows);
   const Json& list = result[flights ? "flights" : "runs"];
   size_t first_best = 0, rows_with_values = 0;
@@ -114,25 +153,11 @@ plot::ReportTable figure_table(const Json& result, const std::string& caption, b
       values.push_back(v);
       cells.push_back(std::isnan(v) ? why : fmt("%.5f", v));
     }
-    std::vector<bool> best(cells.size(), false);
-    size_t arg = values.size();
-    for (size_t i = 0; i < values.size(); ++i)
-      if (!std::isnan(values[i]) && (arg == values.size() || values[i] < values[arg])) arg = i;
-    if (arg < values.size()) {
-      best[arg + 1] = true;
-      ++rows_with_values;
-      if (arg == 0) ++first_best;
-    }
-    bool any = false;
-    for (double v : values) any = any || !std::isnan(v);
-    if (!any) continue;  // nothing of this kind for the row (e.g. no flight log)
-    t.cells.push_back(cells);
-    t.best.push_back(best);
+    if (!any_value(values)) continue;  // nothing of this kind for the row (e.g. no flight log)
+    add_row(t, std::move(cells), values, first_best, rows_with_values);
     if (values_out) values_out->push_back(values);
   }
-  if (rows_with_values && !controllers.empty())
-    t.footnotes.push_back(upper(controllers[0]) + " lowest on " + std::to_string(first_best) +
-                          " of " + std::to_string(rows_with_values) + " trajectories.");
+  count_note(t, controllers, "lowest", first_best, rows_with_values);
   return t;
 }
 
@@ -141,75 +166,54 @@ plot::ReportTable figure_table(const Json& result, const std::string& caption, b
 plot::ReportTable compute_table(const Json& result, bool flights, const std::vector<RowKey>& rows,
                                 std::vector<std::vector<double>>* values_out) {
   const auto controllers = result["controllers"].get<std::vector<std::string>>();
-  plot::ReportTable t;
-  t.caption = flights ? "Flights: compute per step [ms], the logs' own timing (mean ± std)"
-                      : "Simulation: compute per step [ms], mean ± std (deadline misses), ×" +
-                            upper(controllers.empty() ? "" : controllers[0]);
-  t.columns.push_back("trajectory");
-  for (const auto& c : controllers) t.columns.push_back(upper(c));
+  plot::ReportTable t = controller_table(
+      flights ? "Flights: compute per step [ms], the logs' own timing (mean ± std)"
+              : "Simulation: compute per step [ms], mean ± std (deadline misses), ×" +
+                    upper(controllers.empty() ? "" : controllers[0]),
+      controllers);
   const bool with_speed = show_speed(rows);
   const Json& list = result[flights ? "flights" : "runs"];
   size_t first_fastest = 0, rows_with_values = 0;
   for (const auto& k : rows) {
     std::vector<std::string> cells{row_label(k, with_speed)};
     std::vector<double> means;
-    std::vector<std::string> extra;
     for (const auto& c : controllers) {
       const Json* e = find_entry(list, k, c);
-      double mean = kNaN;
-      std::string tail;
+      double mean = kNaN, sd = kNaN;
+      std::string misses;
       if (e && flights) {
         mean = number_or_nan((*e)["replay"]["paper"], "compute_mean_ms");
+        sd = number_or_nan((*e)["replay"]["paper"], "compute_std_ms");
       } else if (e) {
         const Json& cj = (*e)["compute"];
-        if (cj["samples"].get<size_t>() > 0) mean = 1e-3 * cj["mean_us"].get<double>();
-        tail = " (" + std::to_string(cj["deadline_misses"].get<size_t>()) + ")";
+        mean = 1e-3 * number_or_nan(cj, "mean_us");
+        sd = 1e-3 * number_or_nan(cj, "std_us");
+        misses = " (" + std::to_string(cj["deadline_misses"].get<size_t>()) + ")";
       }
       means.push_back(mean);
-      extra.push_back(tail);
-    }
-    bool any = false;
-    for (double m : means) any = any || !std::isnan(m);
-    if (!any) continue;
-    std::vector<bool> best(cells.size() + controllers.size(), false);
-    size_t arg = means.size();
-    for (size_t i = 0; i < means.size(); ++i) {
-      if (!std::isnan(means[i]) && (arg == means.size() || means[i] < means[arg])) arg = i;
-      if (std::isnan(means[i])) {
-        cells.push_back(find_entry(list, k, controllers[i]) ? "n/a" : "-");
+      if (std::isnan(mean)) {
+        cells.push_back(e ? "n/a" : "-");
         continue;
       }
-      const Json* e = find_entry(list, k, controllers[i]);
-      const double sd = flights ? number_or_nan((*e)["replay"]["paper"], "compute_std_ms")
-                                : 1e-3 * (*e)["compute"]["std_us"].get<double>();
-      const char* f = means[i] < 10 ? "%.3f" : "%.2f";
-      std::string cell = fmt(f, means[i]) + " ± " + fmt(sd < 10 ? "%.3f" : "%.2f", sd) + extra[i];
-      if (i > 0 && !std::isnan(means[0]) && means[0] > 0) cell += " " + fmt("×%.3g", means[i] / means[0]);
+      std::string cell = fmt(mean < 10 ? "%.3f" : "%.2f", mean) + " ± " +
+                         (std::isnan(sd) ? std::string("n/a") : fmt(sd < 10 ? "%.3f" : "%.2f", sd)) + misses;
+      if (means.size() > 1 && !std::isnan(means[0]) && means[0] > 0) cell += " " + fmt("×%.3g", mean / means[0]);
       cells.push_back(cell);
     }
-    if (arg < means.size()) {
-      best[arg + 1] = true;
-      ++rows_with_values;
-      if (arg == 0) ++first_fastest;
-    }
-    best.resize(cells.size());
-    t.cells.push_back(cells);
-    t.best.push_back(best);
+    if (!any_value(means)) continue;
+    add_row(t, std::move(cells), means, first_fastest, rows_with_values);
     if (values_out) values_out->push_back(means);
   }
-  if (rows_with_values && !controllers.empty())
-    t.footnotes.push_back(upper(controllers[0]) + " fastest on " + std::to_string(first_fastest) +
-                          " of " + std::to_string(rows_with_values) + " trajectories.");
-  if (!flights) {
-    const Json& runs = result["runs"];
-    if (!runs.empty()) {
-      const Json& c0 = runs[0]["compute"];
-      t.footnotes.push_back(std::string("Compute ") +
-                            (c0["source"] == "emulated"
-                                 ? "emulated by the platform (" + result["platform"].get<std::string>() + ")"
-                                 : "measured on this machine") +
-                            "; (n) = deadline misses, ticks at which the controller was still busy.");
-    }
+  count_note(t, controllers, "fastest", first_fastest, rows_with_values);
+  if (!flights && !result["runs"].empty()) {
+    const Json& c0 = result["runs"][0]["compute"];
+    t.footnotes.push_back(std::string("Compute ") +
+                          (c0["source"] == "emulated"
+                               ? "emulated by the platform (" +
+                                     (result["platform"].is_string() ? result["platform"].get<std::string>()
+                                                                     : std::string("--latency")) + ")"
+                               : "measured on this machine") +
+                          "; (n) = deadline misses, ticks at which the controller was still busy.");
   }
   return t;
 }
