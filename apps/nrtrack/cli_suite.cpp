@@ -1,9 +1,9 @@
 // cli_suite.cpp — suite files, the parallel runner, shards and merge (see suite.hpp).
 #include "suite.hpp"
 
+#include "parallel_runs.hpp"
 #include "replay.hpp"
 #include "resolve.hpp"
-#include "parallel_runs.hpp"
 #include "suite_output.hpp"
 #include "yaml_file.hpp"
 
@@ -12,17 +12,9 @@
 
 #include <spdlog/spdlog.h>
 
-#include <atomic>
-#include <charconv>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <map>
-#include <mutex>
-#include <set>
-#include <sstream>
-#include <thread>
-#include <unistd.h>
 
 namespace nrtrack::cli {
 
