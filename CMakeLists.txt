@@ -15,6 +15,7 @@ endif()
 option(NRTRACK_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(NRTRACK_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
 option(NRTRACK_NATIVE_ARCH "Optimise for this machine's CPU (-march=native); turn off for portable binaries" ON)
+option(NRTRACK_FUZZ "Build the libFuzzer targets of tests/fuzz, everything instrumented with ASan and UBSan (clang only; docs/fuzzing.md)" OFF)
 set(NRTRACK_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
 set(NRTRACK_SKIP_DIRS "" CACHE STRING "Folder names under libs/, plugins/ and tests/ to leave out of the build (development aid)")
 
@@ -37,6 +38,8 @@ if(NRTRACK_SANITIZE)
   add_compile_options(-fsanitize=${NRTRACK_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=${NRTRACK_SANITIZE})
 endif()
+
+include(NrtrackFuzz)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(NLopt REQUIRED)
@@ -71,7 +74,9 @@ install(DIRECTORY data/blimp data/quad DESTINATION ${CMAKE_INSTALL_DATADIR}/nrtr
 if(NRTRACK_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
-  add_subdirectory(tests)
+  add_subdirectory(tests)  # tests/fuzz among them
+elseif(NRTRACK_FUZZ_ENABLED AND NOT "fuzz" IN_LIST NRTRACK_SKIP_DIRS)
+  add_subdirectory(tests/fuzz)  # the fuzz targets alone
 endif()
 
 # CMake package so plugins can be built out of tree: find_package(nrtrack) + nrtrack_add_plugin().

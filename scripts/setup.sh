@@ -19,10 +19,12 @@ done
 packages=(cmake ninja-build g++ libeigen3-dev libnlopt-cxx-dev libcli11-dev libyaml-cpp-dev
           libspdlog-dev nlohmann-json3-dev)
 # The tests, and what some of them need: GNU parallel (suite and tune shards), Chromium (the
-# report page), the Cortex-M4 and aarch64 cross compilers and QEMU (generated code on targets).
+# report page), the Cortex-M4 and aarch64 cross compilers and QEMU (generated code on targets),
+# clang and libFuzzer (scripts/fuzz.sh).
 # A test whose tool is missing skips with a message naming the package.
 test_packages=(libgtest-dev libbenchmark-dev parallel chromium
-               gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm gcc-aarch64-linux-gnu qemu-user)
+               gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm gcc-aarch64-linux-gnu qemu-user
+               clang libfuzzer-14-dev)
 [ "$tests" -eq 1 ] && packages+=("${test_packages[@]}")
 
 missing=()

@@ -22,7 +22,7 @@ ComputeEntry read_entry(const YamlFile& f, const YAML::Node& node,
   auto& l = e.latency;
   std::string model = "none";
   for (const auto& kv : node) {
-    const std::string k = kv.first.as<std::string>();
+    const std::string k = f.key(kv.first);
     const YAML::Node& v = kv.second;
     if (k == "controller") e.controller = f.text(v, k);
     else if (k == "vehicle") e.vehicle = f.text(v, k);

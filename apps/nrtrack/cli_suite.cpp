@@ -48,7 +48,7 @@ std::string* path_option(SimulateOptions& o, const std::string& key) {
 void read_options(const YamlFile& f, const YAML::Node& map, SimulateOptions& o,
                   const std::vector<std::string>& skip) {
   for (const auto& kv : map) {
-    const std::string k = kv.first.as<std::string>();
+    const std::string k = f.key(kv.first);
     if (std::find(skip.begin(), skip.end(), k) != skip.end()) continue;
     set_simulate_option(o, k, kv.second, f.where(kv.first));
     if (std::string* p = path_option(o, k); p && looks_like_path(*p)) *p = relative_to(f.path, *p);
@@ -119,7 +119,7 @@ Suite load_suite(const std::string& spec, const SimulateOptions& cli,
     if (const auto c = r["configs"]) {
       if (!c.IsMap()) f.fail(c, "configs", "expected a map controller: config");
       for (const auto& kv : c)
-        configs[kv.first.as<std::string>()] = [&] {
+        configs[f.key(kv.first)] = [&] {
           const std::string v = f.text(kv.second, "configs");
           return looks_like_path(v) ? relative_to(f.path, v) : v;
         }();

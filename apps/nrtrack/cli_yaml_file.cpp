@@ -28,6 +28,11 @@ std::string YamlFile::text(const YAML::Node& node, const std::string& key) const
   return node.Scalar();
 }
 
+std::string YamlFile::key(const YAML::Node& key_node) const {
+  if (!key_node.IsScalar()) throw Failure(where(key_node) + ": a key must be a plain name");
+  return key_node.Scalar();
+}
+
 double YamlFile::number(const YAML::Node& node, const std::string& key) const {
   const std::string s = text(node, key);
   double v = 0;
@@ -59,7 +64,7 @@ std::vector<std::string> YamlFile::list(const YAML::Node& node, const std::strin
 void YamlFile::only_keys(const YAML::Node& node, const std::vector<std::string>& known,
                          const std::string& what) const {
   for (const auto& kv : node) {
-    const std::string k = kv.first.as<std::string>();
+    const std::string k = key(kv.first);
     bool found = false;
     for (const auto& n : known) found = found || n == k;
     if (found) continue;

@@ -22,6 +22,8 @@ struct YamlFile {
                          const std::string& message) const;
 
   std::string text(const YAML::Node& node, const std::string& key) const;
+  // A map key as text; a key that is not a plain name ("? :", "[a]: 1") fails with file:line.
+  std::string key(const YAML::Node& key_node) const;
   double number(const YAML::Node& node, const std::string& key) const;
   bool flag(const YAML::Node& node, const std::string& key) const;
   // A scalar or a list of scalars, as strings.

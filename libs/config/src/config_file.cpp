@@ -38,7 +38,13 @@ ConfigFile ConfigFile::parse(const std::string& text, const std::string& name) {
   if (!root.IsMap())
     throw ConfigError(at(name, root.Mark()) + ": expected a map of 'key: value' lines");
   for (const auto& kv : root) {
-    const std::string key = kv.first.as<std::string>();
+    // A key written as a list, a map or nothing ("[a]: 1", "? :") is not a parameter name;
+    // as<std::string>() would throw YAML's own exception, which callers do not expect.
+    if (!kv.first.IsScalar())
+      throw ConfigError(at(name, kv.first.Mark().is_null() ? kv.second.Mark() : kv.first.Mark()) +
+                        ": expected a parameter name before ':', found " +
+                        (kv.first.IsNull() ? "nothing" : kv.first.IsMap() ? "a map" : "a list"));
+    const std::string key = kv.first.Scalar();
     const YAML::Node& v = kv.second;
     Entry e;
     e.line = kv.first.Mark().line + 1;

@@ -68,10 +68,14 @@ FlightLog read_blimp_csv(const std::string& path, std::string_view text) {
   if (std::fabs(out.period_s - 0.033) < 1e-9) out.platform = "sim";
   else if (std::fabs(out.period_s - 0.025) < 1e-9 || std::fabs(out.period_s - 0.04) < 1e-9)
     out.platform = "hardware";
-  if (logged_rows >= 0 && static_cast<size_t>(logged_rows) != table.rows)
-    out.warnings.push_back("the log's metadata says " + std::to_string(static_cast<long long>(logged_rows)) +
-                           " rows, the file holds " + std::to_string(table.rows) +
-                           " (cut short or appended to?)");
+  // Compared and printed as a double: the cell may hold any number, and one beyond the integer
+  // types (1e30) has no integer to cast to.
+  if (logged_rows >= 0 && logged_rows != static_cast<double>(table.rows)) {
+    std::string said;
+    runlog::append_number(said, logged_rows);
+    out.warnings.push_back("the log's metadata says " + said + " rows, the file holds " +
+                           std::to_string(table.rows) + " (cut short or appended to?)");
+  }
 
   runlog::RunLog& log = out.log;
   log.state_names = kStates;

@@ -1,5 +1,6 @@
 // column_mapping.cpp — load_column_mapping from YAML.
 #include <nrtrack/flightlog/column_mapping.hpp>
+#include <nrtrack/runlog/file_text.hpp>
 #include <nrtrack/runlog/run_log.hpp>
 
 #include <yaml-cpp/yaml.h>
@@ -30,12 +31,10 @@ class MappingParser {
  public:
   explicit MappingParser(std::string path) : path_(std::move(path)) {}
 
-  ColumnMapping parse() {
+  ColumnMapping parse(const std::string& text) {
     YAML::Node root;
     try {
-      root = YAML::LoadFile(path_);
-    } catch (const YAML::BadFile&) {
-      throw LogError("cannot read column mapping '" + path_ + "'");
+      root = YAML::Load(text);
     } catch (const YAML::Exception& e) {
       fail(e.mark, e.msg);
     }
@@ -175,6 +174,18 @@ class MappingParser {
 
 }  // namespace
 
-ColumnMapping load_column_mapping(const std::string& path) { return MappingParser(path).parse(); }
+ColumnMapping load_column_mapping(const std::string& path) {
+  std::string text;
+  try {
+    text = runlog::read_file_text(path);
+  } catch (const LogError&) {
+    throw LogError("cannot read column mapping '" + path + "'");
+  }
+  return parse_column_mapping(path, text);
+}
+
+ColumnMapping parse_column_mapping(const std::string& path, const std::string& yaml_text) {
+  return MappingParser(path).parse(yaml_text);
+}
 
 }  // namespace nrtrack::flightlog

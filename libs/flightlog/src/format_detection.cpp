@@ -59,13 +59,8 @@ std::string detect_from_text(const std::string& path, std::string_view text) {
                  "('# format: nrtrack-log 1'), PX4 ULog; any other CSV needs --mapping FILE.yaml");
 }
 
-}  // namespace
-
-std::string detect_format(const std::string& path) {
-  return detect_from_text(path, runlog::read_file_text(path));
-}
-
-FlightLog read_flight_log(const std::string& path, const ReadOptions& options) {
+// The format options ask for ("" = detect), refused when it is not a known one.
+std::string requested_format(const ReadOptions& options) {
   std::string format = options.format;
   if (format.empty() && !options.mapping_path.empty()) format = "mapped-csv";
   const auto known = format_names();
@@ -74,7 +69,22 @@ FlightLog read_flight_log(const std::string& path, const ReadOptions& options) {
     for (const auto& n : known) list += (list.empty() ? "" : ", ") + n;
     throw LogError("unknown log format '" + format + "'; known: " + list);
   }
-  const std::string text = runlog::read_file_text(path);
+  return format;
+}
+
+}  // namespace
+
+std::string detect_format(const std::string& path) {
+  return detect_from_text(path, runlog::read_file_text(path));
+}
+
+FlightLog read_flight_log(const std::string& path, const ReadOptions& options) {
+  requested_format(options);  // a bad --format is reported before the file is opened
+  return parse_flight_log(path, runlog::read_file_text(path), options);
+}
+
+FlightLog parse_flight_log(const std::string& path, std::string_view text, const ReadOptions& options) {
+  std::string format = requested_format(options);
   if (format.empty()) format = detect_from_text(path, text);
   if (format == "nrtrack") return read_nrtrack_log(path, text);
   if (format == "ulog") {

@@ -24,7 +24,11 @@ void enu_to_ned(double& x, double& y, double& z, double& yaw) {
 
 FlightLog read_mapped_csv(const std::string& path, std::string_view text,
                           const std::string& mapping_path) {
-  const ColumnMapping m = load_column_mapping(mapping_path);
+  return read_mapped_csv(path, text, load_column_mapping(mapping_path));
+}
+
+FlightLog read_mapped_csv(const std::string& path, std::string_view text, const ColumnMapping& m) {
+  const std::string& mapping_path = m.path;
   std::vector<std::string> numeric = {m.time.column};
   for (const auto& c : m.states) numeric.push_back(c.column);
   for (const auto& c : m.inputs) numeric.push_back(c.column);

@@ -127,6 +127,10 @@ FlightLog read_ulog_flight(const std::string& path, std::string_view bytes, cons
   if (!position || !has_fields(*position, {"x", "y", "z"}))
     throw LogError(path + ": the log has no vehicle_local_position samples: nothing to replay "
                    "(nrtrack replay " + path + " --topics lists what it holds)");
+  // The rows are its samples' times: a format without them leaves nothing to put rows at.
+  if (!position->timestamp_field())
+    throw LogError(path + ": vehicle_local_position has no integer 'timestamp' field: its samples "
+                   "cannot be placed in time");
 
   if (const auto* status = with_samples(log, "vehicle_status")) {
     if (status->find_field("vehicle_type") ? status->value(0, "vehicle_type") == 1

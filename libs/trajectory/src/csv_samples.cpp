@@ -80,7 +80,8 @@ std::unique_ptr<Trajectory> read_csv_samples(const std::string& path, const std:
   }
   if (width == 0) fail(path, line_no > 0 ? line_no : 1, "no header line (need t, x, y, z, yaw)");
   check_waypoints(path, points, "", line_no);
-  return make_waypoint_track(std::filesystem::path(path).stem().string(), points, Interpolation::linear);
+  return make_waypoint_track(path, "", std::filesystem::path(path).stem().string(), points,
+                             Interpolation::linear);
 }
 
 }  // namespace nrtrack::trajectory

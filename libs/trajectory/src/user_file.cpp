@@ -33,29 +33,43 @@ bool parse_number(std::string_view text, double& value) {
   return res.ec == std::errc() && res.ptr == text.data() + text.size() && std::isfinite(value);
 }
 
+std::string point_prefix(const char* unit, std::size_t index) {
+  return *unit ? std::string(unit) + " " + std::to_string(index + 1) + ": " : std::string();
+}
+
 void check_waypoints(const std::string& path, const std::vector<Waypoint>& points, const char* unit,
                      int end_line) {
-  const auto prefix = [&](std::size_t i) {
-    return *unit ? std::string(unit) + " " + std::to_string(i + 1) + ": " : std::string();
-  };
   if (points.size() < 2)
     fail(path, end_line, "need at least 2 points, got " + std::to_string(points.size()));
   if (points.front().t < 0.0)
-    fail(path, points.front().line, prefix(0) + "time " + number_text(points.front().t) + " s is negative");
+    fail(path, points.front().line, point_prefix(unit, 0) + "time " + number_text(points.front().t) + " s is negative");
   for (std::size_t i = 1; i < points.size(); ++i)
     if (!(points[i].t > points[i - 1].t))
       fail(path, points[i].line,
-           prefix(i) + "time " + number_text(points[i].t) + " s is not after the previous point's " +
+           point_prefix(unit, i) + "time " + number_text(points[i].t) + " s is not after the previous point's " +
                number_text(points[i - 1].t) + " s (line " + std::to_string(points[i - 1].line) + ")");
 }
 
-std::unique_ptr<Trajectory> load_file(const std::string& path) {
+namespace {
+
+// True for a YAML file, false for CSV; anything else is refused before the file is opened.
+bool is_yaml_file(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
   const bool yaml = ext == ".yaml" || ext == ".yml";
   if (!yaml && ext != ".csv")
     fail(path, 0, "unknown trajectory file type '" + ext + "' (expected .yaml, .yml or .csv)");
+  return yaml;
+}
 
+}  // namespace
+
+std::unique_ptr<Trajectory> parse_file(const std::string& path, const std::string& text) {
+  return is_yaml_file(path) ? read_yaml_waypoints(path, text) : read_csv_samples(path, text);
+}
+
+std::unique_ptr<Trajectory> load_file(const std::string& path) {
+  is_yaml_file(path);  // a wrong extension is reported before the file is opened
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) fail(path, 0, "is a directory, not a trajectory file");
   std::ifstream in(path, std::ios::binary);
@@ -63,7 +77,7 @@ std::unique_ptr<Trajectory> load_file(const std::string& path) {
   std::ostringstream text;
   text << in.rdbuf();
   if (in.bad()) fail(path, 0, "cannot read trajectory file");
-  return yaml ? read_yaml_waypoints(path, text.str()) : read_csv_samples(path, text.str());
+  return parse_file(path, text.str());
 }
 
 }  // namespace nrtrack::trajectory

@@ -29,9 +29,13 @@ std::string number_text(double v);
 // ignored); false if it is not one.
 bool parse_number(std::string_view text, double& value);
 
+// "waypoint 3: " for point index 2 when `unit` is "waypoint"; "" when `unit` is "" (CSV rows
+// are named by their line alone).
+std::string point_prefix(const char* unit, std::size_t index);
+
 // The rules common to both formats: at least two points, a first time >= 0 and strictly
-// increasing times. `unit` prefixes messages ("waypoint" gives "waypoint 3: ...", "" none);
-// `end_line` is where "too few points" is reported.
+// increasing times. `unit` prefixes messages (see point_prefix); `end_line` is where "too few
+// points" is reported.
 void check_waypoints(const std::string& path, const std::vector<Waypoint>& points, const char* unit,
                      int end_line);
 
@@ -40,7 +44,9 @@ std::unique_ptr<Trajectory> read_yaml_waypoints(const std::string& path, const s
 std::unique_ptr<Trajectory> read_csv_samples(const std::string& path, const std::string& text);
 
 // The interpolating trajectory (waypoint_track.cpp); `points` already passed check_waypoints.
-std::unique_ptr<Trajectory> make_waypoint_track(std::string name, const std::vector<Waypoint>& points,
-                                                Interpolation how);
+// A piece that does not fit in doubles (times a denormal apart, values near 1e308) is refused
+// naming its end point: its r(t) would be infinite or NaN, with no error anywhere else.
+std::unique_ptr<Trajectory> make_waypoint_track(const std::string& path, const char* unit, std::string name,
+                                                const std::vector<Waypoint>& points, Interpolation how);
 
 }  // namespace nrtrack::trajectory

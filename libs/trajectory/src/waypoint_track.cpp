@@ -11,6 +11,7 @@
 #include "user_file.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <utility>
 
@@ -20,7 +21,21 @@ namespace {
 // One piece on [t_k, t_{k+1}]: q(s) = c0 + c1 s + c2 s² + c3 s³, s = t − t_k, per output.
 struct Piece {
   Vec4 c0, c1, c2, c3;
+
+  Sample at(double s) const {
+    Sample out;
+    for (int j = 0; j < kOutputs; ++j) {
+      out.r[j] = c0[j] + s * (c1[j] + s * (c2[j] + s * c3[j]));
+      out.v[j] = c1[j] + s * (2.0 * c2[j] + 3.0 * s * c3[j]);
+      out.a[j] = 2.0 * c2[j] + 6.0 * s * c3[j];
+    }
+    return out;
+  }
 };
+
+bool all_finite(const Vec4& v) {
+  return std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
+}
 
 // Slopes of the clamped cubic spline through (t_i, y_i) with zero end slopes: the C² conditions
 // m_{i−1}/h_{i−1} + 2(1/h_{i−1} + 1/h_i) m_i + m_{i+1}/h_i = 3(Δ_{i−1}/h_{i−1} + Δ_i/h_i),
@@ -84,21 +99,25 @@ class WaypointTrack final : public Trajectory {
     if (t >= times_.back()) return store_rest(last_, r, rdot, rddot);
     const std::size_t k = static_cast<std::size_t>(std::upper_bound(times_.begin(), times_.end(), t) -
                                                    times_.begin()) - 1;
-    const Piece& p = pieces_[k];
-    const double s = t - times_[k];
-    Sample out;
-    for (int j = 0; j < kOutputs; ++j) {
-      out.r[j] = p.c0[j] + s * (p.c1[j] + s * (p.c2[j] + s * p.c3[j]));
-      out.v[j] = p.c1[j] + s * (2.0 * p.c2[j] + 3.0 * s * p.c3[j]);
-      out.a[j] = 2.0 * p.c2[j] + 6.0 * s * p.c3[j];
-    }
-    store(out, r, rdot, rddot);
+    store(pieces_[k].at(t - times_[k]), r, rdot, rddot);
   }
   double duration() const override { return times_.back(); }
   bool smooth() const override { return smooth_; }
   double track_begin() const override { return times_.front(); }
   double track_end() const override { return times_.back(); }
   std::string name() const override { return name_; }
+
+  // Index of the first piece with a non-finite coefficient, or non-finite values at its end
+  // (where |s| is largest); pieces_.size() when every piece is finite.
+  std::size_t first_non_finite_piece() const {
+    for (std::size_t k = 0; k < pieces_.size(); ++k) {
+      const Piece& p = pieces_[k];
+      const Sample end = p.at(times_[k + 1] - times_[k]);
+      for (const Vec4* v : {&p.c0, &p.c1, &p.c2, &p.c3, &end.r, &end.v, &end.a})
+        if (!all_finite(*v)) return k;
+    }
+    return pieces_.size();
+  }
 
  private:
   std::string name_;
@@ -110,9 +129,15 @@ class WaypointTrack final : public Trajectory {
 
 }  // namespace
 
-std::unique_ptr<Trajectory> make_waypoint_track(std::string name, const std::vector<Waypoint>& points,
-                                                Interpolation how) {
-  return std::make_unique<WaypointTrack>(std::move(name), points, how);
+std::unique_ptr<Trajectory> make_waypoint_track(const std::string& path, const char* unit, std::string name,
+                                                const std::vector<Waypoint>& points, Interpolation how) {
+  auto track = std::make_unique<WaypointTrack>(std::move(name), points, how);
+  if (const std::size_t k = track->first_non_finite_piece(); k + 1 < points.size())
+    fail(path, points[k + 1].line,
+         point_prefix(unit, k + 1) + "the path from the previous point (line " + std::to_string(points[k].line) +
+             ") is not finite in double precision: times " + number_text(points[k + 1].t - points[k].t) +
+             " s apart, or values too large");
+  return track;
 }
 
 }  // namespace nrtrack::trajectory

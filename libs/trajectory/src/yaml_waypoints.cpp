@@ -95,7 +95,7 @@ std::unique_ptr<Trajectory> read_yaml_waypoints(const std::string& path, const s
   int index = 0;
   for (const auto& node : list) points.push_back(read_waypoint(path, node, ++index, list_line));
   check_waypoints(path, points, "waypoint", points.empty() ? list_line : points.back().line);
-  return make_waypoint_track(std::move(name), points, how);
+  return make_waypoint_track(path, "waypoint", std::move(name), points, how);
 }
 
 }  // namespace nrtrack::trajectory

@@ -55,6 +55,8 @@ struct ColumnMapping {
 
 // Throws runlog::LogError naming the mapping file and the YAML line.
 ColumnMapping load_column_mapping(const std::string& path);
+// The same on the file's text already in memory; `path` only names it in messages.
+ColumnMapping parse_column_mapping(const std::string& path, const std::string& yaml_text);
 
 // SI factor of a unit name ("m", "cm", "mm", "deg", "rad", "s", "ms", "us", "ns", "N", ...);
 // nullopt for an unknown unit.

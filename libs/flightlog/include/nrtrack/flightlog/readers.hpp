@@ -37,6 +37,9 @@ struct ReadOptions {
 
 // Reads a log of any format above (ULog only in builds with libs/ulog; otherwise LogError).
 FlightLog read_flight_log(const std::string& path, const ReadOptions& options = {});
+// The same on the file's content already in memory (`path` only names it in messages); the
+// mapping of mapped-csv is still read from options.mapping_path.
+FlightLog parse_flight_log(const std::string& path, std::string_view text, const ReadOptions& options = {});
 
 // The single readers, on a file's text already in memory.
 FlightLog read_blimp_csv(const std::string& path, std::string_view text);
@@ -44,5 +47,7 @@ FlightLog read_quad_csv(const std::string& path, std::string_view text);  // NR 
 FlightLog read_nrtrack_log(const std::string& path, std::string_view text);
 FlightLog read_mapped_csv(const std::string& path, std::string_view text,
                           const std::string& mapping_path);
+struct ColumnMapping;  // column_mapping.hpp: a mapping already parsed
+FlightLog read_mapped_csv(const std::string& path, std::string_view text, const ColumnMapping& mapping);
 
 }  // namespace nrtrack::flightlog

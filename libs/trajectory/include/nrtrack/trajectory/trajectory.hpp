@@ -59,5 +59,8 @@ std::unique_ptr<Trajectory> make(const std::string& set, const std::string& name
 // A user trajectory from YAML waypoints (*.yaml, *.yml) or CSV samples (*.csv); errors name the
 // file and line.
 std::unique_ptr<Trajectory> load_file(const std::string& path);
+// The same on the file's content already in memory: `path` picks the reader by its extension
+// and names the file in messages.
+std::unique_ptr<Trajectory> parse_file(const std::string& path, const std::string& text);
 
 }  // namespace nrtrack::trajectory

@@ -1,0 +1,2 @@
+plugin: nr
+[alpha]: 1
