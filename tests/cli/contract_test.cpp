@@ -46,6 +46,14 @@ TEST(Contract, EveryBadInputExitsWithItsCodeAndOneCleanErrorLine) {
       {"nosuchcmd", 2, "unknown command 'nosuchcmd'"},
       {"tune", 2, "nrtrack tune: a command is required"},
       {"codegen --float --double --out {out}", 2, "--vehicle is required"},
+      // tune options
+      {"tune alpha --vehicle quadrotor --channel bogus --csv {out}", 2,
+       "--channel 'bogus': expected all, a channel name (thrust, p, q, r)"},
+      {"tune alpha --vehicle quadrotor --from 2 --to 1 --csv {out}", 2, "need 0 < --from < --to"},
+      {"tune alpha --vehicle quadrotor --write {out}", 2, "--write goes with --optimize"},
+      {"tune alpha --vehicle quadrotor --optimize --algorithm simplex --write {out}", 2,
+       "--algorithm 'simplex'"},
+      {"tune alpha --vehicle quadrotor --plot /nonexistent/dir/a.svg", 3, "is not writable"},
       // invalid numbers
       {"simulate --duration 0 --log {out}", 2, "--duration must be a positive, finite time"},
       {"simulate --duration -1 --log {out}", 2, "--duration"},

@@ -211,23 +211,8 @@ TEST(Tune, PlotsAndCsvAreWritten) {
   const std::string map = scratch_path("tune_map.html");
   ASSERT_EQ(nrtrack("tune map --vehicle quadrotor -t circle_horz --points 3 --t-points 2 --plot " + map).code, 0);
   EXPECT_CONTAINS(slurp(map), "RMSE");
-  // Outputs are checked before the work.
-  const auto bad = nrtrack(kQuadSweep + " --plot /nonexistent/dir/a.svg");
-  EXPECT_EQ(bad.code, 3);
-  EXPECT_EQ(bad.out, "");
 }
 
-TEST(Tune, BadOptionsAreRefused) {
-  auto r = nrtrack("tune alpha --vehicle quadrotor --channel bogus");
-  EXPECT_EQ(r.code, 2);
-  EXPECT_CONTAINS(r.err, "--channel 'bogus': expected all, a channel name (thrust, p, q, r)");
-  r = nrtrack("tune alpha --vehicle quadrotor --from 2 --to 1");
-  EXPECT_EQ(r.code, 2);
-  r = nrtrack("tune alpha --vehicle quadrotor --write x.yaml");
-  EXPECT_EQ(r.code, 2);
-  EXPECT_CONTAINS(r.err, "--write goes with --optimize");
-  r = nrtrack("tune alpha --vehicle quadrotor --optimize --algorithm simplex");
-  EXPECT_EQ(r.code, 2);
-}
+// Bad tune options are rows of the CLI contract table (tests/cli/contract_test.cpp).
 
 }  // namespace
