@@ -14,7 +14,9 @@ endif()
 
 option(NRTRACK_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(NRTRACK_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
-option(NRTRACK_NATIVE_ARCH "Optimise for this machine's CPU (-march=native); turn off for portable binaries" ON)
+# Off by default, so an installed binary or plugin runs on any CPU of its architecture;
+# scripts/setup.sh turns it on for a build that stays on the machine it was built on.
+option(NRTRACK_NATIVE_ARCH "Optimise for this machine's CPU (-march=native); the binaries may not run on another CPU" OFF)
 option(NRTRACK_FUZZ "Build the libFuzzer targets of tests/fuzz, everything instrumented with ASan and UBSan (clang only; docs/fuzzing.md)" OFF)
 set(NRTRACK_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
 set(NRTRACK_SKIP_DIRS "" CACHE STRING "Folder names under libs/, plugins/ and tests/ to leave out of the build (development aid)")
@@ -33,6 +35,7 @@ set(NRTRACK_CONFIG_SUBDIR ${CMAKE_INSTALL_DATADIR}/nrtrack/configs)
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 if(NRTRACK_NATIVE_ARCH)
   add_compile_options(-march=native)
+  install(CODE "message(STATUS \"nrtrack was built with -march=native: this install runs only on CPUs like the build machine's (configure with -DNRTRACK_NATIVE_ARCH=OFF for a portable one)\")")
 endif()
 if(NRTRACK_SANITIZE)
   add_compile_options(-fsanitize=${NRTRACK_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)

@@ -4,6 +4,7 @@
 #   scripts/setup.sh                 # dependencies + nrtrack and its plugins
 #   scripts/setup.sh --tests         # also the test tools (GNU parallel, Chromium) and the tests
 #   BUILD_DIR=out scripts/setup.sh   # another build folder
+#   PORTABLE=1 scripts/setup.sh      # runs on any CPU of this architecture (no -march=native)
 #   CMAKE_ARGS="-DNRTRACK_SANITIZE=address,undefined" BUILD_DIR=build-asan scripts/setup.sh --tests
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -48,8 +49,12 @@ if [ "$tests" -eq 1 ]; then
 elif [ ! -f "$build_dir/CMakeCache.txt" ]; then
   test_args=(-DNRTRACK_BUILD_TESTS=OFF -DNRTRACK_BUILD_BENCHMARKS=OFF)
 fi
+# This build is for this machine, so it is optimised for its CPU (-march=native; the speed
+# figures in docs/nr.md). CMake's own default is portable, for builds that are installed or copied.
+native=ON
+[ "${PORTABLE:-0}" != 0 ] && native=OFF
 # shellcheck disable=SC2086
 cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE="${BUILD_TYPE:-Release}" "${test_args[@]}" \
-  ${CMAKE_ARGS:-} > /dev/null
+  -DNRTRACK_NATIVE_ARCH="$native" ${CMAKE_ARGS:-} > /dev/null
 cmake --build "$build_dir" -j"$(nproc)"
-echo "built: $build_dir/bin/nrtrack (plugins in $build_dir/lib/nrtrack/plugins)"
+echo "built: $build_dir/bin/nrtrack (plugins in $build_dir/lib/nrtrack/plugins; NRTRACK_NATIVE_ARCH=$native)"

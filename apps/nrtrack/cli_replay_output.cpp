@@ -62,10 +62,10 @@ void print_paper(const flightlog::Report& r) {
     return;
   }
   if (p.rule == "blimp") {
-    std::printf("\n  the paper's analysis (blimp_spec.md 7.2, Tables I and II)\n");
+    std::printf("\n  the paper's analysis (docs/replay.md#blimp-rmse-rule, Tables I and II)\n");
     std::printf("    RMSE               %10.5f     (x, y, z, psi combined over every row)\n", *p.rmse_blimp);
   } else {
-    std::printf("\n  the paper's analysis (quad_spec.md 6.3(b), the rule behind Tables III and IV)\n");
+    std::printf("\n  the paper's analysis (docs/replay.md#quadrotor-rmse-rule, the rule behind Tables III and IV)\n");
     std::printf("    lookahead pairing  %.1f s, yaw weight %.2f, yaw %s where yaw_ref = 0\n", p.quad_rule.lookahead_s,
                 p.quad_rule.yaw_weight, p.quad_rule.zero_yaw_where_ref_zero ? "zeroed" : "kept");
     for (const auto* q : {&p.quad_clipped, &p.quad_with_transients}) {
@@ -176,9 +176,9 @@ std::string report_json(const flightlog::FlightLog& log, const flightlog::Report
   if (p.rule.empty()) {
     j.key("rule").null().field("reason", p.why_not);
   } else if (p.rule == "blimp") {
-    j.field("rule", "blimp_spec.md 7.2").field("rmse_blimp", *p.rmse_blimp);
+    j.field("rule", "docs/replay.md#blimp-rmse-rule").field("rmse_blimp", *p.rmse_blimp);
   } else {
-    j.field("rule", "quad_spec.md 6.3(b)")
+    j.field("rule", "docs/replay.md#quadrotor-rmse-rule")
         .field("lookahead_s", p.quad_rule.lookahead_s)
         .field("yaw_weight", p.quad_rule.yaw_weight)
         .field("yaw_zeroed_where_ref_zero", p.quad_rule.zero_yaw_where_ref_zero);

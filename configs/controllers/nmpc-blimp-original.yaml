@@ -1,5 +1,5 @@
 plugin: nmpc
-# The blimp NMPC with the original code's quirks kept (blimp_spec.md §5.3-5.4, §10 item 14), to
+# The blimp NMPC with the original code's quirks kept (docs/original-code.md#blimp-nmpc), to
 # reproduce it rather than to fly it: body velocities and wz compared with world-frame reference
 # rates, X_N unpenalised (stage sum over X_0..X_{N-1}; X_0 is fixed so it adds a constant), yaw
 # not wrapped, every solve started cold from U = 0. Everything else as nmpc-blimp.yaml.
@@ -21,7 +21,7 @@ wrap_yaw: false              # quirk
 input_lower: [-0.035, -0.035, -0.2, -0.001]
 input_upper: [0.035, 0.035, 0.2, 0.001]
 algorithm: lbfgs
-max_evaluations: 1000        # IPOPT max_iter 1000 (§5.4)
+max_evaluations: 1000        # IPOPT max_iter 1000 (docs/original-code.md#blimp-nmpc)
 max_time_s: 0
 rti_iterations: 0
 ftol_rel: 1e-8               # IPOPT's default tol is tight; solve to convergence

@@ -1,5 +1,5 @@
 plugin: nmpc
-# The quadrotor NMPC with the acados code's flagged quirks kept (quad_spec.md §4, §9 item 5):
+# The quadrotor NMPC with the acados code's flagged quirks kept (docs/original-code.md#quadrotor-nmpc):
 # velocity references zero, terminal reference never set (zero state: ground level, yaw 0),
 # reference times linspace(t, t + 3, 20) against nodes at i 0.15 s, yaw error unwrapped.
 # The model difference (acados took Euler rates as inputs) is the vehicle's, not this file's.

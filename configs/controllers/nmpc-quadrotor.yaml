@@ -1,9 +1,9 @@
 plugin: nmpc
-# NMPC on the quadrotor: the formulation of the authors' acados SQP controller (quad_spec.md §4,
-# TCST-MPC) with the flagged bugs fixed; nmpc-quadrotor-original.yaml keeps them. The model is
+# NMPC on the quadrotor: the formulation of the authors' acados SQP controller (TCST-MPC,
+# docs/original-code.md#quadrotor-nmpc) with the flagged bugs fixed; nmpc-quadrotor-original.yaml keeps them. The model is
 # this vehicle's (body rates through W(phi, theta)); acados used Euler rates as inputs (W = I).
-rate_hz: 100                 # Hz, the 100 Hz ROS timer (§2)
-horizon_steps: 20            # N = 20 (§4, logs: 'Num Steps:20')
+rate_hz: 100                 # Hz, the 100 Hz ROS timer (Quadrotor limits and rates)
+horizon_steps: 20            # N = 20 (Quadrotor NMPC; logs: 'Num Steps:20')
 step_s: 0.15                 # s, Tf 3.0 s / 20
 integrator: rk4              # acados ERK, 4 stages, 1 step per interval
 # W = blockdiag(Q, R), Q = 50 diag(20, 20, 20, 2, 2, 2, 1, 1, 20) on [p v phi theta psi], R = I:
@@ -11,8 +11,8 @@ q_output: [1000, 1000, 1000, 1000]         # 1/m^2, 1/rad^2 on px, py, pz, psi e
 q_output_rate: [100, 100, 100, 0]          # s^2/m^2: fix, v against rdot (the code used v_ref = 0)
 q_state: [0, 0, 0, 0, 0, 0, 50, 50, 0]     # 1/rad^2 on phi, theta against level (as the code)
 r_input: [1, 1, 1, 1]                      # 1/N^2, s^2/rad^2
-input_reference: equilibrium               # [m g, 0, 0, 0] at this model's mass (§4 yref)
-terminal_scale: 1                          # W_e = Q (§4)
+input_reference: equilibrium               # [m g, 0, 0, 0] at this model's mass (Quadrotor NMPC, yref)
+terminal_scale: 1                          # W_e = Q (Quadrotor NMPC)
 terminal_reference: trajectory             # fix: the code never set yref_e (stayed at zero)
 reference_timing: nodes                    # fix: r at the node times t + i 0.15, not linspace(t, t+3, 20)
 rate_states: [-1]

@@ -1,4 +1,4 @@
-# The authors' laptop running the blimp controllers (paper §V, Tables II and V): Python
+# The authors' laptop running the blimp controllers (paper Sec. III, Tables II and V): Python
 # controllers called from one ROS node, single-threaded, so a step that overruns its period
 # misses the ticks behind it (blocking). Compute times are the paper's Table II, mean ± std per
 # trajectory, drawn per step from a lognormal with exactly that mean and std (seeded: same

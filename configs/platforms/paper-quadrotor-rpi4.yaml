@@ -1,6 +1,6 @@
-# The quadrotor's onboard Raspberry Pi 4 (paper §VI, Tables IV and V) at the 100 Hz the PX4 rate
+# The quadrotor's onboard Raspberry Pi 4 (paper Sec. IV, Tables IV and V) at the 100 Hz the PX4 rate
 # loop needs. NR runs blocking (its 2.4 ms fit the 10 ms period). NMPC (acados SQP-RTI, 13 ms on
-# average) runs "decoupled compute-and-publish" with computational delay compensation (§VI-A):
+# average) runs "decoupled compute-and-publish" with computational delay compensation (Sec. IV-A):
 # a publisher sends the newest finished command every 10 ms while the solver works from the
 # state predicted to the tick its command will go out at. Compute times: Table IV, mean ± std
 # per trajectory, lognormal, seeded. power_w: Table V energy per step / mean Table IV time.

@@ -1,10 +1,10 @@
-# The paper's blimp comparison (§V, Tables I and II): NR, NMPC and FBL on the eight blimp
+# The paper's blimp comparison (Sec. III-C, Tables I and II): NR, NMPC and FBL on the eight blimp
 # trajectories, configured as flown (the *-hardware configs), the controllers on the paper's
 # nominal blimp and the simulated plant fitted to the flights (blimp_flown: the hull's yaw
 # response), as the flights were (docs/fidelity.md); next to the 24 flights behind Table I.
 #   nrtrack simulate --suite paper-blimp --report blimp.html
 name: paper-blimp
-description: "Paper §V: NR vs NMPC vs FBL on the miniature blimp (Tables I, II), simulation beside the flights"
+description: "Paper Sec. III: NR vs NMPC vs FBL on the miniature blimp (Tables I, II), simulation beside the flights"
 platform: paper-blimp-laptop
 notes:
   - "Controllers model the paper's nominal blimp; the simulated plant is the blimp fitted to the flights (blimp_flown, docs/fidelity.md). Flights also carry what no simulation here has (air currents, mocap noise, each flight's net weight): compare rankings, not absolute values."

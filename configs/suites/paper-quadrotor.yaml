@@ -1,8 +1,8 @@
-# The paper's quadrotor comparison (§VI, Tables III and IV): NR and NMPC on the ten quadrotor
+# The paper's quadrotor comparison (Sec. IV-B, Tables III and IV): NR and NMPC on the ten quadrotor
 # trajectories at 1x and 2x speed on the Holybro X500 model (1.75 kg), next to the 1x flights.
 #   nrtrack simulate --suite paper-quadrotor --report quadrotor.html
 name: paper-quadrotor
-description: "Paper §VI: NR vs NMPC on the quadrotor (Tables III, IV), 1x and 2x, simulation beside the 1x flights"
+description: "Paper Sec. IV: NR vs NMPC on the quadrotor (Tables III, IV), 1x and 2x, simulation beside the 1x flights"
 platform: paper-quadrotor-rpi4
 notes:
   - "Flights are scored by the paper's analysis (reference paired with the state 0.8 s (NR) or 3.0 s (NMPC) later, yaw weighted 0.18, docs/replay.md); simulated runs by position alone, reference and state at the same instant."

@@ -1,4 +1,4 @@
-# The miniature blimp of the paper (blimp_spec.md §1.2). Every key is optional; these are the
+# The miniature blimp of the paper (docs/models.md#blimp-parameters). Every key is optional; these are the
 # plugin's defaults, written out so they are easy to change.
 plugin: blimp
 m_rb: 0.1249                 # kg, rigid-body mass

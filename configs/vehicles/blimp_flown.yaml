@@ -1,5 +1,5 @@
 # The miniature blimp as flown: the paper's nominal blimp (blimp.yaml) with the yaw channel
-# fitted to the 24 hardware flights behind Table I (paper §V). docs/fidelity.md has the fit, the
+# fitted to the 24 hardware flights behind Table I (paper Sec. III-C). docs/fidelity.md has the fit, the
 # residuals on held-out flights and how to use this file (as the plant, with the nominal model in
 # the controllers, as the paper's flights were).
 #

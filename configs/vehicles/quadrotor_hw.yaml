@@ -1,4 +1,4 @@
-# Quadrotor hardware: Holybro X500 V2 as the paper's NR modelled it (quad_spec.md §1). The
+# Quadrotor hardware: Holybro X500 V2 as the paper's NR modelled it (docs/models.md#quadrotor-parameters). The
 # authors' MPC used 2.0 kg for the same vehicle and the logged hover throttle suggests 2.0-2.2 kg
 # effective; 1.75 kg is what NR used, so it is the default here.
 plugin: quadrotor

@@ -1,4 +1,4 @@
-// blimp_model.hpp — the miniature blimp of the paper, written once (blimp_spec.md §1).
+// blimp_model.hpp — the miniature blimp of the paper, written once (docs/models.md#blimp-model).
 //
 // State  x = [vx vy vz wx wy wz x y z phi theta psi]: body velocity and rate at the centre of
 //        buoyancy (CB), NED position, ZYX Euler angles (psi continuous).
@@ -25,7 +25,7 @@ struct BlimpParams {
   std::array<double, 6> added_mass{0.0466, 0.0466, 0.0545, 0.0, 0.0, 0.0};  // kg, kg m^2
   std::array<double, 6> damping{0.0125, 0.0125, 0.0480, 0.000862, 0.000862, 0.000862};
   double r_z = 0.05;           // CB -> CG along body +z, m
-  double thrust_lever = 0.245; // lever arm of fx, fy about the CB as the authors use it, m (§10.12)
+  double thrust_lever = 0.245; // lever arm of fx, fy about the CB as the authors use it, m (docs/original-code.md#blimp-quirks)
   double g = 9.8;              // m/s^2
   double yaw_torque_gain = 1.0;  // tau_z reaching the hull per commanded N m (flights: 2.90)
 };
@@ -35,7 +35,7 @@ class BlimpModel {
   static constexpr int nx = 12, nu = 4, ny = 4;
 
   explicit BlimpModel(const BlimpParams& p = {}) : p_(p) {
-    // M = M_RB + M_A at the CB (blimp_spec §1.3), inverted once: it is constant.
+    // M = M_RB + M_A at the CB (docs/models.md#blimp-mass-matrix), inverted once: it is constant.
     double M[6][6] = {};
     const double m = p.m_rb, rz = p.r_z;
     for (int i = 0; i < 3; ++i) M[i][i] = m;

@@ -19,7 +19,7 @@ const double kLever[] = {0.245};
 const double kG[] = {9.8};
 const double kYawTorqueGain[] = {1.0};
 // The actuators: +-0.035 N surge/sway, +-0.4 N heave (the widest any of the paper's controllers
-// was allowed: NR's I-CBF bound), +-0.001 N m yaw (paper §V; docs/models.md).
+// was allowed: NR's I-CBF bound), +-0.001 N m yaw (docs/models.md#blimp-actuator-limits-and-the-flown-blimp).
 const double kInputLower[] = {-0.035, -0.035, -0.4, -0.001};
 const double kInputUpper[] = {0.035, 0.035, 0.4, 0.001};
 

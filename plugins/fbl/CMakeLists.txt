@@ -1,5 +1,5 @@
 # fbl: feedback linearisation of [x y z psi] with high-order CBFs on roll and pitch, solved as a
-# small QP every tick (blimp_spec.md §4; docs/fbl.md).
+# small QP every tick (docs/fbl.md; the original: docs/original-code.md#blimp-fbl).
 #
 # The controller lives in a static core so tests and benchmarks link it in-process; the plugin is
 # only the C ABI export around it.

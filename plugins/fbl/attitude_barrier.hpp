@@ -1,13 +1,14 @@
 // attitude_barrier.hpp — the high-order CBF that keeps one angle state (roll or pitch) within
-// |angle| <= limit (blimp_spec.md §4.3), as one linear QP row in the input.
+// |angle| <= limit (docs/original-code.md#fbl-barriers), as one linear QP row in the input.
 //
 //   h    = (limit^2 - a^2) / 2                 a = x[state], a-dot = f0[state] (model rate)
 //   psi1 = h-dot + g h = -a f0[state] + g h
 //   grad psi1 = -a (d f0[state]/dx) - (f0[state] + g a) e_state
 //   L_f psi1 = grad psi1 . f0,   L_g psi1 = grad psi1 . G
 //   row:  L_g psi1 . u >= -g psi1 - L_f psi1     (psi1-dot + g psi1 >= 0)
-// The angle rate comes from the model, so roll uses phi-dot, not psi-dot (the original's §4.1
-// bug), and L_f psi1 is a real Lie derivative (the original's roll row used psi1 itself, §4.4).
+// The angle rate comes from the model, so roll uses phi-dot, not psi-dot (the original's bug,
+// docs/original-code.md#fbl-decoupling), and L_f psi1 is a real Lie derivative (the original's roll row used psi1 itself,
+// docs/original-code.md#fbl-roll-term).
 #pragma once
 
 #include "model_derivatives.hpp"

@@ -7,7 +7,7 @@
 // barrier violated, or a barrier against the box) the run goes on: the barrier rows get slacks
 // s >= rhs - lg . mu priced at slack_weight |s|^2, the box stays hard, and the result is the
 // least-violating input at that price. The original solved this with Gurobi and exited on
-// infeasibility (blimp_spec.md §4.5).
+// infeasibility (docs/original-code.md#fbl-qp).
 #pragma once
 
 #include "fbl_config.hpp"

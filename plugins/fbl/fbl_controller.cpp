@@ -68,7 +68,7 @@ void FblController::step(double t, const double* x, const sdk::Reference& ref, d
     double e = decoupling_.sigma[i] - r[i];
     if (structure_.output_is_angle[i]) e = wrap_angle(e);
     // Output rates from the model (world-frame position rates, Euler yaw rate), not measured
-    // differences: the original's e-dot came from a lagged state_dot (blimp_spec §4.1-4.2).
+    // differences: the original's e-dot came from a lagged state_dot (docs/original-code.md#fbl-tracking-law).
     const double e_dot = decoupling_.sigma_dot[i] - rdot[i];
     q[i] = -config_.k1[i] * e - config_.k2[i] * e_dot + (config_.feedforward ? rddot[i] : 0.0);
   }

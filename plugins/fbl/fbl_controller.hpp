@@ -1,5 +1,5 @@
 // fbl_controller.hpp — feedback linearisation of sigma = [x y z psi] with a roll/pitch HOCBF QP
-// (blimp_spec.md §4, docs/fbl.md). One tick:
+// (docs/fbl.md; paper eqs. (17)-(19)). One tick:
 //   1. one model Jacobian at (x, u = 0): f0, df/dx, G = df/du;
 //   2. sigma-double-dot = A + B u (output_decoupling), e = sigma - r (yaw wrapped),
 //      e-dot = C f0 - r-dot, q = -k1 e - k2 e-dot (+ r-ddot), u_nom = B^-1 (q - A);

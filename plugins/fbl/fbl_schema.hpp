@@ -1,7 +1,7 @@
 // fbl_schema.hpp — the fbl controller's parameter schema (what `nrtrack plugins --params fbl`
 // prints and what configs/controllers/fbl-*.yaml may set).
 //
-// Defaults are the paper's CtrlCBF values (blimp_spec.md §4.2-4.3) except `feedforward`, which
+// Defaults are the paper's CtrlCBF values (docs/original-code.md#blimp-fbl) except `feedforward`, which
 // is on by default because it is the textbook law (and the one the paper's equation states);
 // configs/controllers/fbl-blimp.yaml turns it off to match the code the paper ran.
 #pragma once
@@ -19,7 +19,7 @@ inline constexpr double kOn[] = {1.0};
 inline constexpr double kOff[] = {0.0};
 inline constexpr double kDefaultAngleLimit[] = {0.174533};  // 10 deg
 inline constexpr double kDefaultGamma[] = {10.0};
-// The NMPC's actuator bounds (blimp_spec.md §2.1): used only when input_box is on.
+// The NMPC's actuator bounds (docs/original-code.md#blimp-actuator-limits): used only when input_box is on.
 inline constexpr double kDefaultInputLower[] = {-0.035, -0.035, -0.2, -0.001};
 inline constexpr double kDefaultInputUpper[] = {0.035, 0.035, 0.2, 0.001};
 inline constexpr double kDefaultSlackWeight[] = {1e6};
@@ -50,7 +50,7 @@ inline constexpr nrtrack_param_spec kFblParams[] = {
     {"slack_weight", NRTRACK_PARAM_REAL, 1, kDefaultSlackWeight, 1, 1e-6, 1e12, nullptr, "",
      "weight rho of rho |s|^2 on barrier-row slack, used only when the exact QP is infeasible"},
     {"paper_roll_cbf", NRTRACK_PARAM_BOOL, 1, kOff, 1, 0.0, 1.0, nullptr, "",
-     "reproduce the original's wrong roll term L_f psi1 := psi1 (blimp_spec §4.4); "
+     "reproduce the original's wrong roll term L_f psi1 := psi1 (docs/original-code.md#fbl-roll-term); "
      "for comparisons only"},
 };
 inline constexpr int kFblParamCount = static_cast<int>(sizeof(kFblParams) / sizeof(kFblParams[0]));

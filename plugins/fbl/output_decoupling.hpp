@@ -3,7 +3,8 @@
 // sigma = C x, and the output rows of f do not depend on u, so sigma-dot = C f0(x) and
 //   sigma-double-dot = C (df/dx) x' = C (df/dx) f0  +  C (df/dx) G u  =:  A + B u.
 // Both come from the model's exact (AD) Jacobian: no hand-derived second copy of the dynamics,
-// and the Euler rates are the model's own (the original read phi-dot from psi-dot, §4.1).
+// and the Euler rates are the model's own (the original read phi-dot from psi-dot,
+// docs/original-code.md#fbl-decoupling).
 #pragma once
 
 #include "fbl_config.hpp"

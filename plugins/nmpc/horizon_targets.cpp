@@ -2,7 +2,7 @@
 //
 // The blimp code indexed a reference array sampled at the controller period, which equals the
 // shooting step there; the quadrotor code sampled linspace(t, t + T, N) while its nodes sat at
-// i T / N (quad_spec §4). Default here: exactly the node times t + i h, from the trajectory's
+// i T / N (docs/original-code.md#quadrotor-nmpc). Default here: exactly the node times t + i h, from the trajectory's
 // closed form, so a horizon step different from the control period stays correct.
 #include "horizon_targets.hpp"
 

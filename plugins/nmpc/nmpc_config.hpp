@@ -15,11 +15,11 @@ enum class Integrator { kEuler = 0, kRk4 = 1 };
 enum class Algorithm { kSlsqp = 0, kLbfgs = 1, kMma = 2, kCcsaq = 3 };
 
 // What the terminal node X_N is compared with. kOrigin reproduces the quadrotor acados code,
-// whose terminal reference was never set and stayed at zero (quad_spec §4 FLAG).
+// whose terminal reference was never set and stayed at zero (docs/original-code.md#quadrotor-nmpc).
 enum class TerminalReference { kTrajectory = 0, kOrigin = 1 };
 
 // When node i samples the reference. kNodes: t + i h, on the shooting nodes. kPaperLinspace:
-// t + i N h / (N - 1), the quadrotor code's linspace(t, t + T, N) (quad_spec §4 FLAG).
+// t + i N h / (N - 1), the quadrotor code's linspace(t, t + T, N) (docs/original-code.md#quadrotor-nmpc).
 enum class ReferenceTiming { kNodes = 0, kPaperLinspace = 1 };
 
 // How inputs map to NLopt's variables (input_scaling.hpp): kCurvature = unit Gauss-Newton
@@ -48,7 +48,7 @@ struct NmpcConfig {
   ReferenceTiming reference_timing = ReferenceTiming::kNodes;
   // Empty: ydot_j is the model's world-frame rate f(X_i, U_i)[output_state_j]. Otherwise ny
   // state indices compared with rdot directly: the blimp code's body-velocity quirk
-  // (blimp_spec §5.3), e.g. [0, 1, 2, 5] = vx, vy, vz, wz.
+  // (docs/original-code.md#blimp-nmpc), e.g. [0, 1, 2, 5] = vx, vy, vz, wz.
   std::vector<int> rate_states;
   bool wrap_yaw = true;  // wrap angle-output errors to (-pi, pi]
 
@@ -61,7 +61,7 @@ struct NmpcConfig {
   int rti_iterations = 0;     // > 0: real-time iteration, stop after this many evaluations
   double ftol_rel = 1e-6;
   double xtol_rel = 1e-6;
-  bool warm_start = true;  // false: every solve starts from u_ref (the blimp code, §5.4)
+  bool warm_start = true;  // false: every solve starts from u_ref (the blimp code, docs/original-code.md#blimp-nmpc)
 };
 
 }  // namespace nrtrack::nmpc

@@ -1,4 +1,4 @@
-# nr: Newton-Raphson flow tracking (blimp_spec.md §3, quad_spec.md §3; docs/nr.md).
+# nr: Newton-Raphson flow tracking (docs/nr.md; paper Sec. II-A, eq. (12)).
 #
 # The controller lives in a static core so tests and benchmarks link the code the plugin runs,
 # in-process; the plugin is only the C ABI export around it.

@@ -1,5 +1,6 @@
 // integral_cbf.hpp — the integral control barrier function that keeps each input in [lo, hi]
-// (blimp_spec §3.2 step 9, quad_spec §3.4).
+// (paper eq. (21); the originals: docs/original-code.md#blimp-nr-tick step 9,
+// docs/original-code.md#quadrotor-i-cbf).
 //
 // The NR flow proposes a rate phi for input u. With the barrier h = hi - u (or u - lo), the rule
 // asks for h' >= -gamma h, i.e. u' <= gamma (hi - u) (or u' >= gamma (lo - u)), and corrects phi
@@ -7,7 +8,7 @@
 //   u >= switch:  v = min(0, gamma (hi - u) - phi)   (only the upper bound is watched)
 //   u <  switch:  v = max(0, gamma (lo - u) - phi)   (only the lower bound is watched)
 // Only one bound is watched at a time, as in the originals, so a large phi of the opposite sign
-// can carry u past the far bound in a single tick (blimp_spec §3.3); `both_bounds` watches both
+// can carry u past the far bound in a single tick (docs/original-code.md#blimp-i-cbf-sides); `both_bounds` watches both
 // and never lets that happen (u' is clamped to [gamma (lo - u), gamma (hi - u)]).
 // From inside the bounds and with gamma dt <= 1 the watched bound is approached geometrically:
 // hi - u+ = (1 - gamma dt)(hi - u) when the barrier is active.

@@ -1,4 +1,4 @@
-// nr_controller.hpp — the Newton-Raphson flow tracking controller (blimp_spec §3, quad_spec §3).
+// nr_controller.hpp — the Newton-Raphson flow tracking controller (docs/nr.md; paper eq. (12)).
 //
 // Each tick (NrController::step, in nr_step.cpp): predict the outputs at t + T from the measured
 // state with the last command held, with their exact sensitivities; compare with the reference at

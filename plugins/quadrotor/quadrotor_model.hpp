@@ -1,4 +1,4 @@
-// quadrotor_model.hpp — the quadrotor of the paper, written once (quad_spec.md §1).
+// quadrotor_model.hpp — the quadrotor of the paper, written once (docs/models.md#quadrotor-model; paper eq. (23)).
 //
 // State  x = [px py pz vx vy vz phi theta psi]: NED position and velocity, ZYX Euler angles
 //        (psi continuous).

@@ -32,7 +32,7 @@ struct Case {
 
 constexpr int kTicks = 3;
 
-// blimp_spec.md §3: the authors' blimp configuration (RK4 120 x 0.01 s, rate term, I-CBF,
+// docs/original-code.md#blimp-nr: the authors' blimp configuration (RK4 120 x 0.01 s, rate term, I-CBF,
 // +1e-4 I) at 1/0.033 Hz, with the spec's test vector as the first point.
 Case blimp_case() {
   Case c;
@@ -70,7 +70,7 @@ initial_input: [0, 0, -1.4709, 0]
   return c;
 }
 
-// quad_spec.md §3: TCST-NR (Euler 8 x 0.1 s, alpha on the inputs, I-CBF, no rate term).
+// docs/original-code.md#quadrotor-nr: TCST-NR (Euler 8 x 0.1 s, alpha on the inputs, I-CBF, no rate term).
 Case quadrotor_case() {
   Case c;
   c.name = "quadrotor";
@@ -355,11 +355,11 @@ TEST(GeneratedC, QuadrotorFloat) { run_case(quadrotor_case(), true); }
 TEST(GeneratedC, DampedSolveBothBoundsDouble) { run_case(damped_case(), false); }
 TEST(GeneratedC, DampedSolveBothBoundsFloat) { run_case(damped_case(), true); }
 
-// blimp_spec.md §3.5: the authors' first command from the test state, to the spec's digits.
+// docs/original-code.md#first-blimp-tick: the authors' first command from the test state, to its digits.
 TEST(GeneratedC, BlimpReproducesTheSpecTestVector) {
   for (bool single : {false, true}) {
     const Case c = blimp_case();
-    const std::string dir = fresh_folder(std::string("blimp_spec_") + (single ? "float" : "double"));
+    const std::string dir = fresh_folder(std::string("first_blimp_tick_") + (single ? "float" : "double"));
     write_text(dir + "/nr.yaml", c.config);
     const auto generated = run(std::string(NRTRACK_BINARY_DIR) + "/bin/nrtrack codegen --vehicle blimp --config " +
                                dir + "/nr.yaml" + (single ? " --float" : "") + " --out " + dir + "/generated");

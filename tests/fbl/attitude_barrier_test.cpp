@@ -1,5 +1,5 @@
 // attitude_barrier_test.cpp — the HOCBF row's Lie derivatives against a finite difference of
-// psi1 along the closed flow, for pitch and for roll; and the original's roll term (§4.4),
+// psi1 along the closed flow, for pitch and for roll; and the original's roll term (docs/original-code.md#fbl-roll-term),
 // which is psi1 itself and so fails the same check.
 #include "attitude_barrier.hpp"
 #include "in_process_vehicles.hpp"
@@ -81,7 +81,7 @@ TEST(FblAttitudeBarrier, LieDerivativesMatchTheFlowForPitchAndRoll) {
   }
 }
 
-// The original's roll row uses L_f psi1 := psi1 (blimp_spec §4.4), which is not the drift of
+// The original's roll row uses L_f psi1 := psi1 (docs/original-code.md#fbl-roll-term), which is not the drift of
 // psi1: at a rolling state the two differ by far more than the finite-difference error.
 TEST(FblAttitudeBarrier, PaperRollTermIsNotTheLieDerivative) {
   BlimpVehicle blimp;

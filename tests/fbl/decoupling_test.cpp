@@ -104,7 +104,7 @@ TEST(FblDecoupling, AAndBMatchFiniteDifferencesOfTheOutputRate) {
   }
 }
 
-// At hover B has the closed-form entries the original hard-codes (blimp_spec.md §4.1): the yaw
+// At hover B has the closed-form entries the original hard-codes (docs/original-code.md#fbl-decoupling): the yaw
 // row is 1/I_z and the z row 1/m_z; x and y couple through the pendulum (M^-1 entries).
 TEST(FblDecoupling, HoverDecouplingMatchesTheMassMatrix) {
   BlimpVehicle blimp;

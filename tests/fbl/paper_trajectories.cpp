@@ -1,4 +1,4 @@
-// paper_trajectories.cpp — closed forms of blimp_spec.md §6.2 (periods, radii, centres, phases).
+// paper_trajectories.cpp — closed forms of docs/trajectories.md#blimp-set (periods, radii, centres, phases).
 #include "paper_trajectories.hpp"
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// paper_trajectories.hpp — the paper's eight blimp references (blimp_spec.md §6.2) written
+// paper_trajectories.hpp — the paper's eight blimp references (docs/trajectories.md#blimp-set) written
 // inline for the fbl tests, until libs/trajectory is linked here. Each coordinate is
 // offset + amplitude sin(w t + phase); yaw is a constant rate. After the tracked segment the
 // pose holds for 3 s with zero derivatives.

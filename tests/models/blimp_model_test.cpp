@@ -1,4 +1,4 @@
-// Blimp model against the numbers of blimp_spec.md §1.
+// Blimp model against the numbers of docs/models.md#blimp-model.
 #include <blimp_model.hpp>
 #include <nrtrack/sdk/vehicle.hpp>
 
@@ -52,7 +52,7 @@ TEST(BlimpModel, RestIsAnEquilibrium) {
 }
 
 TEST(BlimpModel, HoverLinearisationEigenvalues) {
-  // blimp_spec §1.5: {0 (x4), -0.2676, -0.1481, -0.0729 (x2), -0.0744 +- 3.2182j (x2)}.
+  // docs/models.md#blimp-reference-values: {0 (x4), -0.2676, -0.1481, -0.0729 (x2), -0.0744 +- 3.2182j (x2)}.
   const BlimpModel m;
   double x[12] = {}, u[4] = {}, A[144], B[48];
   Adapter::jacobian(const_cast<BlimpModel*>(&m), x, u, nullptr, A, B);

@@ -1,4 +1,4 @@
-// Quadrotor model against quad_spec.md §1.
+// Quadrotor model against docs/models.md#quadrotor-model.
 #include <quadrotor_model.hpp>
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// The original blimp controller's first tick, blimp_spec §3.5 (which matches log1.log row 0).
+// The original blimp controller's first tick, docs/original-code.md#first-blimp-tick (which matches log1.log row 0).
 #include "in_process_vehicle.hpp"
 #include "nr_controller.hpp"
 #include "paper_configs.hpp"
@@ -72,7 +72,7 @@ TEST_F(BlimpFirstStep, DirectionBarrierAndCommand) {
 }
 
 TEST(BlimpSensitivityAtHover, SignOfDxDfxFlipsWithoutTheVerticalForce) {
-  // blimp_spec §3.5: at u = 0, dx/dfx = +3.8772775 (with fz = -1.4709 it is -3.1148048).
+  // docs/original-code.md#first-blimp-tick: at u = 0, dx/dfx = +3.8772775 (with fz = -1.4709 it is -3.1148048).
   Blimp blimp;
   NrConfig c = testing::blimp_paper_config();
   c.initial_input = {0, 0, 0, 0};

@@ -121,7 +121,7 @@ TEST(NrConfig, BlimpOriginalConfigReproducesTheOriginalFirstTick) {
   testing::TestReference ref(4, testing::circle_horz(0.8, 0.0));
   controller.reset(0.0, x, nullptr);
   controller.step(0.0, x, sdk::Reference(ref.c()), u);
-  const double u1[4] = {0.001155, -0.0388732, 0.0620456, 0.0};  // blimp_spec §3.5
+  const double u1[4] = {0.001155, -0.0388732, 0.0620456, 0.0};  // docs/original-code.md#first-blimp-tick
   for (int i = 0; i < 4; ++i) EXPECT_NEAR(u[i], u1[i], 1e-7) << i;
 }
 

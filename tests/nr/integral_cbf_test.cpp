@@ -87,7 +87,7 @@ TEST(IntegralCbf, BothBoundsHoldForAnyDirection) {
 }
 
 TEST(IntegralCbf, OneSidedRuleLetsALargeOppositePushJumpPastTheFarBound) {
-  // blimp_spec §3.3: u < 0 watches only the lower bound, so a big positive phi is not limited.
+  // docs/original-code.md#blimp-i-cbf-sides: u < 0 watches only the lower bound, so a big positive phi is not limited.
   IntegralCbf cbf(blimp_bounds());
   ChannelVector u(4), phi(4), v(4);
   u << -0.01, 0, 0, 0;
@@ -114,7 +114,7 @@ TEST(IntegralCbf, BlimpFormApproachRatioIsOneMinusGammaDt) {
 }
 
 TEST(IntegralCbf, QuadrotorFormApproachRatioIsOneMinusAlphaGammaDt) {
-  // Through the flow, to check that alpha multiplies after the barrier (quad_spec §3.4).
+  // Through the flow, to check that alpha multiplies after the barrier (docs/original-code.md#quadrotor-i-cbf).
   NewtonFlowSettings s;
   s.alpha.resize(4);
   s.alpha << 20, 30, 30, 30;
@@ -138,7 +138,7 @@ TEST(IntegralCbf, QuadrotorFormApproachRatioIsOneMinusAlphaGammaDt) {
 }
 
 TEST(IntegralCbf, ThrustFloorActsOnlyWithTheMidpointSwitch) {
-  // quad_spec §3.4: with the original's switch at 0 thrust is always on the upper side and a
+  // docs/original-code.md#quadrotor-i-cbf: with the original's switch at 0 thrust is always on the upper side and a
   // strong downward push goes straight through the 0.5 N floor.
   ChannelVector alpha(4);
   alpha << 20, 30, 30, 30;

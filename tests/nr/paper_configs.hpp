@@ -22,7 +22,7 @@ inline NrConfig blimp_paper_config() {
   return c;
 }
 
-// The original's first tick in its simulator (blimp_spec §3.5): dT 0.033 s, truncated lookahead
+// The original's first tick in its simulator (docs/original-code.md#first-blimp-tick): dT 0.033 s, truncated lookahead
 // index, J + 1e-4 I, the quadrotor-style initial input and the rate term differentiated through
 // the integrator (jax.jacfwd).
 inline NrConfig blimp_original_simulator_config() {

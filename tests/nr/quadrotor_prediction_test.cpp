@@ -1,4 +1,4 @@
-// The quadrotor predictor test vectors of quad_spec §1 (TCST-NR ctrl 1: Euler 8 x 0.1 s,
+// The quadrotor predictor test vectors of docs/models.md#quadrotor-predictor-test-vectors (TCST-NR ctrl 1: Euler 8 x 0.1 s,
 // m 1.5 kg, g 9.806; NEW-NR: RK4 23 x 0.05 s, m 1.95 kg, g 9.8).
 #include "forward_sensitivity.hpp"
 #include "in_process_vehicle.hpp"
@@ -48,7 +48,7 @@ TEST(QuadrotorPrediction, TcstEulerAtHover) {
   EXPECT_NEAR(p.J(3, 3), 0.8, 1e-12);       // dpsi/dr = T
   for (int i = 0; i < 4; ++i) EXPECT_NEAR(p.y(i), 0.0, 1e-12);
 
-  // Its inverse (quad_spec §1): F/z -5.357143, p/y 1.821043, q/x -1.821043, r/psi 1.25.
+  // Its inverse (docs/models.md#quadrotor-predictor-test-vectors): F/z -5.357143, p/y 1.821043, q/x -1.821043, r/psi 1.25.
   JacobianInverse inverse({});
   ChannelVector b(4), phi(4);
   b << 1, 0, 0, 0;

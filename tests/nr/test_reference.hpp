@@ -36,7 +36,7 @@ class TestReference {
   double last_t_ = 0.0;
 };
 
-// The blimp's Circle A (blimp_spec §6.2): radius 0.8 m about the origin, period 50 s, z -1.3 m,
+// The blimp's Circle A (docs/trajectories.md#blimp-set): radius 0.8 m about the origin, period 50 s, z -1.3 m,
 // yaw 0, phase from the start position (x0, y0).
 inline ReferenceFunction circle_horz(double x0, double y0) {
   return [x0, y0](double t, double* r, double* rdot) {

@@ -86,7 +86,7 @@ TEST_F(ReplayCli, BlimpJson) {
   EXPECT_TRUE(balanced_json_object(r.out)) << r.out;
   for (const char* key : {"\"log\":", "\"format\":\"blimp-csv\"", "\"vehicle\":\"blimp\"", "\"rows\":1313",
                           "\"duration_s\":", "\"metadata\":{", "\"metrics\":{\"available\":true",
-                          "\"compute\":{", "\"paper\":{\"rule\":\"blimp_spec.md 7.2\"",
+                          "\"compute\":{", "\"paper\":{\"rule\":\"docs/replay.md#blimp-rmse-rule\"",
                           "\"rmse_blimp\":0.1407537128", "\"compute_mean_ms\":58.66512493",
                           "\"compute_std_ms\":15.6649647"})
     expect_contains(r.out, key);

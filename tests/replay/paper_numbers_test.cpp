@@ -1,8 +1,8 @@
 // paper_numbers_test.cpp — replaying the paper's blimp logs gives the paper's own numbers.
 //
 // Table I (blimp RMSE, Circle A) and Table II (blimp compute time, Circle A) of
-// ../shared/reference/paper.tex, and the reference notebook's figure for the simulator log
-// (blimp_spec.md §7.2: 0.01392200406). The tables print 5 decimals for RMSE and 2 (or 3) for ms,
+// the paper (Sec. III-C), and the reference notebook's figure for the simulator log
+// (docs/replay.md#paper-reference-numbers: 0.01392200406). The tables print 5 decimals for RMSE and 2 (or 3) for ms,
 // so each check allows half a unit of the last printed digit. The compute times are also pinned
 // to the 8 decimals the data set's notebook printed for them
 // (evannsm/2025TCST_NRFlow_Data: blimp_data/final_all_data_analysis.ipynb, "Computation Time":

@@ -1,4 +1,4 @@
-// quad_rule_test.cpp — the quadrotor RMSE rule of quad_spec.md §6.3(b), by hand and on the logs.
+// quad_rule_test.cpp — the quadrotor RMSE rule of docs/replay.md#quadrotor-rmse-rule, by hand and on the logs.
 #include <nrtrack/flightlog/analysis.hpp>
 #include <nrtrack/flightlog/readers.hpp>
 #include <nrtrack/metrics/paper.hpp>
@@ -90,7 +90,7 @@ TEST(QuadRule, LookaheadPairsForNonMonotonicTime) {
 // (L = 0.8 NR, 3.0 NMPC; every log's time is non-decreasing); for NR set the state yaw to 0 where
 // yaw_ref == 0; sum (dx^2 + dy^2 + dz^2 + (0.18 yaw - 0.18 yaw_ref)^2) and take sqrt of the mean.
 // Compute times: statistics.mean / statistics.stdev of nr_time or mpc_time * 1e3 over rows[4:].
-// The clipped/with-transients pair for nr_comp_0_quad_CH and mpc_CH matches quad_spec.md §6.4
+// The clipped/with-transients pair for nr_comp_0_quad_CH and mpc_CH matches docs/replay.md#paper-reference-numbers
 // (.179/.178 and .113/.249).
 struct QuadCase {
   const char* file;

@@ -94,7 +94,7 @@ TEST(QuadCsv, MpcHorizonFromMetadata) {
 }
 
 TEST(ThrottleMap, SpecValues) {
-  // quad_spec §2: iris hover 0.6935 at 1.5 kg; tau(27 N) = 0.97509; Holybro tau(27) = 0.63529.
+  // docs/models.md#thrust-and-throttle-maps: iris hover 0.6935 at 1.5 kg; tau(27 N) = 0.97509; Holybro tau(27) = 0.63529.
   EXPECT_NEAR(throttle_from_thrust(ThrustMap::iris_sitl, 1.5 * 9.81), 0.6935, 5e-4);
   EXPECT_NEAR(throttle_from_thrust(ThrustMap::iris_sitl, 27.0), 0.97509, 5e-6);
   EXPECT_NEAR(throttle_from_thrust(ThrustMap::holybro_x500v2, 27.0), 0.63529, 5e-6);

@@ -1,4 +1,4 @@
-# The paper (§V-B): "with real-time computational requirements removed and a 3 s lookahead, the
+# The paper (Sec. III-D): "with real-time computational requirements removed and a 3 s lookahead, the
 # NMPC controller achieves the lowest tracking error" - in simulation, against the code's NR
 # (nr-blimp.yaml, T = 1.2 s; the flights' T = 0.75 s tracks the simulated circle tighter still).
 # No platform: every command acts at once.

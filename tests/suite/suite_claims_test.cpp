@@ -76,7 +76,7 @@ TEST(PaperClaims, QuadrotorNrComputesLeastAndNmpcClippedRmseIsLowerOnMost) {
   EXPECT_GE(nmpc_better, 11);
 }
 
-// §V-B: with the real-time limits removed and a 3 s lookahead NMPC tracks the blimp best.
+// Paper Sec. III-D: with the real-time limits removed and a 3 s lookahead NMPC tracks the blimp best.
 TEST(PaperClaims, NmpcWithUnlimitedComputeAndALongHorizonBeatsNrOnTheBlimp) {
   const Json result = suite("--suite " + std::string(NRTRACK_SOURCE_DIR) + "/tests/suite/nmpc-unlimited.yaml");
   const auto rows = by_row(result);

@@ -1,4 +1,5 @@
-// blimp_set_test.cpp — the eight blimp trajectories against blimp_spec.md §3.5 and §6.
+// blimp_set_test.cpp — the eight blimp trajectories against docs/trajectories.md#blimp-set and
+// docs/original-code.md#first-blimp-tick.
 #include "trajectory_checks.hpp"
 
 #include <nrtrack/trajectory/trajectory.hpp>
@@ -31,7 +32,7 @@ Options from(double x, double y, double z, double yaw = 0.0) {
   return o;
 }
 
-// blimp_spec.md §3.5: NR lookahead sample m = 36 at dT = 0.033 from (0.8, 0, −1.3). The
+// docs/original-code.md#first-blimp-tick: NR lookahead sample m = 36 at dT = 0.033 from (0.8, 0, −1.3). The
 // original's arrays were float32, hence 1e-6.
 TEST(BlimpSet, CircleHorzMatchesTheSpecTestVector) {
   const auto tr = make("blimp", "circle_horz");
@@ -73,7 +74,7 @@ TEST(BlimpSet, DurationsIncludeTheThreeSecondHold) {
   EXPECT_DOUBLE_EQ(make("blimp", "circle_horz_spin")->duration(), 48.0);
 }
 
-// Peak speeds of blimp_spec.md §6.2 (printed to 4 digits).
+// Peak speeds of docs/trajectories.md#blimp-set (printed to 4 digits).
 TEST(BlimpSet, PeakSpeedsMatchTheSpecTable) {
   struct Peaks {
     double speed = 0, xy = 0, x = 0, y = 0, z = 0, yaw = 0;

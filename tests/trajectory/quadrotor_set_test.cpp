@@ -1,4 +1,4 @@
-// quadrotor_set_test.cpp — the ten quadrotor trajectories against quad_spec.md §3.7 and §5.
+// quadrotor_set_test.cpp — the ten quadrotor trajectories against docs/trajectories.md#quadrotor-set.
 #include "trajectory_checks.hpp"
 
 #include <nrtrack/trajectory/trajectory.hpp>
@@ -123,7 +123,7 @@ TEST(QuadrotorSet, SpinIsOneTurnPerFifteenSeconds) {
   }
 }
 
-// Peak reference speed and acceleration, quad_spec.md §5.2 table (3 digits).
+// Peak reference speed and acceleration, docs/trajectories.md#quadrotor-set table (3 digits).
 TEST(QuadrotorSet, PeakSpeedsAndAccelerationsMatchTheSpecTable) {
   const auto peaks = [](const std::string& name, double s) {
     const auto tr = make("quadrotor", name, speed(s));

@@ -1,4 +1,4 @@
-// blimp_csv_reader.cpp — the paper's blimp logger (BlimpLogger.py; blimp_spec.md §7.1).
+// blimp_csv_reader.cpp — the paper's blimp logger (BlimpLogger.py; docs/replay.md#blimp-log-format).
 //
 // 39 columns: time, 12 states (simulator ordering), 12 derivatives, 4 inputs, 4 reference
 // samples, 4 error columns (wrong in the original code, so never read), solve_time in ns of
@@ -35,7 +35,7 @@ std::string controller_from_notes(const std::vector<std::string>& notes) {
 }
 
 // Input limits (fx, fy, fz, tauz) each controller enforced: NR's I-CBF bounds, NMPC's hard
-// bounds; FBL has none of its own, so it gets the limits the paper's plots draw (§2.1).
+// bounds; FBL has none of its own, so it gets the limits the paper's plots draw (docs/original-code.md#blimp-actuator-limits).
 void set_limits(runlog::RunLog& log, const std::string& controller) {
   const double fz = controller == "nr" ? 0.4 : 0.2;
   log.input_hi = {0.035, 0.035, fz, 0.001};

@@ -1,4 +1,4 @@
-// quad_csv_reader.cpp — the quadrotor NR and NMPC loggers (quad_spec.md §6.1–6.2).
+// quad_csv_reader.cpp — the quadrotor NR and NMPC loggers (docs/replay.md#quadrotor-log-formats).
 //
 // Columns: time (s), x y z yaw (NED m, unwrapped rad), throttle (normalised, negative in the
 // hardware and MPC logs), roll/pitch/yaw rate commands (rad/s), the reference the controller
@@ -23,9 +23,9 @@ const std::vector<std::string> kReference = {"x_ref", "y_ref", "z_ref", "yaw_ref
 const std::vector<std::string> kOptionalTimes = {"pred_time", "ctrl_callback_time",
                                                  "ctrl_callback_time_history"};
 
-constexpr double kNrLookahead = 0.8;   // quad_spec §6.1: NR logs r(t + 0.8 s)
+constexpr double kNrLookahead = 0.8;   // NR logs r(t + 0.8 s) (docs/replay.md#quadrotor-log-formats)
 constexpr double kMpcHorizon = 3.0;    // and NMPC r(t + 3.0 s)
-constexpr double kRateLimit = 0.8;     // rad/s, every version (quad_spec §2)
+constexpr double kRateLimit = 0.8;     // rad/s, every version (docs/original-code.md#quadrotor-limits-and-rates)
 constexpr double kMaxThrust = 27.0;    // N
 constexpr double kNrMinThrust = 0.5;   // N (TCST-NR; MPC allows 0)
 

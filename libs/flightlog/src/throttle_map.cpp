@@ -1,4 +1,5 @@
-// throttle_map.cpp — the platform curves of quad_spec §2, constants as published there.
+// throttle_map.cpp — the platform curves of docs/models.md#thrust-and-throttle-maps,
+// constants as the authors' code has them.
 #include <nrtrack/flightlog/throttle_map.hpp>
 
 #include <algorithm>

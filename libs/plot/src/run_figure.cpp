@@ -1,6 +1,6 @@
 // run_figure.cpp — which panels a run figure has, and what goes in each.
 //
-// Layout, after the paper's analysis figures (blimp_spec §7.2, quad_spec §6): row 1 the four
+// Layout, after the paper's analysis figures (docs/replay.md#paper-metrics): row 1 the four
 // tracked outputs against their reference over time; row 2 the top (x-y) and side (x-height)
 // views, the position error and the controller's compute time per step; then the inputs, four
 // per row, with their limits.

@@ -1,4 +1,4 @@
-// blimp_set.cpp — the eight blimp trajectories of the TCST paper (blimp_spec.md §6).
+// blimp_set.cpp — the eight blimp trajectories of the TCST paper (docs/trajectories.md#blimp-set).
 //
 // Each is a closed form tracked for TT seconds from t = 0 (no ramp, no start hover), then held
 // for 3 s: the original appends len(np.arange(TT, TT + SETTLE_TIME + 1, dT)) samples with
@@ -7,7 +7,7 @@
 //
 // Deliberate differences from the original Trajectories.py (also in docs/trajectories.md):
 //  * During the hold every derivative is zero. The original zeroed ṙ, r̈ for circle_horz, helix
-//    and helix_spin but froze them at their last value for the other five (spec §6.1, §10.15),
+//    and helix_spin but froze them at their last value for the other five (docs/original-code.md#blimp-quirks),
 //    i.e. fed a moving reference rate to a stationary reference.
 //  * The phase is atan2(y0, x0) for every start. The original's sign-based formula gave 0 instead
 //    of π when y0 == 0 and x0 < 0, which makes the reference jump across the circle.

@@ -1,4 +1,4 @@
-// quadrotor_set.cpp — the ten quadrotor trajectories of the TCST paper (quad_spec.md §3.7, §5).
+// quadrotor_set.cpp — the ten quadrotor trajectories of the TCST paper (docs/trajectories.md#quadrotor-set).
 //
 // Timeline: hover at (0, 0, −0.6, ψ 0) for the cushion (default 8 s, TCST-NR), the trajectory for
 // 30 s at phase τ = t − cushion, then hover for the cushion again. The controller adds its own

@@ -12,7 +12,7 @@
 namespace nrtrack::flightlog {
 
 struct PaperBlock {
-  // "blimp" (blimp_spec §7.2), "quadrotor" (quad_spec §6.3(b)) or "" when no rule applies
+  // "blimp" (docs/replay.md#blimp-rmse-rule), "quadrotor" (docs/replay.md#quadrotor-rmse-rule) or "" when no rule applies
   // (unknown vehicle, no reference, a PX4 log), with the reason in `why_not`.
   std::string rule;
   std::string why_not;
@@ -43,7 +43,7 @@ struct Report {
 runlog::RunLog aligned_for_tracking(const FlightLog& flight);
 
 // The part of the run the "clipped" figures use: for quadrotor logs from the first to the last
-// row whose reference leaves the hover point (x_ref or y_ref != 0, quad_spec §6.3); otherwise
+// row whose reference leaves the hover point (x_ref or y_ref != 0, docs/replay.md#quadrotor-rmse-rule); otherwise
 // the whole log.
 std::pair<double, double> tracked_window(const runlog::RunLog& aligned, const std::string& vehicle);
 

@@ -2,10 +2,10 @@
 // bytes and header row.
 //
 // Formats:
-//   blimp-csv     the paper's blimp logger (blimp_spec.md §7.1): 39 columns ending in
+//   blimp-csv     the paper's blimp logger (docs/replay.md#blimp-log-format): 39 columns ending in
 //                 solve_time (CPU ns) and metadata; the derivative and (wrong) error columns are
 //                 not read.
-//   quad-nr-csv   the quadrotor NR logger (quad_spec.md §6.1–6.2): ..., pred_time, nr_time (s).
+//   quad-nr-csv   the quadrotor NR logger (docs/replay.md#quadrotor-log-formats): ..., pred_time, nr_time (s).
 //   quad-mpc-csv  the quadrotor NMPC logger: ..., mpc_time, ctrl_callback_time_history (s).
 //   nrtrack       nrtrack's own log (docs/log-format.md).
 //   mapped-csv    any CSV, through a YAML column mapping (column_mapping.hpp).

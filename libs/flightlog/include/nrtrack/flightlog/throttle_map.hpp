@@ -1,8 +1,9 @@
-// nrtrack/flightlog/throttle_map.hpp — PX4 normalised throttle ↔ collective thrust (quad_spec §2).
+// nrtrack/flightlog/throttle_map.hpp — PX4 normalised throttle ↔ collective thrust
+// (docs/models.md#thrust-and-throttle-maps).
 //
 // The quadrotor logs record the normalised throttle sent to PX4, while the model's input is
 // thrust in N; each platform has its own curve. The Holybro fits are two separate regressions
-// and are NOT inverses of each other (quad_spec §2 FLAG), so the direction matters: use
+// and are NOT inverses of each other (docs/models.md#thrust-and-throttle-maps), so the direction matters: use
 // thrust_from_throttle to turn a logged throttle into a model input.
 #pragma once
 

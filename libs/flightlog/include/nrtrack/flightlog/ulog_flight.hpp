@@ -1,6 +1,6 @@
 // nrtrack/flightlog/ulog_flight.hpp — a PX4 ULog as a FlightLog (needs libs/ulog).
 //
-// Rows are the vehicle_local_position samples. State (the quadrotor ordering of quad_spec §1):
+// Rows are the vehicle_local_position samples. State (the quadrotor ordering of docs/models.md#quadrotor-model):
 // x y z vx vy vz (NED, m, m/s) and roll pitch yaw (rad, ZYX, from vehicle_attitude's quaternion,
 // latest sample at or before the row; yaw unwrapped). Inputs, when vehicle_rates_setpoint is
 // logged: throttle (positive, from thrust_body[2] or thrust) and the roll/pitch/yaw rate

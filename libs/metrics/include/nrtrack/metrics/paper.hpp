@@ -1,10 +1,10 @@
 // nrtrack/metrics/paper.hpp — the paper's own analysis of its logs, reproduced exactly, so a
 // replay of the published logs prints the published numbers.
 //
-// Blimp (blimp_spec.md §7.2): one combined RMSE of (x, y, z, psi) over every row, psi unwrapped
+// Blimp (docs/replay.md#blimp-rmse-rule): one combined RMSE of (x, y, z, psi) over every row, psi unwrapped
 // as logged, no clipping; compute time as mean ± sample std of the per-row solve time over all
 // rows but the first 4 (the JIT/warm-up rows).
-// Quadrotor (quad_spec.md §6.3(b), the data set's utilities): optionally clip the hover
+// Quadrotor (docs/replay.md#quadrotor-rmse-rule, the data set's utilities): optionally clip the hover
 // segments, pair each reference with the first state at least `lookahead` later, zero the
 // logged yaw where the yaw reference is 0 (NR only), weight yaw by 0.18.
 #pragma once

@@ -1,6 +1,6 @@
 // nrtrack/trajectory/trajectory.hpp — reference trajectories r(t) = [x, y, z, yaw] (NED, rad).
 //
-// Built-in families follow the papers' code (blimp_spec.md §6, quad_spec.md §5); users add their
+// Built-in families follow the papers' code (docs/trajectories.md); users add their
 // own as YAML waypoints or CSV samples. Yaw is continuous (unwrapped).
 #pragma once
 
