@@ -113,6 +113,7 @@ std::string describe(const sim::Latency& l) {
     case sim::Latency::Mode::kLognormal:
       std::snprintf(buf, sizeof buf, "lognormal %.4g +- %.4g ms", l.mean_s * 1e3, l.std_s * 1e3);
       break;
+    case sim::Latency::Mode::kReported: std::snprintf(buf, sizeof buf, "reported by the controller"); break;
   }
   std::string s = buf;
   if (l.mode != sim::Latency::Mode::kNone)

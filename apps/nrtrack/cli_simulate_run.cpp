@@ -3,9 +3,11 @@
 #include "simulate_run.hpp"
 
 #include "metrics_json.hpp"
+#include "pil_controller.hpp"
 #include "resolve.hpp"
 #include "yaml_file.hpp"
 
+#include <nrtrack/runlog/number_text.hpp>
 #include <nrtrack/sim/simulator.hpp>
 
 #include <nlohmann/json.hpp>
@@ -56,6 +58,8 @@ const std::vector<OptionField>& option_fields() {
       {"input-delay", nullptr, &O::input_delay_ms},
       {"latency", &O::latency},          {"cpu-scale", nullptr, &O::cpu_scale},
       {"x0", &O::x0},                    {"u0", &O::u0},
+      {"pil", &O::pil},                  optional_field("mcu-hz", &O::mcu_hz),
+      optional_field("pil-timeout", &O::pil_timeout),
   };
   return fields;
 }
@@ -118,6 +122,23 @@ sim::Options sim_options(const SimulateOptions& o, int nx, int nu) {
   if (!o.x0.empty()) s.x0 = parse_numbers(o.x0, nx, "--x0");
   if (!o.u0.empty()) s.u0 = parse_numbers(o.u0, nu, "--u0");
   return s;
+}
+
+// --pil replaces the controller plugin: what configures a plugin cannot act with it, and the
+// PIL options act on nothing without it.
+void check_pil_options(const SimulateOptions& o) {
+  if (o.pil.empty()) {
+    if (o.mcu_hz) throw Failure("--mcu-hz goes with --pil (it turns the process's counts into compute time)");
+    if (o.pil_timeout) throw Failure("--pil-timeout goes with --pil");
+    return;
+  }
+  if (!o.config.empty() || !o.sets.empty())
+    throw Failure("--config and --set configure a controller plugin; with --pil the process is the "
+                  "controller, its parameters compiled in");
+  if (o.mcu_hz) check_range(*o.mcu_hz, "--mcu-hz", 0, "a positive, finite frequency in Hz", true);
+  if (o.pil_timeout) check_range(*o.pil_timeout, "--pil-timeout", 0, "a positive, finite time in s", true);
+  if (o.mcu_hz && !o.latency.empty())
+    throw Failure("--mcu-hz and --latency both set the compute model; give one of them");
 }
 
 // Bounded work: a run that would not fit in memory or not finish in reasonable time is refused
@@ -290,6 +311,16 @@ std::map<std::string, CLI::Option*> add_run_options(CLI::App* cmd, SimulateOptio
   add("x0", r.x0, "Initial state (default: at rest on the reference's first point)")
       ->type_name("X1,...");
   add("u0", r.u0, "Initial input (default: the vehicle's equilibrium input)")->type_name("U1,...");
+  add("pil", r.pil,
+      "Processor in the loop: COMMAND (run by /bin/sh) is the controller, speaking the PIL line "
+      "protocol on its stdin/stdout (docs/codegen.md), e.g. \"make -s -C gen run-pil\"; not with "
+      "--controller, --config, --set")->type_name("COMMAND");
+  add("mcu-hz", r.mcu_hz,
+      "With --pil: the clock of the processor, Hz; each step's count / HZ is its compute time "
+      "(blocking: a step longer than the period misses ticks). Without: the round trip's wall time")
+      ->type_name("HZ");
+  add("pil-timeout", r.pil_timeout, "With --pil: how long to wait for each line of the process, s "
+      "(default: 10)")->type_name("S");
   return options;
 }
 
@@ -332,7 +363,13 @@ RunOutput simulate_run(const SimulateOptions& o, const plugins::Registry& regist
   if (plant.nx() != model.vehicle.nx() || plant.nu() != model.vehicle.nu())
     throw Failure("--plant '" + plant.name() + "' has a different state or input size than the "
                   "controller's model '" + model.vehicle.name() + "'");
-  auto ctrl = make_controller(registry, o.controller, o.config, o.sets, model);
+  check_pil_options(o);
+  std::optional<ControllerSetup> setup;
+  std::optional<PilController> pil;
+  if (o.pil.empty()) setup.emplace(make_controller(registry, o.controller, o.config, o.sets, model));
+  else pil.emplace(o.pil, o.pil_timeout.value_or(kDefaultPilTimeoutS), model.vehicle);
+  plugins::Controller& controller = pil ? pil->controller() : setup->controller;
+  const std::string config_path = pil ? "pil: " + o.pil : setup->config_path;
 
   trajectory::Options topt;
   check_range(o.speed, "--speed", 0, "a positive, finite factor", true);
@@ -354,14 +391,27 @@ RunOutput simulate_run(const SimulateOptions& o, const plugins::Registry& regist
   auto traj = make_trajectory(o.trajectory, model.vehicle.info().trajectory_set, topt);
 
   auto sopt = sim_options(o, plant.nx(), plant.nu());
-  check_work(sopt, traj->duration(), ctrl.controller.period(), plant.nx(), plant.nu());
+  check_work(sopt, traj->duration(), controller.period(), plant.nx(), plant.nu());
   const ComputeEntry* entry = nullptr;
   if (platform) {
-    if (!o.latency.empty())
-      throw Failure("--latency and --platform both set the compute model; give one of them");
-    entry = platform->find(ctrl.controller.name(), model.vehicle.name(), traj->name());
+    if (!o.latency.empty() || o.mcu_hz)
+      throw Failure(std::string(o.mcu_hz ? "--mcu-hz" : "--latency") +
+                    " and --platform both set the compute model; give one of them");
+    entry = platform->find(controller.name(), model.vehicle.name(), traj->name());
     if (!entry)
-      throw Failure(platform->path + ": no compute entry for controller '" + ctrl.controller.name() +
+  if (pil) {
+    const double t_end = sopt.duration_s > 0 ? sopt.duration_s : traj->duration();
+    pil->reserve(static_cast<size_t>(t_end / controller.period()) + 2);
+  }
+  std::string compute_model = describe(sopt.latency);
+  if (pil && o.mcu_hz) {
+    sopt.latency.mode = sim::Latency::Mode::kReported;
+    sopt.latency.step_cost_s = [p = &*pil, hz = *o.mcu_hz] { return static_cast<double>(p->last_count()) / hz; };
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "%s / %.6g Hz, blocking", pil->hello().unit.c_str(), *o.mcu_hz);
+    compute_model = buf;
+  }
+      throw Failure(platform->path + ": no compute entry for controller '" + controller.name() +
                     "' on vehicle '" + model.vehicle.name() + "'");
     sopt.latency = entry->latency;
     sopt.latency.prediction_model = &model.vehicle;
@@ -369,7 +419,7 @@ RunOutput simulate_run(const SimulateOptions& o, const plugins::Registry& regist
   sopt.progress = progress;
   sim::Result res;
   try {
-    res = sim::simulate(plant, ctrl.controller, *traj, sopt);
+    res = sim::simulate(plant, controller, *traj, sopt);
   } catch (const plugins::PluginError& e) {
     throw Failure(e.what(), kRunFailed);
   } catch (const std::runtime_error& e) {
@@ -377,7 +427,7 @@ RunOutput simulate_run(const SimulateOptions& o, const plugins::Registry& regist
   }
 
   RunOutput out;
-  out.period_s = ctrl.controller.period();
+  out.period_s = controller.period();
   out.track_begin_s = traj->track_begin();
   out.track_end_s = traj->track_end();
   out.diverged = res.diverged;
@@ -387,17 +437,30 @@ RunOutput simulate_run(const SimulateOptions& o, const plugins::Registry& regist
   log.metadata["vehicle"] = model.vehicle.name();
   log.metadata["vehicle_config"] = model.config_path.empty() ? "defaults" : model.config_path;
   log.metadata["plant"] = plant.name();
-  log.metadata["controller"] = ctrl.controller.name();
-  log.metadata["controller_config"] = ctrl.config_path.empty() ? "defaults" : ctrl.config_path;
+  log.metadata["controller"] = controller.name();
+  log.metadata["controller_config"] = config_path.empty() ? "defaults" : config_path;
   log.metadata["trajectory"] = traj->name();
   log.metadata["speed"] = std::to_string(o.speed);
   log.metadata["seed"] = std::to_string(o.seed);
   log.metadata["period_s"] = std::to_string(out.period_s);
-  log.metadata["compute_model"] = describe(sopt.latency);
+  log.metadata["compute_model"] = compute_model;
+  std::optional<PilCounts> counts;
+  if (pil) {
+    // The log's columns are fixed (docs/log-format.md): the counts' summary goes in its metadata.
+    counts = pil->counts();
+    log.metadata["pil_command"] = o.pil;
+    log.metadata["pil_count_unit"] = pil->hello().unit;
+    for (const auto& [key, v] : {std::pair{"pil_count_median", counts->median}, {"pil_count_max", counts->max}}) {
+      std::string text;
+      runlog::append_number(text, v);
+      log.metadata[key] = text;
+    }
+  }
   if (platform) {
     log.metadata["platform"] = platform->name;
     const bool installed = find_installed("platforms", platform->name) == platform->path;
     log.metadata["option.platform"] = Json::array({installed ? platform->name : platform->path}).dump();
+    if (pil && key == "controller") continue;  // the process is the controller
   }
   log.metadata["nrtrack_version"] = NRTRACK_VERSION;
   // Every option that shaped the run, so the log describes it and `simulate --rerun` repeats it.
@@ -419,7 +482,7 @@ RunOutput simulate_run(const SimulateOptions& o, const plugins::Registry& regist
   j.begin_object()
       .field("vehicle", model.vehicle.name())
       .field("plant", plant.name())
-      .field("controller", ctrl.controller.name())
+      .field("controller", controller.name())
       .field("trajectory", traj->name())
       .field("speed", o.speed)
       .field("seed", static_cast<unsigned long long>(o.seed))
@@ -433,8 +496,20 @@ RunOutput simulate_run(const SimulateOptions& o, const plugins::Registry& regist
   j.key("compute").begin_object();
   write_compute_fields(j, out.compute);
   j.field("source", sopt.latency.mode == sim::Latency::Mode::kNone ? "measured" : "emulated")
-      .field("model", describe(sopt.latency))
-      .end_object();
+      .field("model", compute_model);
+  if (counts) {
+    j.key("pil").begin_object()
+        .field("command", o.pil)
+        .field("unit", pil->hello().unit)
+        .field("samples", counts->samples)
+        .field("median", counts->median)
+        .field("mean", counts->mean)
+        .field("max", counts->max);
+    if (o.mcu_hz) j.field("mcu_hz", *o.mcu_hz);
+    else j.key("mcu_hz").null();
+    j.end_object();
+  }
+  j.end_object();
   if (platform) j.field("platform", platform->name);
   else j.key("platform").null();
   write_energy(j, log, entry);
@@ -466,6 +541,9 @@ void print_run_table(const RunOutput& run) {
   std::printf("\n  controller compute (%s)\n",
               emulated ? ("emulated: " + meta("compute_model")).c_str() : "wall clock per step");
   if (c.samples == 0)
+  if (const std::string unit = meta("pil_count_unit"); !unit.empty())
+    std::printf("    pil counts         median %s, max %s %s per step\n", meta("pil_count_median").c_str(),
+                meta("pil_count_max").c_str(), unit.c_str());
     std::printf("    n/a (no controller step ran)\n");
   else
     std::printf("    median %.2f us, mean %.2f us, p99 %.2f us, max %.2f us over %zu steps\n",

@@ -54,7 +54,7 @@ std::vector<std::string> given_keys(const CommandOptions& o) {
 }
 
 void run_suite(CommandOptions& o, const Globals& g) {
-  for (const char* k : {"vehicle", "controller", "trajectory", "config", "speed"})
+  for (const char* k : {"vehicle", "controller", "trajectory", "config", "speed", "pil"})
     if (o.run_options.at(k)->count() > 0)
       throw Failure(std::string("--") + k + " does not go with --suite/--merge: the suite file "
                     "names its runs (edit a copy of it to change them)");
@@ -111,6 +111,8 @@ void apply_rerun(CommandOptions& o) {
 
 void run(CommandOptions& o, const Globals& g) {
   if (o.list) return list_trajectories();
+  if (o.run_options.at("pil")->count() > 0 && o.run_options.at("controller")->count() > 0)
+    throw Failure("--pil and --controller both name the controller; give one of them");
   if (!o.rerun.empty()) {
     if (!o.suite.suite.empty() || !o.suite.merge.empty()) throw Failure("--rerun repeats one run; not with --suite/--merge");
     apply_rerun(o);

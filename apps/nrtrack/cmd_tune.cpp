@@ -391,7 +391,8 @@ void run(Command& c, const Globals& g) {
 }
 
 void add_sweep_options(CLI::App* cmd, Command& c) {
-  c.run_options = add_run_options(cmd, c.run, {"trajectory"});
+  // A processor in the loop has its parameters compiled in: nothing for tune to sweep.
+  c.run_options = add_run_options(cmd, c.run, {"trajectory", "pil", "mcu-hz", "pil-timeout"});
   cmd->add_option("--trajectory,-t", c.trajectories,
                   "Reference(s): several are combined (mean RMSE, stable only where all are)")
       ->capture_default_str()->expected(1, -1);

@@ -44,7 +44,13 @@ struct SimulateOptions {
   double input_delay_ms = 0.0;
   std::string latency;
   double cpu_scale = 1.0;
+  // A processor in the loop (pil_controller.hpp): the command whose process is the controller,
+  // the clock its counts are cycles of (then they are the compute time), s per protocol line.
+  std::string pil;
+  std::optional<double> mcu_hz;
+  std::optional<double> pil_timeout;  // unset: kDefaultPilTimeoutS
 };
+constexpr double kDefaultPilTimeoutS = 10.0;
 
 // The option keys a suite file may set, in the order --help lists them.
 const std::vector<std::string>& simulate_option_keys();

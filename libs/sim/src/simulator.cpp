@@ -63,6 +63,7 @@ class Rk4 {
  private:
   std::vector<double> k1_, k2_, k3_, k4_, xs_;
 };
+      case Latency::Mode::kReported: return l_.step_cost_s();
 
 // How long each step takes on the emulated computer (Latency::Mode), seeded apart from noise so
 // adding a compute model does not change the noise a run sees.
@@ -120,6 +121,8 @@ int diverged_state(const nrtrack_vehicle_info& info, const std::vector<double>& 
   }
   return -1;
 }
+  if (l.mode == Latency::Mode::kReported && !l.step_cost_s)
+    throw std::runtime_error("a reported compute time needs the controller's step cost");
 
 void validate(const plugins::Vehicle& plant, double period, const Options& o) {
   const int nx = plant.nx(), nu = plant.nu();

@@ -23,6 +23,8 @@ struct Latency {
     kMeasured,   // the step's measured wall time times cpu_scale (a slower CPU)
     kLognormal,  // drawn per step (seeded) with mean_s and std_s: a positive distribution with
                  // exactly that mean and standard deviation
+    kReported,   // what the controller says its step took, step_cost_s() asked right after each
+                 // step: a processor in the loop's cycle count over its clock
   };
   // kBlocking: a command acts the moment its step finishes; ticks that come while the step is
   // still running are missed. kDecoupled (the paper's quadrotor NMPC "compute-and-publish"):
@@ -38,6 +40,8 @@ struct Latency {
   bool delay_compensation = false;
   // The controller's model, needed by delay_compensation only; must outlive the run.
   const plugins::Vehicle* prediction_model = nullptr;
+  // kReported only: the compute time of the step that has just returned, s.
+  std::function<double()> step_cost_s;
 };
 
 struct Options {
