@@ -24,7 +24,7 @@ packages=(cmake ninja-build g++ libeigen3-dev libnlopt-cxx-dev libcli11-dev liby
 # clang and libFuzzer (scripts/fuzz.sh).
 # A test whose tool is missing skips with a message naming the package.
 test_packages=(libgtest-dev libbenchmark-dev parallel chromium
-               gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm gcc-aarch64-linux-gnu qemu-user
+               gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm gcc-aarch64-linux-gnu libc6-dev-arm64-cross qemu-user
                clang libfuzzer-14-dev)
 [ "$tests" -eq 1 ] && packages+=("${test_packages[@]}")
 

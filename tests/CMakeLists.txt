@@ -9,6 +9,8 @@ function(nrtrack_add_test name)
     NRTRACK_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
     NRTRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     NRTRACK_BINARY_DIR="${PROJECT_BINARY_DIR}"
+    # The configs as installed: configs/ and the vehicles' shipped controllers/<c>.yaml as <c>-<vehicle>.yaml.
+    NRTRACK_CONFIG_DIR="${PROJECT_BINARY_DIR}/${NRTRACK_CONFIG_SUBDIR}"
     NRTRACK_PLUGIN_DIR="${NRTRACK_PLUGIN_OUTPUT_DIR}")
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

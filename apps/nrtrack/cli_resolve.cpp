@@ -6,6 +6,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cerrno>
@@ -92,7 +93,7 @@ VehicleSetup make_vehicle(const plugins::Registry& registry, const std::string& 
   try {
     plugins::Vehicle v(*plugin, params.values());
     spdlog::debug("vehicle '{}' from {}", plugin_name, path.empty() ? "plugin defaults" : path);
-    return VehicleSetup{spec, path, std::move(params), std::move(v)};
+    return VehicleSetup{spec, path, std::move(params), std::move(v), plugin};
   } catch (const plugins::PluginError& e) {
     rethrow_with_origin(e, params);
   }
@@ -131,10 +132,23 @@ ControllerSetup make_controller(const plugins::Registry& registry, const std::st
     throw Failure("controller '" + plugin_name + "' does not support vehicle '" +
                   model.vehicle.name() + "' (it supports: " + plugin->desc->supported_vehicles +
                   ")");
+  const std::string shipped_path = "controllers/" + plugin_name + ".yaml";
+  const plugins::ShippedFile* shipped = model.plugin ? model.plugin->shipped(shipped_path) : nullptr;
   if (path.empty()) {
     if (auto found = config::find_config(NRTRACK_KIND_CONTROLLER, plugin_name, model.vehicle.name())) {
       path = *found;
       file = load_config(path);
+    } else if (shipped) {
+      // The vehicle's own defaults for this controller, named as the file in its plugin folder.
+      path = "<" + model.vehicle.name() + " plugin>/" + shipped_path;
+      try {
+        file = config::ConfigFile::parse(shipped->text, path);
+      } catch (const config::ConfigError& e) {
+        throw Failure(e.what());
+      }
+      if (!file->plugin().empty() && file->plugin() != plugin_name)
+        throw Failure(file->where("plugin") + ": config is for controller '" + file->plugin() +
+                      "', not '" + plugin_name + "'");
     } else {
       spdlog::warn("no config for controller '{}' on '{}' found; using the plugin's defaults",
                    plugin_name, model.vehicle.name());
@@ -150,19 +164,66 @@ ControllerSetup make_controller(const plugins::Registry& registry, const std::st
   }
 }
 
+std::vector<std::string> shipped_trajectories(const plugins::LoadedPlugin& vehicle) {
+  std::vector<std::string> names;
+  for (const auto& f : vehicle.files) {
+    const std::string_view p = f.path;
+    if (!p.starts_with("trajectories/")) continue;
+    const std::string_view file = p.substr(13);
+    const auto dot = file.rfind('.');
+    if (dot == std::string_view::npos || file.find('/') != std::string_view::npos) continue;
+    const std::string_view ext = file.substr(dot);
+    if (ext == ".yaml" || ext == ".yml" || ext == ".csv") names.emplace_back(file.substr(0, dot));
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
 std::unique_ptr<trajectory::Trajectory> make_trajectory(const std::string& spec,
-                                                        const std::string& vehicle_set,
+                                                        const VehicleSetup& vehicle,
                                                         const trajectory::Options& options) {
+  const std::string vehicle_set = vehicle.vehicle.info().trajectory_set
+                                      ? vehicle.vehicle.info().trajectory_set
+                                      : "";
+  // A file or a shipped trajectory is flown as written: what reshapes a built-in one cannot act.
+  auto as_written = [&](const std::string& what) {
+    if (options.speed != 1.0) throw Failure("--speed does not apply to " + what + " (flown as written)");
+    if (options.cushion_s)
+      throw Failure("--cushion does not apply to " + what + " (flown as written)");
+  };
   try {
-    if (spec.find('.') != std::string::npos && (spec.ends_with(".yaml") || spec.ends_with(".yml") ||
-                                                spec.ends_with(".csv")))
+    if (vehicle.plugin && spec.find_first_of("./") == std::string::npos) {
+      for (const char* ext : {".yaml", ".yml", ".csv"}) {
+        const std::string relative = "trajectories/" + spec + ext;
+        if (const auto* f = vehicle.plugin->shipped(relative)) {
+          const std::string name = "<" + vehicle.vehicle.name() + " plugin>/" + relative;
+          as_written("a trajectory the vehicle ships (" + name + ")");
+          return trajectory::parse_file(name, f->text);
+        }
+      }
+      if (vehicle_set.empty()) {
+        std::string known;
+        for (const auto& n : shipped_trajectories(*vehicle.plugin)) known += (known.empty() ? "" : ", ") + n;
+        throw Failure("unknown trajectory '" + spec + "' for vehicle '" + vehicle.vehicle.name() +
+                      "'; it ships: " + (known.empty() ? "none (give a file)" : known));
+      }
+    }
+    std::error_code ec;
+    const bool is_file = std::filesystem::is_regular_file(spec, ec);
+    if (is_file || spec.ends_with(".yaml") || spec.ends_with(".yml") || spec.ends_with(".csv")) {
+      as_written("a trajectory file (" + spec + ")");
       return trajectory::load_file(spec);
+    }
     const auto slash = spec.find('/');
     if (slash != std::string::npos)
       return trajectory::make(spec.substr(0, slash), spec.substr(slash + 1), options);
     return trajectory::make(vehicle_set, spec, options);
   } catch (const trajectory::TrajectoryError& e) {
-    throw Failure(e.what());
+    std::string also;
+    if (vehicle.plugin)
+      for (const auto& n : shipped_trajectories(*vehicle.plugin)) also += (also.empty() ? "" : ", ") + n;
+    if (also.empty() || spec.find_first_of("./") != std::string::npos) throw Failure(e.what());
+    throw Failure(std::string(e.what()) + "; vehicle '" + vehicle.vehicle.name() + "' ships: " + also);
   }
 }
 

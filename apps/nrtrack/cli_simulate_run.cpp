@@ -169,7 +169,7 @@ std::string file_fingerprint(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   uint64_t h = 1469598103934665603ull;
   for (char c; in.get(c);) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ull;
-  char buf[24];
+  char buf[32];  // "fnv1a64:" + 16 hex digits + NUL = 25
   std::snprintf(buf, sizeof buf, "fnv1a64:%016llx", static_cast<unsigned long long>(h));
   return buf;
 }
@@ -379,16 +379,11 @@ RunOutput simulate_run(const SimulateOptions& o, const plugins::Registry& regist
       throw Failure("--cushion must be a finite time >= 0 s");
     topt.cushion_s = *o.cushion;
   }
-  // An option that cannot act is refused rather than silently ignored.
-  std::error_code file_ec;
-  const bool from_file = std::filesystem::is_regular_file(o.trajectory, file_ec);
-  if (from_file && o.speed != 1.0)
-    throw Failure("--speed does not apply to a trajectory file (" + o.trajectory + " is flown as written)");
-  if (from_file && o.cushion)
-    throw Failure("--cushion does not apply to a trajectory file (" + o.trajectory + " is flown as written)");
-  if (o.cushion && std::string(model.vehicle.info().trajectory_set) == "blimp")
+  // An option that cannot act is refused rather than silently ignored (make_trajectory refuses
+  // --speed and --cushion for trajectories flown as written).
+  if (const char* set = model.vehicle.info().trajectory_set; o.cushion && set && std::string(set) == "blimp")
     throw Failure("--cushion applies to the quadrotor trajectories; the blimp's hold is part of each path");
-  auto traj = make_trajectory(o.trajectory, model.vehicle.info().trajectory_set, topt);
+  auto traj = make_trajectory(o.trajectory, model, topt);
 
   auto sopt = sim_options(o, plant.nx(), plant.nu());
   check_work(sopt, traj->duration(), controller.period(), plant.nx(), plant.nu());

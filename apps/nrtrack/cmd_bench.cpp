@@ -35,7 +35,7 @@ struct BenchRow {
 BenchRow bench_one(const plugins::Registry& registry, const VehicleSetup& vehicle,
                    const std::string& controller, const BenchOptions& o) {
   auto ctrl = make_controller(registry, controller, o.config, o.sets, vehicle);
-  auto traj = make_trajectory(o.trajectory, vehicle.vehicle.info().trajectory_set, {});
+  auto traj = make_trajectory(o.trajectory, vehicle, {});
   // States from a closed-loop run of this controller, so warm starts see consecutive states.
   sim::Options sopt;
   const auto run = sim::simulate(vehicle.vehicle, ctrl.controller, *traj, sopt);

@@ -89,6 +89,9 @@ void run(const PluginsOptions& o, const Globals& g) {
         for (int k = 0; k < s.default_count; ++k) j.value(s.defaults[k]);
         j.end_array().end_object();
       }
+      j.end_array();
+      j.key("files").begin_array();
+      for (const auto& f : p.files) j.value(f.path);
       j.end_array().end_object();
     }
     j.end_array();
@@ -115,6 +118,11 @@ void run(const PluginsOptions& o, const Globals& g) {
       std::printf("  %-12s %-8s %-26s %s\n", p.desc->name, p.desc->version, extra.c_str(),
                   p.path.c_str());
       if (p.desc->description) std::printf("  %-12s %s\n", "", p.desc->description);
+      if (!p.files.empty()) {
+        std::string files;
+        for (const auto& f : p.files) files += (files.empty() ? "" : ", ") + f.path;
+        std::printf("  %-12s ships %s\n", "", files.c_str());
+      }
       if (o.params) {
         for (int i = 0; i < p.desc->param_count; ++i) {
           const auto& s = p.desc->params[i];

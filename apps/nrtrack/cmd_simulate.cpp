@@ -1,9 +1,11 @@
 // cmd_simulate.cpp — `nrtrack simulate`: fly a controller on a vehicle along a trajectory and
 // report tracking and compute statistics.
+#include "option_numbers.hpp"
 #include "parallel_runs.hpp"
 #include "resolve.hpp"
 #include "simulate_run.hpp"
 #include "suite.hpp"
+#include "terminal_text.hpp"
 
 #include <nrtrack/plot/run_plot.hpp>
 #include <nrtrack/runlog/run_log.hpp>
@@ -33,7 +35,7 @@ struct CommandOptions {
   std::string platform;
 };
 
-void list_trajectories() {
+void list_trajectories(const Globals& g) {
   std::string set;
   for (const auto& t : trajectory::list()) {
     if (t.set != set) {
@@ -41,6 +43,15 @@ void list_trajectories() {
       set = t.set;
     }
     std::printf("  %-18s %s\n", t.name.c_str(), t.description.c_str());
+  }
+  // Those a vehicle plugin ships (trajectories/<name>.yaml in its folder).
+  const auto registry = open_registry(g);
+  for (const auto& p : registry->plugins()) {
+    if (p.desc->kind != NRTRACK_KIND_VEHICLE) continue;
+    const auto names = shipped_trajectories(p);
+    if (names.empty()) continue;
+    std::printf("\nshipped by vehicle %s:\n", terminal_safe(p.desc->name).c_str());
+    for (const auto& n : names) std::printf("  %s\n", terminal_safe(n).c_str());
   }
   std::printf("\nAlso: a YAML file of waypoints or a CSV of samples (see docs/trajectories.md).\n");
 }
@@ -110,7 +121,7 @@ void apply_rerun(CommandOptions& o) {
 }
 
 void run(CommandOptions& o, const Globals& g) {
-  if (o.list) return list_trajectories();
+  if (o.list) return list_trajectories(g);
   if (o.run_options.at("pil")->count() > 0 && o.run_options.at("controller")->count() > 0)
     throw Failure("--pil and --controller both name the controller; give one of them");
   if (!o.rerun.empty()) {
@@ -189,8 +200,8 @@ const Registration reg{"simulate", 10, [](CLI::App& parent, Globals& g) {
                   "Run every entry of a suite: an installed suite (paper-blimp, paper-quadrotor) or "
                   "a YAML file (docs/suites.md); the options above apply to every run")
       ->type_name("NAME|FILE");
-  cmd->add_option("--jobs,-j", su.jobs, "Suite runs in parallel (default: all cores)")
-      ->type_name("N")->check(CLI::NonNegativeNumber);
+  as_count_option(cmd->add_option("--jobs,-j", su.jobs, "Suite runs in parallel (default or 0: all cores)")
+                      ->type_name("N"), 0, kMaxJobs);
   cmd->add_option("--shard", su.shard,
                   "Run only entries I, I+N, I+2N, ... (1-based) of the suite; needs --out")
       ->type_name("I/N");

@@ -24,6 +24,7 @@ struct VehicleSetup {
   std::string config_path;  // YAML used, or empty
   config::ParamSet params;
   plugins::Vehicle vehicle;
+  const plugins::LoadedPlugin* plugin = nullptr;  // its files: controller defaults, trajectories
 };
 
 // `spec` is a plugin name ("blimp"), the name of an installed vehicle config
@@ -40,15 +41,19 @@ struct ControllerSetup {
 };
 
 // The controller `name` on `model`, configured from `config_path` if given, else the installed
-// configs/controllers/<name>-<vehicle plugin>.yaml, else the plugin's defaults.
+// configs/controllers/<name>-<vehicle plugin>.yaml, else the vehicle plugin's shipped
+// controllers/<name>.yaml, else the controller plugin's defaults.
 ControllerSetup make_controller(const plugins::Registry& registry, const std::string& name,
                                 const std::string& config_path,
                                 const std::vector<std::string>& sets, const VehicleSetup& model);
 
-// A built-in name of the vehicle's trajectory set ("circle_horz"), "set/name", or a file.
+// A trajectory the vehicle plugin ships (trajectories/<spec>.yaml or .csv), a built-in name of
+// the vehicle's trajectory set ("circle_horz"), "set/name", or a file.
 std::unique_ptr<trajectory::Trajectory> make_trajectory(const std::string& spec,
-                                                        const std::string& vehicle_set,
+                                                        const VehicleSetup& vehicle,
                                                         const trajectory::Options& options);
+// The names of the trajectories `vehicle` ships, sorted.
+std::vector<std::string> shipped_trajectories(const plugins::LoadedPlugin& vehicle);
 
 // "a,b,c" -> numbers; throws Failure naming `what` if not exactly `n` numbers (n = 0: any).
 std::vector<double> parse_numbers(const std::string& text, size_t n, const std::string& what);

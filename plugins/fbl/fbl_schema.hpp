@@ -3,7 +3,7 @@
 //
 // Defaults are the paper's CtrlCBF values (docs/original-code.md#blimp-fbl) except `feedforward`, which
 // is on by default because it is the textbook law (and the one the paper's equation states);
-// configs/controllers/fbl-blimp.yaml turns it off to match the code the paper ran.
+// plugins/blimp/controllers/fbl.yaml turns it off to match the code the paper ran.
 #pragma once
 
 #include <nrtrack/abi.h>

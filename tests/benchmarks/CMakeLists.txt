@@ -23,6 +23,7 @@ if(NRTRACK_BUILD_BENCHMARKS)
                         yaml-cpp ${CMAKE_DL_LIBS})
   target_compile_definitions(fbl_bench PRIVATE
     NRTRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    NRTRACK_CONFIG_DIR="${PROJECT_BINARY_DIR}/${NRTRACK_CONFIG_SUBDIR}"
     NRTRACK_PLUGIN_DIR="${NRTRACK_PLUGIN_OUTPUT_DIR}")
   set_target_properties(fbl_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
   add_dependencies(fbl_bench fbl)
@@ -42,6 +43,7 @@ if(NRTRACK_BUILD_BENCHMARKS)
                         nrtrack_metrics nrtrack_trajectory nrtrack_plugin_loader)
   target_compile_definitions(nmpc_bench PRIVATE
     NRTRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    NRTRACK_CONFIG_DIR="${PROJECT_BINARY_DIR}/${NRTRACK_CONFIG_SUBDIR}"
     NRTRACK_PLUGIN_DIR="${NRTRACK_PLUGIN_OUTPUT_DIR}")
   set_target_properties(nmpc_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
   add_dependencies(nmpc_bench nmpc blimp quadrotor)

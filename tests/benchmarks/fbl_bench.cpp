@@ -207,7 +207,7 @@ LoadedController load_controller(const std::string& name, const nrtrack_vehicle_
   if (!entry) return {};
   LoadedController c{entry(), nullptr};
   const std::string config =
-      std::string(NRTRACK_SOURCE_DIR) + "/configs/controllers/" + name + "-blimp.yaml";
+      std::string(NRTRACK_CONFIG_DIR) + "/controllers/" + name + "-blimp.yaml";
   const YAML::Node file =
       std::filesystem::exists(config) ? YAML::LoadFile(config) : YAML::Node();
   const testing::AbiParamValues params(*c.plugin, file);

@@ -40,7 +40,7 @@ Flight fly(const std::string& vehicle, const std::string& controller, const std:
   const auto truth = vehicle_from(plant.empty() ? vehicle : plant);
   const auto& cplugin = registry().find(NRTRACK_KIND_CONTROLLER, controller);
   const auto params = params_from(*cplugin.desc,
-                                  std::string(NRTRACK_SOURCE_DIR) + "/configs/controllers/" +
+                                  std::string(NRTRACK_CONFIG_DIR) + "/controllers/" +
                                       controller + "-" + model.name() + ".yaml",
                                   sets);
   plugins::Controller ctrl(cplugin, params.values(), model);

@@ -62,7 +62,7 @@ std::string yaml(Keys base, const Keys& changes) {
 std::vector<Variant> variants() {
   std::vector<Variant> v;
   // Every shipped nr config, on the vehicle its name says.
-  for (const auto& entry : fs::directory_iterator(std::string(NRTRACK_SOURCE_DIR) + "/configs/controllers")) {
+  for (const auto& entry : fs::directory_iterator(std::string(NRTRACK_CONFIG_DIR) + "/controllers")) {
     const std::string file = entry.path().filename().string();
     if (!file.starts_with("nr-") || !file.ends_with(".yaml")) continue;
     const std::string vehicle = file.substr(3, file.find_first_of("-.", 3) - 3);

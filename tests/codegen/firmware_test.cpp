@@ -135,7 +135,7 @@ TEST(CodegenFirmware, FilesFollowTheUmask) {
 TEST(CodegenFirmware, SameInputGivesTheSameBytesWherever) {
   const std::string a = fresh_folder("fw_bytes_a"), b = fresh_folder("fw_bytes_b") + "/deeper/still";
   fs::create_directories(b);
-  const std::string config = read_text(std::string(NRTRACK_SOURCE_DIR) + "/configs/controllers/nr-blimp.yaml");
+  const std::string config = read_text(std::string(NRTRACK_SOURCE_DIR) + "/plugins/blimp/controllers/nr.yaml");
   write_text(a + "/mine.yaml", config);
   write_text(b + "/mine.yaml", config);
   for (const auto& d : {a, b}) {

@@ -60,6 +60,6 @@ extern "C" NRTRACK_EXPORT const nrtrack_plugin* nrtrack_plugin_entry(void) {
   static const nrtrack_plugin plugin{NRTRACK_ABI_VERSION, sizeof(nrtrack_plugin),
                                      NRTRACK_KIND_VEHICLE, "no_emit_vehicle", "0.0.1",
                                      "a vehicle without code generation", kParams, 1, &kInfo,
-                                     &kVtable, nullptr, nullptr};
+                                     &kVtable, nullptr, nullptr, nullptr, 0};
   return &plugin;
 }

@@ -37,7 +37,7 @@ Flight fly(const std::string& args) {
 void expect_same_flight(const std::string& vehicle, const std::string& trajectory, bool single) {
   const std::string name = "sil_" + vehicle + (single ? "_float" : "_double");
   const std::string dir = fresh_folder(name) + "/gen";
-  const std::string config = std::string(NRTRACK_SOURCE_DIR) + "/configs/controllers/nr-" + vehicle + ".yaml";
+  const std::string config = std::string(NRTRACK_CONFIG_DIR) + "/controllers/nr-" + vehicle + ".yaml";
   const auto generated = nrtrack("codegen --vehicle " + vehicle + " --config " + config +
                                  (single ? " --float" : "") + " --out " + dir);
   ASSERT_EQ(generated.code, 0) << generated.text;

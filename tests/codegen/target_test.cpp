@@ -28,6 +28,12 @@ std::string missing_newlib() {
   return r.text.find('/') == std::string::npos ? "needs librdimon.a (Debian package libnewlib-arm-none-eabi)" : "";
 }
 
+// The static aarch64 build links the cross C library, which is only a Recommends of the compiler.
+std::string missing_aarch64_libc() {
+  const auto r = run("aarch64-linux-gnu-gcc -print-file-name=libc.a");
+  return r.text.find('/') == std::string::npos ? "needs libc.a for aarch64 (Debian package libc6-dev-arm64-cross)" : "";
+}
+
 std::string generate(const std::string& name, const std::string& args) {
   const std::string dir = fresh_folder(name) + "/gen";
   const auto r = nrtrack("codegen " + args + " --out " + dir);
@@ -100,6 +106,7 @@ TEST(CodegenTargets, CortexM4SelfTestRunsUnderQemuAndReportsSizes) {
 
 TEST(CodegenTargets, Aarch64SelfTestRunsUnderQemuUser) {
   if (const auto why = missing_tool(kAarch64Tools); !why.empty()) GTEST_SKIP() << why;
+  if (const auto why = missing_aarch64_libc(); !why.empty()) GTEST_SKIP() << why;
   const std::string args = "--vehicle blimp --controller nr --set predictor_step_s=0.1";
   const std::string dir = generate("target_aarch64", args + " --target aarch64");
   const auto r = run("make -s -C " + dir + " test size");

@@ -18,5 +18,5 @@ nrtrack_add_test(fbl_test
   LIBRARIES nrtrack_allocation_counter nrtrack_fbl_testbed NLopt::nlopt yaml-cpp ${CMAKE_DL_LIBS})
 target_compile_definitions(fbl_test PRIVATE
   NRTRACK_FBL_PLUGIN="$<TARGET_FILE:fbl>"
-  NRTRACK_FBL_CONFIG="${PROJECT_SOURCE_DIR}/configs/controllers/fbl-blimp.yaml")
+  NRTRACK_FBL_CONFIG="${PROJECT_SOURCE_DIR}/plugins/blimp/controllers/fbl.yaml")
 add_dependencies(fbl_test fbl)

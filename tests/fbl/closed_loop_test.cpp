@@ -19,7 +19,7 @@ using testing::run_local_loop;
 
 const std::array<double, 3> kStart{0.8, 0.0, -1.3};  // the original simulator's start pose
 
-// configs/controllers/fbl-blimp.yaml: the paper's baseline.
+// plugins/blimp/controllers/fbl.yaml: the paper's baseline.
 FblConfig paper_config() {
   FblConfig c;
   c.feedforward = false;

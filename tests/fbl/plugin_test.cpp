@@ -1,5 +1,5 @@
 // plugin_test.cpp — the built libnrtrack_fbl.so through the C ABI only: its descriptor, its
-// schema against configs/controllers/fbl-blimp.yaml (the paper's values), and one controller
+// schema against plugins/blimp/controllers/fbl.yaml (the paper's values), and one controller
 // created from that file on the blimp, stepped, and destroyed.
 #include "abi_param_values.hpp"
 #include "in_process_vehicles.hpp"

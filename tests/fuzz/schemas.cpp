@@ -19,7 +19,9 @@ std::array<const nrtrack_plugin*, 2> config_schemas() {
                                  nullptr,
                                  nullptr,
                                  "*",
-                                 nullptr};
+                                 nullptr,
+                                 nullptr,
+                                 0};
   return {&nr, nrtrack_plugin_entry()};
 }
 

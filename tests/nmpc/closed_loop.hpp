@@ -54,8 +54,8 @@ inline Flight fly(const std::string& vehicle, const std::string& trajectory,
   const auto& cp =
       options.cpu_timing ? cpu_timed_nmpc_plugin() : reg.find(NRTRACK_KIND_CONTROLLER, "nmpc");
   config::ParamSet cparams(*cp.desc);
-  cparams.apply(config::ConfigFile::load(std::string(NRTRACK_SOURCE_DIR) +
-                                         "/configs/controllers/" + config + ".yaml"));
+  cparams.apply(config::ConfigFile::load(std::string(NRTRACK_CONFIG_DIR) +
+                                         "/controllers/" + config + ".yaml"));
   for (const auto& o : overrides) cparams.set(o, "test");
   plugins::Controller controller(cp, cparams.values(), model);
   const auto ref = trajectory::make(vehicle, trajectory);

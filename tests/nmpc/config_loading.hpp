@@ -15,7 +15,7 @@ namespace nrtrack::test {
 inline const nrtrack_plugin& nmpc_descriptor() {
   static const nrtrack_plugin p{NRTRACK_ABI_VERSION, sizeof(nrtrack_plugin),
                                 NRTRACK_KIND_CONTROLLER, "nmpc", "test", "", nmpc::kSchema,
-                                nmpc::kSchemaSize, nullptr, nullptr, "*", nullptr};
+                                nmpc::kSchemaSize, nullptr, nullptr, "*", nullptr, nullptr, 0};
   return p;
 }
 
@@ -23,7 +23,7 @@ inline const nrtrack_plugin& nmpc_descriptor() {
 inline nmpc::NmpcConfig load_nmpc_config(const std::string& name, const sdk::Vehicle& vehicle,
                                          const std::vector<std::string>& overrides = {}) {
   config::ParamSet set(nmpc_descriptor());
-  set.apply(config::ConfigFile::load(std::string(NRTRACK_SOURCE_DIR) + "/configs/controllers/" +
+  set.apply(config::ConfigFile::load(std::string(NRTRACK_CONFIG_DIR) + "/controllers/" +
                                      name + ".yaml"));
   for (const auto& o : overrides) set.set(o, "test");
   return nmpc::read_config(sdk::Params(nmpc::kSchema, nmpc::kSchemaSize, set.values()), vehicle);

@@ -51,7 +51,7 @@ inline const plugins::LoadedPlugin& cpu_timed_nmpc_plugin() {
     static const nrtrack_plugin desc{NRTRACK_ABI_VERSION, sizeof(nrtrack_plugin),
                                      NRTRACK_KIND_CONTROLLER, "nmpc", "in-process",
                                      "nmpc with CPU timing", nmpc::kSchema, nmpc::kSchemaSize,
-                                     nullptr, nullptr, "*", Adapter::vtable()};
+                                     nullptr, nullptr, "*", Adapter::vtable(), nullptr, 0};
     plugins::LoadedPlugin p;
     p.desc = &desc;
     p.path = "(in-process)";

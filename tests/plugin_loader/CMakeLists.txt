@@ -12,3 +12,10 @@ add_dependencies(plugin_loader_test broken_wrong_abi broken_no_entry broken_inco
 
 nrtrack_add_test(config_test SOURCES config_test.cpp LIBRARIES nrtrack_config nrtrack_plugin_loader)
 add_dependencies(config_test blimp)
+
+# Files a plugin ships: an older descriptor without the table, and a corrupt table.
+set(_shipped_dir ${PROJECT_BINARY_DIR}/tests/shipped_plugins)
+test_plugins(${_shipped_dir} shipped shipped old_descriptor bad_files)
+nrtrack_add_test(shipped_files_test SOURCES shipped_files_test.cpp LIBRARIES nrtrack_plugin_loader)
+target_compile_definitions(shipped_files_test PRIVATE NRTRACK_SHIPPED_PLUGIN_DIR="${_shipped_dir}")
+add_dependencies(shipped_files_test shipped_old_descriptor shipped_bad_files blimp quadrotor)

@@ -133,8 +133,11 @@ TEST(Tune, StableIntervalOfAFirstOrderPlantMatchesItsEigenvalues) {
   EXPECT_LE(found, limit * step) << "analytic limit " << limit;
   EXPECT_GE(found, limit / step) << "analytic limit " << limit;
   // Above it every point diverges.
-  for (const auto& p : s["points"])
-    if (10 * p["scale"].get<double>() > limit * step) EXPECT_EQ(p["status"], "diverged");
+  for (const auto& p : s["points"]) {
+    if (10 * p["scale"].get<double>() > limit * step) {
+      EXPECT_EQ(p["status"], "diverged");
+    }
+  }
 }
 
 TEST(Tune, JobsAndShardsGiveIdenticalResults) {

@@ -40,7 +40,7 @@ std::string descriptor_problem(const nrtrack_plugin* d) {
   if (d->abi_version != NRTRACK_ABI_VERSION)
     return "ABI version " + std::to_string(d->abi_version) + ", this nrtrack needs " +
            std::to_string(NRTRACK_ABI_VERSION);
-  if (d->struct_size < sizeof(nrtrack_plugin)) return "descriptor is too small for this ABI";
+  if (d->struct_size < NRTRACK_PLUGIN_MIN_SIZE) return "descriptor is too small for this ABI";
   if (!valid_name(d->name)) return "invalid plugin name (expected [a-z0-9_]+)";
   if (d->param_count < 0 || (d->param_count > 0 && !d->params)) return "bad parameter table";
   if (d->kind == NRTRACK_KIND_VEHICLE) {
@@ -84,7 +84,31 @@ std::shared_ptr<const Table> host_copy(const Table* t) {
   return copy;
 }
 
+// The descriptor's shipped files, or why they cannot be read. Bounded so that a corrupt table
+// (a garbage count or length) is refused rather than read out of bounds for long.
+std::string read_shipped_files(const nrtrack_plugin* d, std::vector<ShippedFile>& out) {
+  if (!NRTRACK_HAS_FIELD(d->struct_size, nrtrack_plugin, file_count) || d->file_count == 0)
+    return "";
+  constexpr int kMaxFiles = 1024;
+  constexpr size_t kMaxBytes = size_t{16} << 20;
+  if (d->file_count < 0 || d->file_count > kMaxFiles || !d->files)
+    return "its shipped-file table is malformed (count " + std::to_string(d->file_count) + ")";
+  for (int i = 0; i < d->file_count; ++i) {
+    const nrtrack_shipped_file& f = d->files[i];
+    if (!f.path || !*f.path || (!f.text && f.length > 0) || f.length > kMaxBytes)
+      return "shipped file " + std::to_string(i) + " is malformed";
+    out.push_back({f.path, std::string(f.text ? f.text : "", f.length)});
+  }
+  return "";
+}
+
 }  // namespace
+
+const ShippedFile* LoadedPlugin::shipped(const std::string& relative) const {
+  for (const auto& f : files)
+    if (f.path == relative) return &f;
+  return nullptr;
+}
 
 bool LoadedPlugin::supports(const std::string& vehicle) const {
   if (!desc || !desc->supported_vehicles) return false;
@@ -176,8 +200,12 @@ bool Registry::load_file(const std::string& path) {
       return false;
     }
   }
+  LoadedPlugin loaded{desc, path, nullptr, nullptr, {}};
+  if (auto problem = read_shipped_files(desc, loaded.files); !problem.empty()) {
+    dlclose(handle);
+    return refuse(problem);
+  }
   handles_.push_back(handle);
-  LoadedPlugin loaded{desc, path, nullptr, nullptr};
   if (desc->kind == NRTRACK_KIND_VEHICLE) loaded.vehicle_vt = host_copy(desc->vehicle_vt);
   else loaded.controller_vt = host_copy(desc->controller_vt);
   plugins_.push_back(std::move(loaded));

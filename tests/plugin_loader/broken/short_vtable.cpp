@@ -7,6 +7,6 @@ extern "C" NRTRACK_EXPORT const nrtrack_plugin* nrtrack_plugin_entry(void) {
                                             nullptr, nullptr, nullptr, nullptr};
   static const nrtrack_plugin p{NRTRACK_ABI_VERSION, sizeof(nrtrack_plugin),
                                 NRTRACK_KIND_CONTROLLER, "stub", "0.0.1", "", nullptr, 0,
-                                nullptr, nullptr, "*", &vt};
+                                nullptr, nullptr, "*", &vt, nullptr, 0};
   return &p;
 }

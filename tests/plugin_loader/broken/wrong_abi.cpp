@@ -4,6 +4,6 @@
 extern "C" NRTRACK_EXPORT const nrtrack_plugin* nrtrack_plugin_entry(void) {
   static const nrtrack_plugin p{42, sizeof(nrtrack_plugin),
                                 NRTRACK_KIND_VEHICLE, "future", "9.9.9", "", nullptr, 0,
-                                nullptr, nullptr, nullptr, nullptr};
+                                nullptr, nullptr, nullptr, nullptr, nullptr, 0};
   return &p;
 }

@@ -183,6 +183,16 @@ typedef struct nrtrack_controller_vtable {
 /* ---------------------------------------------------------------------------------------------
  * The descriptor returned by nrtrack_plugin_entry().
  * ------------------------------------------------------------------------------------------- */
+/* A text file the plugin carries inside itself, so that its folder alone makes it usable
+ * (docs/plugins.md, "Files a plugin ships"). A vehicle ships its controllers' defaults as
+ * "controllers/<controller>.yaml" and its own trajectories as "trajectories/<name>.yaml" (or
+ * .csv), in the formats of configs/ and of trajectory files. */
+typedef struct nrtrack_shipped_file {
+  const char* path;  /* relative, '/'-separated, e.g. "controllers/nr.yaml" */
+  const char* text;  /* `length` bytes (not necessarily NUL-terminated) */
+  size_t length;
+} nrtrack_shipped_file;
+
 typedef struct nrtrack_plugin {
   uint32_t abi_version;  /* NRTRACK_ABI_VERSION; must stay the first field */
   uint32_t struct_size;  /* sizeof(nrtrack_plugin) as the plugin saw it */
@@ -198,7 +208,15 @@ typedef struct nrtrack_plugin {
   /* kind == NRTRACK_KIND_CONTROLLER: comma-separated vehicle names, or "*" for any vehicle */
   const char* supported_vehicles;
   const nrtrack_controller_vtable* controller_vt;
+  /* Appended (optional, read only within struct_size): the files the plugin ships; NULL/0 if
+   * none. nrtrack_add_plugin(... FILES ...) in CMake fills these from the plugin's folder. */
+  const nrtrack_shipped_file* files;
+  int file_count;
 } nrtrack_plugin;
+
+/* The descriptor's size before its first optional field: every plugin's struct_size is at
+ * least this. */
+#define NRTRACK_PLUGIN_MIN_SIZE (offsetof(nrtrack_plugin, files))
 
 typedef const nrtrack_plugin* (*nrtrack_plugin_entry_fn)(void);
 

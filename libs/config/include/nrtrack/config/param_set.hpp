@@ -2,7 +2,7 @@
 //
 // Config files are flat YAML maps: `plugin: <name>` plus the plugin's parameters. Every error
 // names the file, the line and the key, e.g.
-//   configs/controllers/nr-blimp.yaml:7: key 'alpha': expected 4 values, got 3
+//   plugins/blimp/controllers/nr.yaml:7: key 'alpha': expected 4 values, got 3
 #pragma once
 
 #include <nrtrack/abi.h>

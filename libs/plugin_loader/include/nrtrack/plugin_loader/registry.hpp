@@ -22,6 +22,12 @@ struct PluginError : std::runtime_error {
   std::string key;  // the offending parameter, when a plugin reported one
 };
 
+// A file the plugin carries inside itself (nrtrack_shipped_file), copied at load.
+struct ShippedFile {
+  std::string path;  // e.g. "controllers/nr.yaml"
+  std::string text;
+};
+
 struct LoadedPlugin {
   const nrtrack_plugin* desc = nullptr;
   std::string path;
@@ -30,6 +36,9 @@ struct LoadedPlugin {
   std::shared_ptr<const nrtrack_vehicle_vtable> vehicle_vt;
   std::shared_ptr<const nrtrack_controller_vtable> controller_vt;
   bool supports(const std::string& vehicle) const;  // controllers only
+  std::vector<ShippedFile> files;
+  // The shipped file at `relative` ("trajectories/square.yaml"), or nullptr.
+  const ShippedFile* shipped(const std::string& relative) const;
 };
 
 struct Skipped {

@@ -13,6 +13,7 @@
 
 #include <nrtrack/abi.h>
 #include <nrtrack/sdk/params.hpp>
+#include <nrtrack/sdk/shipped_files.hpp>
 
 namespace nrtrack::sdk {
 
@@ -122,6 +123,8 @@ struct ControllerAdapter {
                                        nullptr,                                                \
                                        nullptr,                                                \
                                        VEHICLES,                                               \
-                                       Adapter::vtable()};                                     \
+                                       Adapter::vtable(),                                      \
+                                       ::nrtrack::sdk::shipped_files(),                        \
+                                       ::nrtrack::sdk::shipped_file_count()};                  \
     return &plugin;                                                                            \
   }

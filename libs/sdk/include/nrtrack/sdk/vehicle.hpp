@@ -18,6 +18,7 @@
 #include <nrtrack/dual.hpp>
 #include <nrtrack/sdk/codegen_c_model.hpp>
 #include <nrtrack/sdk/params.hpp>
+#include <nrtrack/sdk/shipped_files.hpp>
 
 #include <array>
 #include <type_traits>
@@ -181,6 +182,8 @@ struct VehicleAdapter {
                                        &INFO,                                                  \
                                        Adapter::vtable(),                                      \
                                        nullptr,                                                \
-                                       nullptr};                                               \
+                                       nullptr,                                                \
+                                       ::nrtrack::sdk::shipped_files(),                        \
+                                       ::nrtrack::sdk::shipped_file_count()};                  \
     return &plugin;                                                                            \
   }
