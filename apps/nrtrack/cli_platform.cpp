@@ -1,6 +1,7 @@
 // cli_platform.cpp — platform files (see platform.hpp, docs/platforms.md).
 #include "platform.hpp"
 
+#include "option_numbers.hpp"
 #include "resolve.hpp"
 #include "yaml_file.hpp"
 
@@ -39,14 +40,18 @@ ComputeEntry read_entry(const YamlFile& f, const YAML::Node& node,
       const double p = f.number(v, k);
       if (p < 0) f.fail(v, k, "power must be >= 0 W");
       e.power_w = p;
-    } else {
+    } else if (k == "cpu_scale") {
       const double x = f.number(v, k);
-      if (k == "cpu_scale" ? !(x > 0) : x < 0)
-        f.fail(v, k, k == "cpu_scale" ? "must be positive" : "must be >= 0 ms");
-      if (k == "fixed_ms") l.fixed_s = x * 1e-3;
-      else if (k == "mean_ms") l.mean_s = x * 1e-3;
-      else if (k == "std_ms") l.std_s = x * 1e-3;
-      else l.cpu_scale = x;
+      if (!(x > 0)) f.fail(v, k, "must be positive");
+      l.cpu_scale = x;
+    } else {
+      // fixed_ms, mean_ms, std_ms: a bare number is ms, as the key says; "0.84 ms" or "840us" too.
+      const double ms = parse_quantity(f.text(v, k), TimeUnit::kMilliseconds, f.where(v) + ": key '" + k + "'");
+      if (ms < 0) f.fail(v, k, "must be >= 0 ms");
+      const double s = ms * 1e-3;
+      if (k == "fixed_ms") l.fixed_s = s;
+      else if (k == "mean_ms") l.mean_s = s;
+      else l.std_s = s;
     }
   }
   const YAML::Node model_node = node["model"] ? node["model"] : node;

@@ -3,6 +3,7 @@
 #include "simulate_run.hpp"
 
 #include "metrics_json.hpp"
+#include "option_numbers.hpp"
 #include "pil_controller.hpp"
 #include "resolve.hpp"
 #include "yaml_file.hpp"
@@ -13,7 +14,6 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -34,11 +34,16 @@ struct OptionField {
   uint64_t SimulateOptions::*integer = nullptr;
   std::vector<std::string> SimulateOptions::*texts = nullptr;
   std::optional<double> SimulateOptions::*optional_number = nullptr;
+  std::optional<TimeUnit> time = std::nullopt;  // a time: a bare number is in this unit, a suffix converts
 };
 // For the optional numbers (given or not, no sentinel value).
 OptionField optional_field(const char* key, std::optional<double> SimulateOptions::*member) {
   OptionField f{key};
   f.optional_number = member;
+  return f;
+}
+OptionField timed(OptionField f, TimeUnit unit) {
+  f.time = unit;
   return f;
 }
 
@@ -50,16 +55,19 @@ const std::vector<OptionField>& option_fields() {
       {"vehicle-set", nullptr, nullptr, nullptr, &O::vehicle_sets},
       {"plant", &O::plant},              {"plant-set", nullptr, nullptr, nullptr, &O::plant_sets},
       {"trajectory", &O::trajectory},    {"speed", nullptr, &O::speed},
-      optional_field("cushion", &O::cushion), optional_field("duration", &O::duration),
-      {"plant-step", nullptr, &O::plant_step_ms},
+      timed(optional_field("cushion", &O::cushion), TimeUnit::kSeconds),
+      timed(optional_field("duration", &O::duration), TimeUnit::kSeconds),
+      timed({"plant-step", nullptr, &O::plant_step_ms}, TimeUnit::kMilliseconds),
       {"seed", nullptr, nullptr, &O::seed},
       {"noise", &O::noise},              {"wind", &O::wind},
-      {"gust", nullptr, &O::gust},       {"gust-tau", nullptr, &O::gust_tau},
-      {"input-delay", nullptr, &O::input_delay_ms},
-      {"latency", &O::latency},          {"cpu-scale", nullptr, &O::cpu_scale},
+      {"gust", nullptr, &O::gust},
+      timed({"gust-tau", nullptr, &O::gust_tau}, TimeUnit::kSeconds),
+      timed({"input-delay", nullptr, &O::input_delay_ms}, TimeUnit::kMilliseconds),
+      timed({"latency", &O::latency}, TimeUnit::kMilliseconds),  // or 'measured'
+      {"cpu-scale", nullptr, &O::cpu_scale},
       {"x0", &O::x0},                    {"u0", &O::u0},
       {"pil", &O::pil},                  optional_field("mcu-hz", &O::mcu_hz),
-      optional_field("pil-timeout", &O::pil_timeout),
+      timed(optional_field("pil-timeout", &O::pil_timeout), TimeUnit::kSeconds),
   };
   return fields;
 }
@@ -111,7 +119,7 @@ sim::Options sim_options(const SimulateOptions& o, int nx, int nu) {
     if (o.latency == "measured") {
       s.latency.mode = sim::Latency::Mode::kMeasured;
     } else {
-      const double ms = parse_numbers(o.latency, 1, "--latency")[0];
+      const double ms = parse_quantity(o.latency, TimeUnit::kMilliseconds, "--latency");
       if (ms < 0) throw Failure("--latency must be non-negative milliseconds or 'measured'");
       s.latency.mode = sim::Latency::Mode::kFixed;
       s.latency.fixed_s = ms * 1e-3;
@@ -236,7 +244,9 @@ void set_simulate_option(SimulateOptions& o, const std::string& key, const YAML:
     o.*(f->text) = joined;
     return;
   }
-  const auto v = parse_numbers(joined, 1, where + ": key '" + key + "'");
+  const std::string what = where + ": key '" + key + "'";
+  const auto v = f->time ? std::vector<double>{parse_quantity(joined, *f->time, what)}
+                         : parse_numbers(joined, 1, what);
   if (f->number) {
     o.*(f->number) = v[0];
   } else if (f->optional_number) {
@@ -283,11 +293,10 @@ std::map<std::string, CLI::Option*> add_run_options(CLI::App* cmd, SimulateOptio
       ->capture_default_str();
   add("speed", r.speed, "Trajectory speed factor (2 = the papers' 2x variants)")
       ->capture_default_str();
-  add("cushion", r.cushion, "Hover before and after the quadrotor trajectories, s "
-      "(default: the set's, 8 s)")->type_name("S");
-  add("duration", r.duration, "Simulated time, s (default: the trajectory's length)")
-      ->type_name("S");
-  add("plant-step", r.plant_step_ms, "Plant RK4 step, ms")->capture_default_str();
+  add("cushion", r.cushion, "Hover before and after the quadrotor trajectories (default: the "
+      "set's, 8 s)");
+  add("duration", r.duration, "Simulated time (default: the trajectory's length)");
+  add("plant-step", r.plant_step_ms, "Plant RK4 step")->capture_default_str();
   add("seed", r.seed, "Seed for noise, gusts and platform compute times (same seed, same run)")
       ->capture_default_str();
   add("noise", r.noise,
@@ -297,14 +306,15 @@ std::map<std::string, CLI::Option*> add_run_options(CLI::App* cmd, SimulateOptio
       ->type_name("FX,FY,FZ");
   add("gust", r.gust, "Gust force standard deviation per axis, N (Ornstein-Uhlenbeck)")
       ->capture_default_str();
-  add("gust-tau", r.gust_tau, "Gust correlation time, s")->capture_default_str();
-  add("input-delay", r.input_delay_ms, "Transport delay of every command, ms")
+  add("gust-tau", r.gust_tau, "Gust correlation time")->capture_default_str();
+  add("input-delay", r.input_delay_ms, "Transport delay of every command")
       ->capture_default_str();
   add("latency", r.latency,
-      "Real-time emulation: FIXED_MS applies each command that long after its tick; "
-      "'measured' uses the controller's measured compute time (times --cpu-scale). "
-      "A controller still busy at a tick misses it and the last command stays.")
-      ->type_name("FIXED_MS|measured");
+      time_help("Real-time emulation: a TIME applies each command that long after its tick; "
+                "'measured' uses the controller's measured compute time (times --cpu-scale). "
+                "A controller still busy at a tick misses it and the last command stays.",
+                TimeUnit::kMilliseconds))
+      ->type_name("TIME|measured");
   add("cpu-scale", r.cpu_scale,
       "With --latency measured: how many times slower the target CPU is than this one")
       ->capture_default_str();
@@ -319,27 +329,26 @@ std::map<std::string, CLI::Option*> add_run_options(CLI::App* cmd, SimulateOptio
       "With --pil: the clock of the processor, Hz; each step's count / HZ is its compute time "
       "(blocking: a step longer than the period misses ticks). Without: the round trip's wall time")
       ->type_name("HZ");
-  add("pil-timeout", r.pil_timeout, "With --pil: how long to wait for each line of the process, s "
-      "(default: 10)")->type_name("S");
+  add("pil-timeout", r.pil_timeout, "With --pil: how long to wait for each line of the process "
+      "(default: 10 s)");
+  // The time options take a unit suffix; their help says which unit a bare number is.
+  for (auto& [key, opt] : options)
+    if (const OptionField* f = field_of(key); f->time && !f->text) as_time_option(opt, *f->time);
+  if (options.count("seed")) as_count_option(options.at("seed"), 0, UINT64_MAX);
   return options;
 }
 
 std::vector<std::string> simulate_option_values(const SimulateOptions& o, const std::string& key) {
   const OptionField* f = field_of(key);
   if (!f) return {};
-  auto exact = [](double v) {
-    char buf[32];
-    const auto r = std::to_chars(buf, buf + sizeof buf, v);
-    return std::string(buf, r.ptr);
-  };
   if (f->text) {
     const std::string& v = o.*(f->text);
     return v.empty() ? std::vector<std::string>{} : std::vector<std::string>{v};
   }
   if (f->texts) return o.*(f->texts);
-  if (f->number) return {exact(o.*(f->number))};
+  if (f->number) return {exact_number(o.*(f->number))};
   if (f->integer) return {std::to_string(o.*(f->integer))};
-  if (f->optional_number && o.*(f->optional_number)) return {exact(*(o.*(f->optional_number)))};
+  if (f->optional_number && o.*(f->optional_number)) return {exact_number(*(o.*(f->optional_number)))};
   return {};
 }
 

@@ -1,6 +1,7 @@
 // cmd_bench.cpp — `nrtrack bench`: time each controller's step on states of a real closed-loop
 // run, and compare with NR.
 #include "json_writer.hpp"
+#include "option_numbers.hpp"
 #include "resolve.hpp"
 
 #include <nrtrack/metrics/metrics.hpp>
@@ -26,6 +27,9 @@ struct BenchOptions {
   int warmup = 500;
   bool json = false;
 };
+
+// Bounded work: the timed samples are kept in memory (8 bytes each).
+constexpr int kMaxSteps = 10000000;
 
 struct BenchRow {
   std::string vehicle, controller;
@@ -63,7 +67,6 @@ BenchRow bench_one(const plugins::Registry& registry, const VehicleSetup& vehicl
 }
 
 void run(const BenchOptions& o, const Globals& g) {
-  if (o.steps <= 0 || o.warmup < 0) throw Failure("--steps must be positive and --warmup >= 0");
   auto registry = open_registry(g);
   std::vector<BenchRow> rows;
   for (const auto& vname : o.vehicles) {
@@ -124,8 +127,10 @@ const Registration reg{"bench", 30, [](CLI::App& parent, Globals& g) {
   cmd->add_option("--config", o->config, "Controller YAML (default: the installed paper config)")
       ->type_name("FILE");
   cmd->add_option("--set", o->sets, "Override a controller parameter")->type_name("KEY=VALUE");
-  cmd->add_option("--steps", o->steps, "Timed steps per controller")->capture_default_str();
-  cmd->add_option("--warmup", o->warmup, "Untimed steps first")->capture_default_str();
+  as_count_option(cmd->add_option("--steps", o->steps, "Timed steps per controller, 1 to 10^7")
+                      ->capture_default_str(), 1, kMaxSteps);
+  as_count_option(cmd->add_option("--warmup", o->warmup, "Untimed steps first, 0 to 10^7")
+                      ->capture_default_str(), 0, kMaxSteps);
   cmd->add_flag("--json", o->json,
                 "Print [{vehicle, controller, steps, mean_us, median_us, p99_us, max_us}]");
   cmd->callback([o, &g] { run(*o, g); });

@@ -10,14 +10,14 @@ namespace {
 
 struct ModelEvalOptions {
   std::string vehicle = "blimp";
-  std::vector<std::string> sets;
+  std::vector<std::string> vehicle_sets;
   std::string x, u;
   bool json = false;
 };
 
 void run(const ModelEvalOptions& o, const Globals& g) {
   auto registry = open_registry(g);
-  auto setup = make_vehicle(*registry, o.vehicle, o.sets);
+  auto setup = make_vehicle(*registry, o.vehicle, o.vehicle_sets);
   const auto& v = setup.vehicle;
   const int nx = v.nx(), nu = v.nu();
   std::vector<double> x(nx, 0.0), u(nu, 0.0);
@@ -77,7 +77,9 @@ const Registration reg{"model", 40, [](CLI::App& parent, Globals& g) {
   auto* eval = model->add_subcommand("eval", "Evaluate f(x, u), df/dx and df/du at one point");
   eval->add_option("--vehicle", o->vehicle, "Vehicle plugin, installed config name or YAML file")
       ->capture_default_str();
-  eval->add_option("--set", o->sets, "Override a model parameter")->type_name("KEY=VALUE");
+  // --vehicle-set, as in every command: --set is a controller's parameter everywhere.
+  eval->add_option("--vehicle-set", o->vehicle_sets, "Override a vehicle model parameter, e.g. mass=1.6")
+      ->type_name("KEY=VALUE");
   eval->add_option("--x", o->x, "State, nx comma-separated values in the vehicle's state order "
                    "(default zeros)")->type_name("X1,...");
   eval->add_option("--u", o->u, "Input, nu comma-separated values (default zeros)")->type_name("U1,...");

@@ -1,6 +1,7 @@
 // cmd_replay.cpp — `nrtrack replay LOG`: a flight log turned into the numbers and pictures a
 // user needs (docs/replay.md): how well it tracked, how long the controller took, how well the
 // model predicts the vehicle, and what another controller would have commanded.
+#include "option_numbers.hpp"
 #include "parallel_runs.hpp"
 #include "replay.hpp"
 #include "resolve.hpp"
@@ -10,6 +11,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -71,8 +73,26 @@ void write_plot(const Options& o, const flightlog::FlightLog& log, const flightl
   }
 }
 
+// Every number in its documented range, and no option given where it cannot act.
+void check_options(const Options& o) {
+  if (o.lookahead_s && !(*o.lookahead_s > 0 && std::isfinite(*o.lookahead_s)))
+    throw Failure("--lookahead must be a positive, finite time (got " + exact_number(*o.lookahead_s) + " s)");
+  if (!o.model_fit && (o.lookahead_s || o.fit_stride != 1))
+    throw Failure("--lookahead and --fit-stride go with --model-fit");
+  if (o.controller.empty()) {
+    if (!o.config.empty() || !o.sets.empty()) throw Failure("--config and --set go with --controller NAME");
+    if (o.reset_each_row) throw Failure("--reset-each-row goes with --controller NAME");
+    if (!o.commands_csv.empty()) throw Failure("--commands-csv needs --controller NAME");
+  }
+  if (!o.model_fit && o.controller.empty() &&
+      (!o.vehicle.empty() || !o.vehicle_sets.empty() || !o.thrust_map.empty()))
+    throw Failure("--vehicle, --vehicle-set and --thrust-map choose the model of --model-fit or "
+                  "--controller; give one of those");
+}
+
 void run(const Options& o, const Globals& g) {
   if (o.topics) return list_topics(o);
+  check_options(o);
   // Outputs before any work: writable, never the log or a config, never each other.
   const std::vector<std::string> inputs{o.log, o.mapping, o.config, o.vehicle};
   check_output_path(o.plot, "--plot", inputs);
@@ -104,7 +124,7 @@ void run(const Options& o, const Globals& g) {
     if (!io->usable) {
       extras.model_fit_unavailable = io->why_not;
     } else {
-      const double lookahead = o.lookahead_s > 0 ? o.lookahead_s : default_lookahead(log);
+      const double lookahead = o.lookahead_s.value_or(default_lookahead(log));
       extras.model_fit = fit_model(log, vehicle->vehicle, *io, lookahead, o.fit_stride);
     }
   }
@@ -114,8 +134,6 @@ void run(const Options& o, const Globals& g) {
     auto setup = make_controller(*registry, o.controller, o.config, o.sets, *vehicle);
     extras.counterfactual = run_counterfactual(log, setup.controller, *io, o.reset_each_row);
     if (!o.commands_csv.empty()) write_commands_csv(log, *extras.counterfactual, o.commands_csv);
-  } else if (!o.commands_csv.empty()) {
-    throw Failure("--commands-csv needs --controller NAME");
   }
 
   if (!o.plot.empty()) write_plot(o, log, report, extras);
@@ -146,9 +164,10 @@ const Registration reg{"replay", 30, [](CLI::App& parent, Globals& g) {
                                            "log's; quadrotor hardware logs: quadrotor_hw)")->type_name("NAME|FILE");
   cmd->add_option("--vehicle-set", o->vehicle_sets, "Override a vehicle parameter, e.g. mass=2.0")
       ->type_name("KEY=VALUE");
-  cmd->add_option("--lookahead", o->lookahead_s, "Model-fit prediction horizon, s (default: NR's, 1.2 blimp, "
-                                                 "0.8 quadrotor)")->type_name("S");
-  cmd->add_option("--fit-stride", o->fit_stride, "Predict from every N-th row")->capture_default_str();
+  as_time_option(cmd->add_option("--lookahead", o->lookahead_s, "Model-fit prediction horizon "
+                                 "(default: NR's, 1.2 s blimp, 0.8 s quadrotor)"), TimeUnit::kSeconds);
+  as_count_option(cmd->add_option("--fit-stride", o->fit_stride, "Predict from every N-th row")
+                      ->capture_default_str(), 1, SIZE_MAX);
   cmd->add_option("--thrust-map", o->thrust_map, "Throttle-to-thrust curve: holybro_x500v2, iris_sitl, "
                                                  "gz_x500_sitl (default: from the log's platform)")->type_name("NAME");
   cmd->add_option("--controller", o->controller, "Run this controller on each logged state and reference "

@@ -2,6 +2,7 @@
 // channels or one), its lookahead T, or both on a grid; classify every point; find the stable
 // interval, the plateau and the best point; or search alpha (and T) with NLopt (--optimize) and
 // write the configuration found (docs/tune.md).
+#include "option_numbers.hpp"
 #include "resolve.hpp"
 #include "tune.hpp"
 #include "tune_output.hpp"
@@ -22,8 +23,9 @@ struct Command {
   SimulateOptions run;
   std::map<std::string, CLI::Option*> run_options;
   std::vector<std::string> trajectories{"circle_horz"};
-  double from = 0, to = 0, t_from = 0, t_to = 0;
-  int points = 0, t_points = 0;
+  // Unset: the kind's default (a value given is checked, never replaced by the default).
+  std::optional<double> from, to, t_from, t_to;
+  std::optional<int> points, t_points;
   bool linear = false;
   std::string channel = "all";
   std::string objective = "rmse_position_clipped_m";
@@ -38,12 +40,19 @@ struct Command {
   int max_evals = 80;
   std::string write;
   std::vector<std::string> merge;  // tune merge
+  // This kind's own options by name, so run() can refuse one given where it cannot act.
+  std::map<std::string, CLI::Option*> own;
 };
 
-std::vector<double> grid(double from, double to, int n, bool linear, const std::string& what) {
+// Bounded work: a sweep (or one shard of it) that would take days is refused before it starts.
+constexpr size_t kMaxRuns = 100000;
+
+// `axis` is "" for --from/--to/--points, "t-" for the map's lookahead axis (--t-from, ...).
+std::vector<double> grid(double from, double to, int n, bool linear, const std::string& what,
+                         const std::string& axis = "") {
   if (!(from > 0) || !(to > from) || !std::isfinite(to))
-    throw Failure(what + ": need 0 < --from < --to (finite)");
-  if (n < 2 || n > 10000) throw Failure(what + ": --points must be 2 to 10000");
+    throw Failure(what + ": need 0 < --" + axis + "from < --" + axis + "to (finite)");
+  if (n < 2 || n > 10000) throw Failure(what + ": --" + axis + "points must be 2 to 10000");
   std::vector<double> v(n);
   for (int i = 0; i < n; ++i) {
     const double f = static_cast<double>(i) / (n - 1);
@@ -109,19 +118,19 @@ std::vector<Point> make_grid(const Command& c, const Base& b) {
     return a;
   };
   std::vector<Point> pts;
-  const double a_from = c.from > 0 ? c.from : 0.25, a_to = c.to > 0 ? c.to : 4.0;
-  const int a_n = c.points > 0 ? c.points : 9;
+  const double a_from = c.from.value_or(0.25), a_to = c.to.value_or(4.0);
+  const int a_n = c.points.value_or(9);
   if (c.kind == "alpha") {
     for (double s : grid(a_from, a_to, a_n, c.linear, "tune alpha"))
       pts.push_back({s, alpha_at(s), {}, b.lookahead_s});
   } else if (c.kind == "lookahead") {
-    const double f = c.from > 0 ? c.from : b.lookahead_s / 4, t = c.to > 0 ? c.to : 4 * b.lookahead_s;
-    for (double T : grid(f, t, c.points > 0 ? c.points : 9, c.linear, "tune lookahead"))
+    const double f = c.from.value_or(b.lookahead_s / 4), t = c.to.value_or(4 * b.lookahead_s);
+    for (double T : grid(f, t, c.points.value_or(9), c.linear, "tune lookahead"))
       pts.push_back({1.0, b.alpha, {}, T});
   } else {
-    const double f = c.t_from > 0 ? c.t_from : b.lookahead_s / 4;
-    const double t = c.t_to > 0 ? c.t_to : 4 * b.lookahead_s;
-    for (double T : grid(f, t, c.t_points > 0 ? c.t_points : 5, c.linear, "tune map (lookahead)"))
+    const double f = c.t_from.value_or(b.lookahead_s / 4);
+    const double t = c.t_to.value_or(4 * b.lookahead_s);
+    for (double T : grid(f, t, c.t_points.value_or(5), c.linear, "tune map (lookahead)", "t-"))
       for (double s : grid(a_from, a_to, a_n, c.linear, "tune map (alpha)"))
         pts.push_back({s, alpha_at(s), {}, T});
   }
@@ -176,14 +185,14 @@ Json optimize(const Command& c, const Base& b, const Job& job, const plugins::Re
               bool progress) {
   if (c.channel != "all") throw Failure("--optimize searches every channel; give no --channel");
   const size_t n = b.alpha.size();
-  const double lo = c.from > 0 ? c.from : 0.1, hi = c.to > 0 ? c.to : 10.0;
-  if (!(lo < 1.0 && hi > 1.0))
+  const double lo = c.from.value_or(0.1), hi = c.to.value_or(10.0);
+  if (!(lo > 0 && lo < 1.0 && hi > 1.0 && std::isfinite(hi)))
     throw Failure("--optimize: --from and --to bound alpha as multiples of the config's: need "
-                  "--from < 1 < --to");
-  const double t_lo = c.t_from > 0 ? c.t_from : b.lookahead_s / 4;
-  const double t_hi = c.t_to > 0 ? c.t_to : 4 * b.lookahead_s;
-  if (c.with_lookahead && !(t_lo < b.lookahead_s && b.lookahead_s < t_hi))
-    throw Failure("--optimize --with-lookahead: need --t-from < the config's lookahead < --t-to");
+                  "0 < --from < 1 < --to (finite)");
+  const double t_lo = c.t_from.value_or(b.lookahead_s / 4);
+  const double t_hi = c.t_to.value_or(4 * b.lookahead_s);
+  if (c.with_lookahead && !(t_lo > 0 && t_lo < b.lookahead_s && b.lookahead_s < t_hi && std::isfinite(t_hi)))
+    throw Failure("--optimize --with-lookahead: need 0 < --t-from < the config's lookahead < --t-to (finite)");
 
   // Variables: matrix entries (diagonal from the config, off-diagonal 0), or log alpha; then log T.
   std::vector<double> x0, xl, xu;
@@ -355,6 +364,17 @@ void run(Command& c, const Globals& g) {
     throw Failure("--csv and --plot draw sweeps; --optimize prints its search path");
   if (c.matrix && !c.optimize) throw Failure("--matrix goes with --optimize");
   if (c.with_lookahead && !c.optimize) throw Failure("--with-lookahead goes with --optimize");
+  auto given = [&](const char* name) {
+    const auto it = c.own.find(name);
+    return it != c.own.end() && it->second->count() > 0;
+  };
+  for (const char* name : {"--algorithm", "--max-evals"})
+    if (given(name) && !c.optimize) throw Failure(std::string(name) + " goes with --optimize");
+  if (c.kind == "alpha" && !c.with_lookahead && (given("--t-from") || given("--t-to")))
+    throw Failure("--t-from and --t-to bound T for --optimize --with-lookahead; tune alpha "
+                  "flies the config's T");
+  if (c.optimize && (given("--points") || c.linear))
+    throw Failure("--points and --linear shape a sweep's grid; --optimize has none");
   const Shard shard = parse_shard(c.shard);
   auto registry = open_registry(g);
   std::optional<Platform> platform;
@@ -378,6 +398,11 @@ void run(Command& c, const Globals& g) {
       mine.push_back(i);
       todo.push_back(pts[i]);
     }
+  const double runs = static_cast<double>(todo.size()) * job.trajectories.size() * job.seeds.size();
+  if (runs > kMaxRuns)
+    throw Failure("tune " + c.kind + ": " + std::to_string(static_cast<size_t>(runs)) + " runs (points x "
+                  "trajectories x seeds, more than " + std::to_string(kMaxRuns) + "): fewer --points, "
+                  "or spread the grid over machines with --shard I/N");
   const Json h = header(c, base, pts);
   auto results = evaluate(job, todo, *registry, c.jobs, progress);
   if (!c.out.empty()) {
@@ -401,10 +426,10 @@ void add_sweep_options(CLI::App* cmd, Command& c) {
                   "The figure minimised and compared: rmse_position_clipped_m, rmse_position_m, "
                   "rmse_yaw_rad or rmse_combined")->capture_default_str()
       ->check(CLI::IsMember({"rmse_position_clipped_m", "rmse_position_m", "rmse_yaw_rad", "rmse_combined"}));
-  cmd->add_option("--seeds", c.seeds, "Runs per trajectory with seeds --seed, --seed+1, ... (noise, gusts)")
-      ->capture_default_str();
-  cmd->add_option("--jobs,-j", c.jobs, "Runs in parallel (default: all cores)")->type_name("N")
-      ->check(CLI::NonNegativeNumber);
+  as_count_option(cmd->add_option("--seeds", c.seeds, "Runs per trajectory with seeds --seed, --seed+1, "
+                                  "... (noise, gusts), 1 to 1000")->capture_default_str(), 1, 1000);
+  as_count_option(cmd->add_option("--jobs,-j", c.jobs, "Runs in parallel (default or 0: all cores)")
+                      ->type_name("N"), 0, kMaxJobs);
   cmd->add_option("--shard", c.shard, "Run only points I, I+N, ... (1-based); needs --out")->type_name("I/N");
   cmd->add_option("--out", c.out, "Write this shard's points for `tune merge`")->type_name("FILE.json");
   cmd->add_option("--csv", c.outputs.csv, "Also write the points as CSV")->type_name("FILE.csv");
@@ -415,6 +440,15 @@ void add_sweep_options(CLI::App* cmd, Command& c) {
   cmd->add_flag("--linear", c.linear, "Space the grid linearly (default: geometrically)");
 }
 
+// The lookahead grid's ends: --from/--to of `lookahead`, --t-from/--t-to of `map`.
+void add_lookahead_bounds(CLI::App* cmd, std::optional<double>& from, std::optional<double>& to,
+                          const std::string& prefix) {
+  as_time_option(cmd->add_option(prefix + "from", from, "Shortest T (default: the config's T / 4)"),
+                 TimeUnit::kSeconds);
+  as_time_option(cmd->add_option(prefix + "to", to, "Longest T (default: 4 x the config's T)"),
+                 TimeUnit::kSeconds);
+}
+
 const Registration reg{"tune", 20, [](CLI::App& parent, Globals& g) {
   auto* tune = parent.add_subcommand("tune", "Tune NR's speed-up alpha and lookahead T: sweeps, "
                                              "the alpha x T stability map, an optimiser");
@@ -422,7 +456,6 @@ const Registration reg{"tune", 20, [](CLI::App& parent, Globals& g) {
   auto make = [&](const char* name, const char* help) {
     auto c = std::make_shared<Command>();
     c->kind = name;
-    c->run.vehicle = "quadrotor";
     auto* cmd = tune->add_subcommand(name, help);
     cmd->callback([c, &g] { run(*c, g); });
     return std::make_pair(cmd, c);
@@ -435,37 +468,41 @@ const Registration reg{"tune", 20, [](CLI::App& parent, Globals& g) {
                     "--optimize: lower bound, default 0.1)")->type_name("SCALE");
     cmd->add_option("--to", c->to, "Largest scale (default 4; --optimize: upper bound, default 10)")
         ->type_name("SCALE");
-    cmd->add_option("--points", c->points, "Grid points (default 9)")->type_name("N");
+    as_count_option(cmd->add_option("--points", c->points, "Grid points, 2 to 10000 (default 9)")
+                        ->type_name("N"), 2, 10000);
     cmd->add_option("--channel", c->channel, "Scale all channels, or one: a name (thrust, x, ...) or "
                     "an index from 1")->capture_default_str();
     cmd->add_flag("--optimize", c->optimize, "Search alpha with NLopt instead of sweeping");
     cmd->add_option("--algorithm", c->algorithm, "bobyqa, cobyla, neldermead or sbplx")->capture_default_str();
     cmd->add_flag("--with-lookahead", c->with_lookahead, "Also search the lookahead T (bounds "
                   "--t-from, --t-to; default T/4 to 4T)");
-    cmd->add_option("--t-from", c->t_from, "Lower bound of T, s")->type_name("S");
-    cmd->add_option("--t-to", c->t_to, "Upper bound of T, s")->type_name("S");
+    as_time_option(cmd->add_option("--t-from", c->t_from, "Lower bound of T"), TimeUnit::kSeconds);
+    as_time_option(cmd->add_option("--t-to", c->t_to, "Upper bound of T"), TimeUnit::kSeconds);
     cmd->add_flag("--matrix", c->matrix, "Search a full alpha_matrix (diagonal start from the config)");
-    cmd->add_option("--max-evals", c->max_evals, "Evaluation budget of --optimize")->capture_default_str()
-        ->check(CLI::Range(2, 100000));
+    as_count_option(cmd->add_option("--max-evals", c->max_evals, "Evaluation budget of --optimize, 2 to 100000")
+                        ->capture_default_str(), 2, 100000);
     cmd->add_option("--write", c->write, "Write the best configuration as a complete controller "
                     "YAML (--optimize)")->type_name("FILE.yaml");
+    for (const char* n : {"--algorithm", "--max-evals", "--t-from", "--t-to", "--points"})
+      c->own[n] = cmd->get_option(n);
   }
   {
     auto [cmd, c] = make("lookahead", "Sweep the lookahead T (s) with the config's alpha");
     add_sweep_options(cmd, *c);
-    cmd->add_option("--from", c->from, "Shortest T, s (default: the config's T / 4)")->type_name("S");
-    cmd->add_option("--to", c->to, "Longest T, s (default: 4 x the config's T)")->type_name("S");
-    cmd->add_option("--points", c->points, "Grid points (default 9)")->type_name("N");
+    add_lookahead_bounds(cmd, c->from, c->to, "--");
+    as_count_option(cmd->add_option("--points", c->points, "Grid points, 2 to 10000 (default 9)")
+                        ->type_name("N"), 2, 10000);
   }
   {
     auto [cmd, c] = make("map", "Sweep alpha x T on a grid: the stability map (a heat map with --plot)");
     add_sweep_options(cmd, *c);
     cmd->add_option("--from", c->from, "Smallest alpha scale (default 0.25)")->type_name("SCALE");
     cmd->add_option("--to", c->to, "Largest alpha scale (default 4)")->type_name("SCALE");
-    cmd->add_option("--points", c->points, "Alpha grid points (default 9)")->type_name("N");
-    cmd->add_option("--t-from", c->t_from, "Shortest T, s (default: the config's T / 4)")->type_name("S");
-    cmd->add_option("--t-to", c->t_to, "Longest T, s (default: 4 x the config's T)")->type_name("S");
-    cmd->add_option("--t-points", c->t_points, "T grid points (default 5)")->type_name("N");
+    as_count_option(cmd->add_option("--points", c->points, "Alpha grid points, 2 to 10000 (default 9)")
+                        ->type_name("N"), 2, 10000);
+    add_lookahead_bounds(cmd, c->t_from, c->t_to, "--t-");
+    as_count_option(cmd->add_option("--t-points", c->t_points, "T grid points, 2 to 10000 (default 5)")
+                        ->type_name("N"), 2, 10000);
     cmd->add_option("--channel", c->channel, "Scale all alpha channels, or one")->capture_default_str();
   }
   {

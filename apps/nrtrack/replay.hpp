@@ -29,7 +29,7 @@ struct Options {
   bool model_fit = false;
   std::string vehicle;  // default: the log's vehicle (quadrotor hardware: quadrotor_hw)
   std::vector<std::string> vehicle_sets;
-  double lookahead_s = 0;  // default: 1.2 s blimp, 0.8 s quadrotor (the NR lookaheads)
+  std::optional<double> lookahead_s;  // unset: 1.2 s blimp, 0.8 s quadrotor (the NR lookaheads)
   size_t fit_stride = 1;
   std::string thrust_map;  // default: from the log's platform
   // --controller

@@ -13,7 +13,8 @@ namespace {
 namespace fs = std::filesystem;
 
 struct BadInput {
-  const char* args;     // after the binary; {out} is the output path, {in} the input file
+  const char* args;     // after the binary; {out} is the output path, {in} the input file,
+                        // {log} a flight log (a copy of one of data/)
   int code;
   const char* message;  // part of the error line
 };
@@ -30,8 +31,8 @@ bool has_control_bytes(const std::string& s) {
   return false;
 }
 
-std::string expand(std::string s, const std::string& out, const std::string& in) {
-  for (auto [key, value] : {std::pair<std::string, std::string>{"{out}", out}, {"{in}", in}})
+std::string expand(std::string s, const std::string& out, const std::string& in, const std::string& log) {
+  for (auto [key, value] : {std::pair<std::string, std::string>{"{out}", out}, {"{in}", in}, {"{log}", log}})
     for (size_t p; (p = s.find(key)) != std::string::npos;) s.replace(p, key.size(), value);
   return s;
 }
@@ -39,6 +40,8 @@ std::string expand(std::string s, const std::string& out, const std::string& in)
 TEST(Contract, EveryBadInputExitsWithItsCodeAndOneCleanErrorLine) {
   const std::string in = scratch_path("contract_in.csv");
   write_text(in, "t,x,y,z,yaw\n0,0,0,-1,0\n5,1,0,-1,0\n");
+  const std::string log = scratch_path("contract_in.log");
+  write_text(log, slurp(std::string(NRTRACK_TEST_DATA_DIR) + "/blimp/official_NR_CH.log"));
   const std::vector<BadInput> cases = {
       // parse errors: exit 2, never CLI11's own codes
       {"simulate --speed abc", 2, "--speed"},
@@ -63,6 +66,37 @@ TEST(Contract, EveryBadInputExitsWithItsCodeAndOneCleanErrorLine) {
       {"simulate --gust nan --log {out}", 2, "--gust must be a finite force"},
       {"simulate --input-delay nan --log {out}", 2, "--input-delay"},
       {"simulate --speed 0 --log {out}", 2, "--speed"},
+      {"simulate --seed -1 --log {out}", 2, "--seed must be a whole number >= 0 (got '-1')"},
+      {"simulate --suite paper-blimp --jobs -1 --out {out}", 2, "--jobs must be a whole number from 0 to 1024"},
+      {"replay {log} --model-fit --fit-stride 0 --plot {out}", 2, "--fit-stride must be a whole number >= 1 (got '0')"},
+      {"replay {log} --model-fit --fit-stride -1 --plot {out}", 2, "--fit-stride must be a whole number >= 1"},
+      {"replay {log} --model-fit --lookahead 0 --plot {out}", 2, "--lookahead must be a positive, finite time"},
+      {"replay {log} --model-fit --lookahead -1s --plot {out}", 2, "--lookahead must be a positive, finite time"},
+      {"replay {log} --model-fit --lookahead nan --plot {out}", 2, "--lookahead: 'nan' is not a finite time"},
+      {"tune alpha --points 1 --csv {out}", 2, "--points must be a whole number from 2 to 10000 (got '1')"},
+      {"tune alpha --from 0 --csv {out}", 2, "need 0 < --from < --to"},
+      {"tune alpha --from nan --csv {out}", 2, "need 0 < --from < --to"},
+      {"tune alpha --seeds 0 --csv {out}", 2, "--seeds must be a whole number from 1 to 1000"},
+      {"tune alpha --jobs -1 --csv {out}", 2, "--jobs must be a whole number from 0 to 1024"},
+      {"tune alpha --optimize --max-evals 1 --write {out}", 2, "--max-evals must be a whole number from 2 to 100000"},
+      {"tune lookahead --from 2s --to 900ms --csv {out}", 2, "need 0 < --from < --to"},
+      {"tune map --t-points 1 --csv {out}", 2, "--t-points must be a whole number from 2 to 10000"},
+      {"tune map --t-from 0 --csv {out}", 2, "need 0 < --t-from < --t-to"},
+      {"bench --steps 0", 2, "--steps must be a whole number from 1 to 10000000 (got '0')"},
+      {"bench --steps 1e9", 2, "--steps must be a whole number from 1 to 10000000"},
+      {"bench --warmup -1", 2, "--warmup must be a whole number from 0 to 10000000"},
+      {"model eval --x nan,0,0,0,0,0,0,0,0,0,0,0", 2, "--x: 'nan' is not a number"},
+      {"model eval --vehicle quadrotor --u 1,2,3", 2, "--u: expected 4 comma-separated values, got 3"},
+      // times: a bare number in the option's documented unit, or a unit suffix; nothing else
+      {"simulate --plant-step 5parsec --log {out}", 2, "--plant-step: unknown unit 'parsec' in '5parsec'"},
+      {"simulate --duration 2h --log {out}", 2, "--duration: unknown unit 'h'"},
+      {"simulate --duration 5m --log {out}", 2, "--duration: unknown unit 'm'"},
+      {"simulate --gust-tau fast --log {out}", 2, "--gust-tau: 'fast' is not a time"},
+      {"simulate --latency 2xs --log {out}", 2, "--latency: unknown unit 'xs'"},
+      {"simulate --input-delay 1e400ms --log {out}", 2, "--input-delay: '1e400ms' is not a"},
+      {"simulate --vehicle quadrotor --cushion -1s --log {out}", 2, "--cushion must be a finite time >= 0"},
+      {"replay {log} --model-fit --lookahead 1.2parsec --plot {out}", 2, "--lookahead: unknown unit"},
+      {"tune alpha --optimize --with-lookahead --t-from 1x --write {out}", 2, "--t-from: unknown unit 'x'"},
       // options that cannot act are refused, not ignored
       {"simulate --cushion 2 --log {out}", 2, "--cushion applies to the quadrotor trajectories"},
       {"simulate --vehicle quadrotor -t {in} --speed 2 --log {out}", 2, "--speed does not apply to a trajectory file"},
@@ -74,6 +108,18 @@ TEST(Contract, EveryBadInputExitsWithItsCodeAndOneCleanErrorLine) {
       {"simulate --log {out} --plot {out}", 2, "name the same file"},
       {"simulate --log /nonexistent/dir/run.csv", 3, "is not writable"},
       {"replay {in} --commands-csv {in} --controller nr", 2, "is one of the inputs"},
+      // bounded work
+      {"tune map --points 1000 --t-points 1000 --csv {out}", 2, "more than 100000): fewer --points"},
+      // options that cannot act are refused, not ignored
+      {"replay {log} --lookahead 1s --plot {out}", 2, "--lookahead and --fit-stride go with --model-fit"},
+      {"replay {log} --set alpha=1 --plot {out}", 2, "--config and --set go with --controller NAME"},
+      {"replay {log} --reset-each-row --plot {out}", 2, "--reset-each-row goes with --controller"},
+      {"replay {log} --vehicle blimp --plot {out}", 2, "choose the model of --model-fit or --controller"},
+      {"tune alpha --algorithm cobyla --csv {out}", 2, "--algorithm goes with --optimize"},
+      {"tune alpha --t-from 1 --csv {out}", 2, "--t-from and --t-to bound T for --optimize --with-lookahead"},
+      {"tune alpha --optimize --points 5 --write {out}", 2, "--points and --linear shape a sweep's grid"},
+      // one spelling per concept: a vehicle parameter is --vehicle-set everywhere
+      {"model eval --set mass=2", 2, "--set"},
       // the right source named
       {"simulate --vehicle quadrotor --plant-set mass=-1 --log {out}", 2, "--plant-set: key 'mass'"},
       {"simulate --vehicle-set bogus=1 --log {out}", 2, "--vehicle-set: key 'bogus'"},
@@ -83,8 +129,8 @@ TEST(Contract, EveryBadInputExitsWithItsCodeAndOneCleanErrorLine) {
   for (const auto& c : cases) {
     const std::string out = scratch_path("contract_out.csv");
     fs::remove(out);
-    const std::string before = slurp(in);
-    const std::string args = expand(c.args, out, in);
+    const std::string before = slurp(in), log_before = slurp(log);
+    const std::string args = expand(c.args, out, in, log);
     const auto r = nrtrack(args);
     EXPECT_EQ(r.code, c.code) << args << "\n" << r.err;
     EXPECT_EQ(error_lines(r.err), 1u) << args << "\n" << r.err;
@@ -92,6 +138,7 @@ TEST(Contract, EveryBadInputExitsWithItsCodeAndOneCleanErrorLine) {
     EXPECT_FALSE(has_control_bytes(r.err)) << args;
     EXPECT_FALSE(fs::exists(out)) << args << ": an output appeared";
     EXPECT_EQ(slurp(in), before) << args << ": the input changed";
+    EXPECT_EQ(slurp(log), log_before) << args << ": the log changed";
   }
 }
 
@@ -166,6 +213,81 @@ TEST(Contract, ALogRecordsItsOptionsAndRerunRepeatsItByteForByte) {
   ASSERT_EQ(nrtrack("simulate --rerun " + a + " --seed 10 --log " + b).code, 0);
   EXPECT_NE(slurp(b), log);
   EXPECT_NE(slurp(b).find("# option.seed: [\"10\"]"), std::string::npos);
+}
+
+}  // namespace
+
+namespace {
+
+// The JSON summary without the measured compute block (this machine's timing).
+std::string without_compute(const std::string& json) {
+  const auto b = json.find("\"compute\":");
+  const auto e = json.find("\"platform\":");
+  return b == std::string::npos || e == std::string::npos ? json : json.substr(0, b) + json.substr(e);
+}
+
+TEST(Contract, TimesTakeAUnitAndABareNumberKeepsItsDocumentedUnit) {
+  // --plant-step and --input-delay are ms bare, --duration and --gust-tau s: every spelling of the
+  // same times flies the same run.
+  const std::string base = "simulate --vehicle quadrotor -t helix --gust 0.05 --seed 4 --latency 0 --json ";
+  const auto bare = nrtrack(base + "--duration 3 --plant-step 0.5 --input-delay 20 --gust-tau 2");
+  ASSERT_EQ(bare.code, 0) << bare.err;
+  EXPECT_NE(bare.out.find("\"duration_s\":3,"), std::string::npos) << bare.out;
+  for (const char* spelled :
+       {"--duration 3s --plant-step 0.5ms --input-delay 20ms --gust-tau 2s",
+        "--duration 3000ms --plant-step 500us --input-delay 0.02s --gust-tau 2000ms",
+        "--duration '3 s' --plant-step '0.5 ms' --input-delay '20 ms' --gust-tau '2 s'",
+        "--duration 3000000us --plant-step 0.0005s --input-delay 20000\xC2\xB5s --gust-tau 2.0s"}) {
+    const auto r = nrtrack(base + spelled);
+    ASSERT_EQ(r.code, 0) << spelled << "\n" << r.err;
+    EXPECT_EQ(without_compute(r.out), without_compute(bare.out)) << spelled;
+  }
+  // A fixed latency too: "2.4" is ms, as are "2400us" and "0.0024s".
+  const std::string fixed = "simulate --vehicle quadrotor -t helix --duration 2 --json ";
+  const auto ms = nrtrack(fixed + "--latency 2.4");
+  for (const char* spelled : {"--latency 2.4ms", "--latency 2400us", "--latency 0.0024s"}) {
+    const auto r = nrtrack(fixed + spelled);
+    ASSERT_EQ(r.code, 0) << spelled << "\n" << r.err;
+    EXPECT_EQ(r.out, ms.out) << spelled;  // the emulated compute times too
+  }
+  EXPECT_NE(ms.out.find("\"model\":\"fixed 2.4 ms, blocking\""), std::string::npos) << ms.out;
+}
+
+TEST(Contract, ALogRecordsTimesInTheOptionsUnitSoARerunIsTheSameRun) {
+  const std::string a = scratch_path("contract_units_a.csv"), b = scratch_path("contract_units_b.csv");
+  ASSERT_EQ(nrtrack("simulate --vehicle quadrotor -t helix --duration 1500ms --plant-step 500us "
+                    "--latency 0 --log " + a).code, 0);
+  const std::string log = slurp(a);
+  EXPECT_NE(log.find("# option.duration: [\"1.5\"]"), std::string::npos);    // s
+  EXPECT_NE(log.find("# option.plant-step: [\"0.5\"]"), std::string::npos);  // ms
+  ASSERT_EQ(nrtrack("simulate --rerun " + a + " --log " + b).code, 0);
+  EXPECT_EQ(slurp(b), log);
+}
+
+TEST(Contract, SuiteAndPlatformFilesTakeTheSameUnits) {
+  // A suite's keys are simulate's options, read by the same parser; a platform's *_ms keys are
+  // ms bare and take a suffix too.
+  const std::string platform = scratch_path("contract_units_platform.yaml");
+  write_text(platform, "name: units\ncompute:\n  - {model: fixed, fixed_ms: 2400 us}\n");
+  const auto p = nrtrack("simulate --vehicle quadrotor --duration 2 --platform " + platform + " --json");
+  ASSERT_EQ(p.code, 0) << p.err;
+  EXPECT_NE(p.out.find("\"model\":\"fixed 2.4 ms, blocking\""), std::string::npos) << p.out;
+  write_text(platform, "name: units\ncompute:\n  - {model: fixed, fixed_ms: 2.4 parsec}\n");
+  const auto bad = nrtrack("simulate --vehicle quadrotor --duration 2 --platform " + platform);
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.err.find(platform + ":3: key 'fixed_ms': unknown unit 'parsec'"), std::string::npos) << bad.err;
+
+  const std::string suite = scratch_path("contract_units_suite.yaml");
+  write_text(suite, "name: units\ndefaults: {vehicle: quadrotor, duration: 1500 ms, plant-step: 0.5}\n"
+                    "runs:\n  - {controllers: [nr], trajectories: [helix]}\n");
+  const auto sr = nrtrack("simulate --suite " + suite + " --json");
+  ASSERT_EQ(sr.code, 0) << sr.err;
+  EXPECT_NE(sr.out.find("\"duration_s\":1.5"), std::string::npos) << sr.out;
+  write_text(suite, "name: units\ndefaults: {vehicle: quadrotor, duration: 1.5 fortnights}\n"
+                    "runs:\n  - {controllers: [nr], trajectories: [helix]}\n");
+  const auto sb = nrtrack("simulate --suite " + suite);
+  EXPECT_EQ(sb.code, 2);
+  EXPECT_NE(sb.err.find("key 'duration': unknown unit 'fortnights'"), std::string::npos) << sb.err;
 }
 
 }  // namespace
