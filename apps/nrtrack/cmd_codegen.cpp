@@ -96,7 +96,7 @@ void add_controller(const plugins::Registry& registry, const CodegenOptions& o,
                   setup.controller.name() + "'");
   codegen::NrSettings settings;
   try {
-    settings = codegen::nr_settings(setup.params, vehicle.vehicle.info(), rest_x, rest_u);
+    settings = codegen::nr_settings(setup.params, vehicle.vehicle.model(), rest_x, rest_u);
   } catch (const codegen::CodegenError& e) {
     if (!e.key.empty()) throw Failure(setup.params.origin(e.key) + ": " + e.what());
     throw Failure(e.what());

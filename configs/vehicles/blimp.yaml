@@ -1,5 +1,6 @@
 # The miniature blimp of the paper (docs/models.md#blimp-parameters). Every key is optional; these are the
-# plugin's defaults, written out so they are easy to change.
+# plugin's defaults (BlimpParams in plugins/blimp/blimp_model.hpp), written out so they are easy
+# to change; tests/vehicles fails if this copy and the plugin disagree.
 plugin: blimp
 m_rb: 0.1249                 # kg, rigid-body mass
 i_rb: 0.005821               # kg m^2, inertia about the CG (x = y = z)

@@ -1,4 +1,6 @@
-# Quadrotor in simulation: the Gazebo-Classic iris mass the paper's NR used in SITL.
+# Quadrotor in simulation: the Gazebo-Classic iris mass the paper's NR used in SITL. These are the
+# plugin's defaults (QuadrotorParams, plugins/quadrotor/quadrotor_model.hpp) written out;
+# tests/vehicles fails if this copy and the plugin disagree.
 plugin: quadrotor
 mass: 1.5      # kg
 g: 9.806       # m/s^2

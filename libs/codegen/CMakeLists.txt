@@ -33,5 +33,7 @@ target_include_directories(nrtrack_codegen PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/s
 target_include_directories(nrtrack_codegen PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(nrtrack_codegen PUBLIC nrtrack_sdk nrtrack_config)
+# nrtrack_nr_config (plugins/nr): the nr plugin's own config reader and resolve(), so the generated
+# controller is configured by the code the plugin runs, not by a second copy here.
+target_link_libraries(nrtrack_codegen PUBLIC nrtrack_sdk nrtrack_config PRIVATE nrtrack_nr_config)
 target_compile_features(nrtrack_codegen PUBLIC cxx_std_20)

@@ -1,25 +1,14 @@
 // fbl_config.cpp — typed view of the fbl parameters, plus the checks the schema cannot express.
 #include "fbl_config.hpp"
 
+#include "fbl_schema.hpp"
+
 #include <cstdio>
 
 namespace nrtrack::fbl {
 
 FblConfig read_config(const sdk::Params& p) {
-  FblConfig c;
-  c.rate_hz = p.real("rate_hz");
-  c.k1 = p.array<kOutputs>("k1");
-  c.k2 = p.array<kOutputs>("k2");
-  c.feedforward = p.flag("feedforward");
-  c.cbf = p.flag("cbf");
-  c.roll_limit = p.real("roll_limit_rad");
-  c.pitch_limit = p.real("pitch_limit_rad");
-  c.cbf_gamma = p.real("cbf_gamma");
-  c.input_box = p.flag("input_box");
-  c.input_lower = p.array<kOutputs>("input_lower");
-  c.input_upper = p.array<kOutputs>("input_upper");
-  c.slack_weight = p.real("slack_weight");
-  c.paper_roll_cbf = p.flag("paper_roll_cbf");
+  FblConfig c = schema::kTable.read(p);
   check_config(c);
   return c;
 }

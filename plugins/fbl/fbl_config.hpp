@@ -10,6 +10,8 @@ namespace nrtrack::fbl {
 
 inline constexpr int kOutputs = 4;  // sigma = [x, y, z, psi]; also the input count (B is square)
 
+// The member initializers are the parameters' only defaults (the schema, fbl_schema.hpp, takes
+// them from FblConfig{}): the paper's CtrlCBF values except `feedforward`.
 struct FblConfig {
   double rate_hz = 40.0;
   std::array<double, kOutputs> k1{0.32, 0.32, 5.0, 0.3};
@@ -26,7 +28,7 @@ struct FblConfig {
   bool paper_roll_cbf = false;
 };
 
-// Reads every key of kFblParams; throws sdk::ParamError naming the key when a combination is
+// Reads every key of kFblParams (through the table); throws sdk::ParamError naming the key when a combination is
 // invalid (an empty input box).
 FblConfig read_config(const sdk::Params& params);
 

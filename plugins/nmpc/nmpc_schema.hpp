@@ -9,9 +9,9 @@
 namespace nrtrack::nmpc {
 
 inline constexpr int kSchemaSize = 25;
-// The schema as the host sees it (`nrtrack plugins --params nmpc`). A complete array type so
-// NRTRACK_CONTROLLER_PLUGIN can count it.
-extern const nrtrack_param_spec kSchema[kSchemaSize];
+// The schema as the host sees it (`nrtrack plugins --params nmpc`), from the parameter table in
+// nmpc_schema.cpp. A complete array type so NRTRACK_CONTROLLER_PLUGIN can count it.
+extern const nrtrack_param_spec (&kSchema)[kSchemaSize];
 
 // Reads and checks the validated values against the vehicle (vector lengths, bound order, state
 // indices); throws sdk::ParamError naming the key. One-value vectors are broadcast.

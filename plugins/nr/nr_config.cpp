@@ -1,6 +1,8 @@
 // nr_config.cpp — see nr_config.hpp.
 #include "nr_config.hpp"
 
+#include "nr_schema.hpp"
+
 #include <cmath>
 #include <string>
 
@@ -35,33 +37,7 @@ double midpoint(double lo, double hi) {
 
 }  // namespace
 
-NrConfig config_from_params(const sdk::Params& p) {
-  NrConfig c;
-  c.rate_hz = p.real("rate_hz");
-  c.lookahead_s = p.real("lookahead_s");
-  c.predictor = p.choice("predictor") == 0 ? Integrator::kEuler : Integrator::kRk4;
-  c.predictor_step_s = p.real("predictor_step_s");
-  c.alpha = p.vector("alpha");
-  c.alpha_matrix = p.vector("alpha_matrix");
-  c.alpha_on = p.choice("alpha_on") == 0 ? AlphaOn::kOutputs : AlphaOn::kInputs;
-  c.rate_term = p.flag("rate_term");
-  c.rate_term_method = static_cast<RateTermMethod>(p.choice("rate_term_method"));
-  c.jacobian = p.choice("jacobian") == 0 ? JacobianMethod::kExact
-                                         : JacobianMethod::kFiniteDifference;
-  c.fd_step = p.real("fd_step");
-  c.singular_threshold = p.real("singular_threshold");
-  c.pinv_damping = p.real("pinv_damping");
-  c.jacobian_regularization = p.real("jacobian_regularization");
-  c.cbf = p.flag("cbf");
-  c.cbf_lower = p.vector("cbf_lower");
-  c.cbf_upper = p.vector("cbf_upper");
-  c.cbf_gamma = p.vector("cbf_gamma");
-  c.cbf_switch = p.vector("cbf_switch");
-  c.cbf_both_bounds = p.flag("cbf_both_bounds");
-  c.initial_input = p.vector("initial_input");
-  c.paper_lookahead_truncation = p.flag("paper_lookahead_truncation");
-  return c;
-}
+NrConfig config_from_params(const sdk::Params& p) { return schema::kTable.read(p); }
 
 NrSetup resolve(const NrConfig& c, const sdk::Vehicle& vehicle) {
   const int nx = vehicle.nx(), nu = vehicle.nu(), ny = vehicle.ny();

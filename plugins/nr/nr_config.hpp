@@ -17,7 +17,8 @@ enum class JacobianMethod { kExact, kFiniteDifference };
 // whose O(h) error would otherwise make the end-state value differ visibly (docs/nr.md).
 enum class RateTermMethod { kAuto, kEndState, kSensitivity };
 
-// Field defaults equal the schema's (nr_schema.hpp); a test keeps them in step.
+// The member initializers are the parameters' only defaults: the schema (nr_schema.hpp) takes
+// its defaults from NrConfig{}.
 struct NrConfig {
   double rate_hz = 100.0;
   double lookahead_s = 0.8;
@@ -42,7 +43,7 @@ struct NrConfig {
   bool paper_lookahead_truncation = false;
 };
 
-// Reads the validated values the host passes to create().
+// Reads the validated values the host passes to create() (through the table in nr_schema.hpp).
 NrConfig config_from_params(const sdk::Params& params);
 
 // The configuration checked against one vehicle, per channel.

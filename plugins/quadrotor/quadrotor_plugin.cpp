@@ -2,6 +2,7 @@
 #include "quadrotor_model.hpp"
 
 #include <nrtrack/sdk/input_limits.hpp>
+#include <nrtrack/sdk/param_table.hpp>
 #include <nrtrack/sdk/vehicle.hpp>
 
 namespace {
@@ -9,23 +10,28 @@ namespace {
 using nrtrack::vehicles::QuadrotorModel;
 using nrtrack::vehicles::QuadrotorParams;
 
-const double kMass[] = {1.5};
-const double kG[] = {9.806};
 // Thrust 0..27 N (the thrust that PX4's normalised command maps to, as both paper controllers
 // use it) and the body rates PX4 accepts by default (MC_ROLLRATE_MAX, MC_PITCHRATE_MAX 220 deg/s,
 // MC_YAWRATE_MAX 200 deg/s).
 const double kInputLower[] = {0.0, -3.8397, -3.8397, -3.4907};
 const double kInputUpper[] = {27.0, 3.8397, 3.8397, 3.4907};
 
-const nrtrack_param_spec kParams[] = {
-    {"mass", NRTRACK_PARAM_REAL, 1, kMass, 1, 1e-3, 1e3, nullptr, "kg",
-     "vehicle mass (1.5 SITL iris, 1.75 Holybro X500 V2)"},
-    {"g", NRTRACK_PARAM_REAL, 1, kG, 1, 0.0, 100.0, nullptr, "m/s^2", "gravity"},
-    {"input_lower", NRTRACK_PARAM_REAL, 4, kInputLower, 4, -1e4, 1e4, nullptr, "N, rad/s",
-     "actuator limits [thrust p q r]: the simulated quadrotor saturates every command here"},
-    {"input_upper", NRTRACK_PARAM_REAL, 4, kInputUpper, 4, -1e4, 1e4, nullptr, "N, rad/s",
-     "actuator limits [thrust p q r]: the simulated quadrotor saturates every command here"},
-};
+// Each key bound to its QuadrotorParams member; the defaults are its initializers
+// (quadrotor_model.hpp), their only copy. configs/vehicles/quadrotor.yaml writes them out and
+// tests/vehicles checks that it agrees. input_lower and input_upper are read by sdk::InputLimits.
+// clang-format off
+const nrtrack::sdk::ParamTable kParams{{
+    nrtrack::sdk::field(&QuadrotorParams::mass, "mass", 1e-3, 1e3, "kg",
+                        "vehicle mass (1.5 SITL iris, 1.75 Holybro X500 V2)"),
+    nrtrack::sdk::field(&QuadrotorParams::g, "g", 0.0, 100.0, "m/s^2", "gravity"),
+    nrtrack::sdk::unbound<QuadrotorParams>(
+        {"input_lower", NRTRACK_PARAM_REAL, 4, kInputLower, 4, -1e4, 1e4, nullptr, "N, rad/s",
+         "actuator limits [thrust p q r]: the simulated quadrotor saturates every command here"}),
+    nrtrack::sdk::unbound<QuadrotorParams>(
+        {"input_upper", NRTRACK_PARAM_REAL, 4, kInputUpper, 4, -1e4, 1e4, nullptr, "N, rad/s",
+         "actuator limits [thrust p q r]: the simulated quadrotor saturates every command here"}),
+}};
+// clang-format on
 
 const char* const kStateNames[] = {"px", "py", "pz", "vx", "vy", "vz", "phi", "theta", "psi"};
 const char* const kStateUnits[] = {"m", "m", "m", "m/s", "m/s", "m/s", "rad", "rad", "rad"};
@@ -42,7 +48,7 @@ const nrtrack_vehicle_info kInfo = {9,           4,           4,           kStat
 
 struct QuadrotorPlugin : QuadrotorModel, nrtrack::sdk::InputLimits<4> {
   explicit QuadrotorPlugin(const nrtrack::sdk::Params& p)
-      : QuadrotorModel(QuadrotorParams{p.real("mass"), p.real("g")}), InputLimits(p) {}
+      : QuadrotorModel(kParams.read(p)), InputLimits(p) {}
 };
 
 }  // namespace
@@ -50,4 +56,4 @@ struct QuadrotorPlugin : QuadrotorModel, nrtrack::sdk::InputLimits<4> {
 NRTRACK_VEHICLE_PLUGIN(QuadrotorPlugin, "quadrotor", "1.0.0",
                        "quadrotor, 9 states [p v Theta], inputs [thrust p q r] "
                        "(body-rate kinematics W(phi, theta))",
-                       kInfo, kParams)
+                       kInfo, kParams.specs())

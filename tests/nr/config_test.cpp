@@ -10,6 +10,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
+#include <stdexcept>
+
 namespace nrtrack::nr {
 namespace {
 
@@ -32,9 +35,7 @@ const nrtrack_plugin& plugin_descriptor() {
                                 nullptr,
                                 nullptr,
                                 "*",
-                                Adapter::vtable(),
-                                nullptr,
-                                0};
+                                Adapter::vtable()};
   return p;
 }
 
@@ -42,33 +43,75 @@ NrConfig from_values(SchemaValues& v) {
   return config_from_params(sdk::Params(schema::kParams, schema::kParamCount, v.values()));
 }
 
+// Key by key through the parameter table, so a new key is compared without being listed here.
 void expect_same(const NrConfig& a, const NrConfig& b) {
-  EXPECT_EQ(a.rate_hz, b.rate_hz);
-  EXPECT_EQ(a.lookahead_s, b.lookahead_s);
-  EXPECT_EQ(a.predictor, b.predictor);
-  EXPECT_EQ(a.predictor_step_s, b.predictor_step_s);
-  EXPECT_EQ(a.alpha, b.alpha);
-  EXPECT_EQ(a.alpha_on, b.alpha_on);
-  EXPECT_EQ(a.rate_term, b.rate_term);
-  EXPECT_EQ(a.rate_term_method, b.rate_term_method);
-  EXPECT_EQ(a.jacobian, b.jacobian);
-  EXPECT_EQ(a.fd_step, b.fd_step);
-  EXPECT_EQ(a.singular_threshold, b.singular_threshold);
-  EXPECT_EQ(a.pinv_damping, b.pinv_damping);
-  EXPECT_EQ(a.jacobian_regularization, b.jacobian_regularization);
-  EXPECT_EQ(a.cbf, b.cbf);
-  EXPECT_EQ(a.cbf_lower, b.cbf_lower);
-  EXPECT_EQ(a.cbf_upper, b.cbf_upper);
-  EXPECT_EQ(a.cbf_gamma, b.cbf_gamma);
-  EXPECT_EQ(a.cbf_switch, b.cbf_switch);
-  EXPECT_EQ(a.cbf_both_bounds, b.cbf_both_bounds);
-  EXPECT_EQ(a.initial_input, b.initial_input);
-  EXPECT_EQ(a.paper_lookahead_truncation, b.paper_lookahead_truncation);
+  for (int i = 0; i < schema::kParamCount; ++i)
+    EXPECT_EQ(schema::kTable.values(i, a), schema::kTable.values(i, b)) << schema::kParams[i].key;
 }
 
-TEST(NrConfig, StructDefaultsEqualSchemaDefaults) {
+// The values a host would hand create() for `c`, as the table writes them.
+SchemaValues values_of(const NrConfig& c) {
+  SchemaValues v;
+  for (int i = 0; i < schema::kParamCount; ++i)
+    v.set(schema::kParams[i].key, schema::kTable.values(i, c));
+  return v;
+}
+
+TEST(NrConfig, SchemaDefaultsReadBackAsTheStructDefaults) {
   SchemaValues v;
   expect_same(from_values(v), NrConfig{});
+}
+
+// Every key written and read back with values that differ from the defaults, choices by name.
+TEST(NrConfig, EveryKeyReadsBackItsMember) {
+  NrConfig c = testing::blimp_original_simulator_config();
+  c.predictor = Integrator::kEuler;
+  c.alpha_matrix = {1, 2, 3, 4};
+  c.alpha_on = AlphaOn::kInputs;
+  c.jacobian = JacobianMethod::kFiniteDifference;
+  c.fd_step = 2e-5;
+  c.singular_threshold = 3e-6;
+  c.pinv_damping = 4e-6;
+  c.cbf = false;
+  c.cbf_switch = {0.1, 0.2, 0.3, 0.4};
+  c.cbf_both_bounds = true;
+  SchemaValues v = values_of(c);
+  const NrConfig read = from_values(v);
+  expect_same(read, c);
+  EXPECT_EQ(read.predictor, Integrator::kEuler);
+  EXPECT_EQ(read.rate_term_method, RateTermMethod::kSensitivity);
+  EXPECT_EQ(read.jacobian, JacobianMethod::kFiniteDifference);
+  EXPECT_EQ(read.alpha_on, AlphaOn::kInputs);
+  EXPECT_EQ(read.initial_input, c.initial_input);
+}
+
+const nrtrack_param_spec& spec(const char* key) {
+  for (const auto& s : schema::kParams)
+    if (std::strcmp(s.key, key) == 0) return s;
+  throw std::invalid_argument(key);
+}
+
+// What the table publishes for each kind of member: choices from the names with the default's
+// index, flags 0..1, any-length vectors with their default values.
+TEST(NrConfig, SchemaEntriesFollowTheMembers) {
+  const nrtrack_param_spec& predictor = spec("predictor");
+  EXPECT_EQ(predictor.type, NRTRACK_PARAM_CHOICE);
+  EXPECT_STREQ(predictor.choices, "euler|rk4");
+  EXPECT_EQ(predictor.max, 1.0);
+  ASSERT_EQ(predictor.default_count, 1);
+  EXPECT_EQ(predictor.defaults[0], 1.0);  // rk4
+  EXPECT_STREQ(spec("rate_term_method").choices, "auto|end_state|sensitivity");
+  EXPECT_EQ(spec("rate_term_method").max, 2.0);
+  EXPECT_EQ(spec("cbf").type, NRTRACK_PARAM_BOOL);
+  EXPECT_EQ(spec("cbf").defaults[0], 1.0);
+  EXPECT_EQ(spec("cbf_gamma").count, 0);
+  ASSERT_EQ(spec("cbf_gamma").default_count, 1);
+  EXPECT_EQ(spec("cbf_gamma").defaults[0], 1.0);
+  EXPECT_EQ(spec("alpha").default_count, 0);
+  EXPECT_NE(spec("alpha").defaults, nullptr);
+  EXPECT_STREQ(spec("rate_hz").unit, "Hz");
+  EXPECT_EQ(spec("rate_hz").min, 1e-3);
+  EXPECT_EQ(spec("rate_hz").defaults[0], 100.0);
 }
 
 TEST(NrConfig, SchemaKeysHaveUnitsAndHelp) {
@@ -81,8 +124,8 @@ TEST(NrConfig, SchemaKeysHaveUnitsAndHelp) {
 
 NrConfig load_config_file(const std::string& name) {
   config::ParamSet set(plugin_descriptor());
-  const auto file = config::ConfigFile::load(std::string(NRTRACK_CONFIG_DIR) +
-                                             "/controllers/" + name);
+  const auto file = config::ConfigFile::load(std::string(NRTRACK_SOURCE_DIR) +
+                                             "/configs/controllers/" + name);
   EXPECT_EQ(file.plugin(), "nr");
   set.apply(file);
   return config_from_params(

@@ -3,10 +3,10 @@
 //
 // The values come from the same validated ParamSet the nr plugin is created from (so a bad
 // config is reported by the plugin, with file and line, before anything is generated) and are
-// resolved the way the plugin resolves them (docs/nr.md): gains broadcast to every channel,
-// round(T/h) predictor steps, rate_term_method auto = end_state with RK4 and sensitivity with
-// Euler, barrier switch at the bounds' midpoint by default, the
-// reference lead shortened to a whole number of periods with paper_lookahead_truncation.
+// resolved by the plugin's own code (plugins/nr/nr_config.hpp, docs/nr.md): gains broadcast to
+// every channel, round(T/h) predictor steps, rate_term_method auto = end_state with RK4 and
+// sensitivity with Euler, barrier switch at the bounds' midpoint by default, the reference lead
+// shortened to a whole number of periods with paper_lookahead_truncation.
 #pragma once
 
 #include <nrtrack/abi.h>
@@ -63,8 +63,9 @@ struct NrSettings {
   int tangents() const { return nu + (rate_term && rate_by_sensitivity ? 1 : 0); }
 };
 
-// Throws CodegenError (with the key) for values the plugin itself would refuse.
-NrSettings nr_settings(const config::ParamSet& params, const nrtrack_vehicle_info& vehicle,
+// Throws CodegenError (with the key) for values the plugin itself refuses, and for what the C
+// controller does not implement (alpha_matrix).
+NrSettings nr_settings(const config::ParamSet& params, const nrtrack_vehicle_model& vehicle,
                        std::vector<double> rest_state, std::vector<double> rest_input);
 
 }  // namespace nrtrack::codegen

@@ -11,6 +11,7 @@
 #include <array>
 #include <cstdio>
 #include <cstring>
+#include <initializer_list>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -23,14 +24,23 @@ struct ParamError : std::runtime_error {
   std::string key;
 };
 
+// One name of a CHOICE parameter and the enum value it stands for (Params::choice_as).
+template <class E>
+struct Choice {
+  const char* name;
+  E value;
+};
+
 class Params {
  public:
   Params(const nrtrack_param_spec* specs, int count, const nrtrack_param_value* values)
       : specs_(specs), count_(count), values_(values) {}
 
-  const nrtrack_param_value& raw(const char* key) const {
+  const nrtrack_param_spec& spec(const char* key) const { return specs_[index(key)]; }
+  const nrtrack_param_value& raw(const char* key) const { return values_[index(key)]; }
+  int index(const char* key) const {
     for (int i = 0; i < count_; ++i)
-      if (std::strcmp(specs_[i].key, key) == 0) return values_[i];
+      if (std::strcmp(specs_[i].key, key) == 0) return i;
     throw ParamError(key, std::string("no parameter '") + key + "' in the plugin's schema");
   }
   int size(const char* key) const { return raw(key).count; }
@@ -38,6 +48,39 @@ class Params {
   int integer(const char* key) const { return static_cast<int>(at(key, 0)); }
   bool flag(const char* key) const { return at(key, 0) != 0.0; }
   int choice(const char* key) const { return static_cast<int>(at(key, 0)); }
+
+  // A CHOICE read by name into an enum, so the meaning never depends on the order of the
+  // schema's choices: p.choice_as<Mode>("mode", {{"fast", Mode::kFast}, {"slow", Mode::kSlow}}).
+  // Every schema choice must have exactly one value here and every name here must be a schema
+  // choice, whatever the config chose; otherwise ParamError (a programming error, loud on the
+  // first create()).
+  template <class E>
+  E choice_as(const char* key, std::initializer_list<Choice<E>> names) const {
+    return choice_as<E>(key, names.begin(), names.size());
+  }
+  template <class E>
+  E choice_as(const char* key, const Choice<E>* names, std::size_t count) const {
+    const char* choices = spec(key).choices ? spec(key).choices : "";
+    const int chosen = choice(key);
+    const E* value = nullptr;
+    std::size_t position = 0;
+    for (const char* name = choices;; ++position) {
+      const char* bar = std::strchr(name, '|');
+      const std::string item(name, bar ? static_cast<std::size_t>(bar - name) : std::strlen(name));
+      const Choice<E>* hit = nullptr;
+      for (std::size_t i = 0; i < count; ++i)
+        if (item == names[i].name) hit = &names[i];
+      if (!hit) throw ParamError(key, "choice '" + item + "' has no value in the plugin's code");
+      if (static_cast<int>(position) == chosen) value = &hit->value;
+      if (!bar) break;
+      name = bar + 1;
+    }
+    if (position + 1 != count)
+      throw ParamError(key, "the plugin's code names " + std::to_string(count) +
+                                " choices, the schema " + std::to_string(position + 1));
+    if (!value) throw ParamError(key, "choice index " + std::to_string(chosen) + " out of range");
+    return *value;
+  }
 
   template <int N>
   std::array<double, N> array(const char* key) const {
