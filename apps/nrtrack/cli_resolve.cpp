@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <functional>
 #include <sstream>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -37,9 +38,26 @@ bool looks_like_file(const std::string& spec) {
   return spec.find('/') != std::string::npos || spec.ends_with(".yaml") || spec.ends_with(".yml");
 }
 
-// A plugin error that names a parameter becomes "file:line: key 'k': message".
-[[noreturn]] void rethrow_with_origin(const plugins::PluginError& e, const config::ParamSet& p) {
-  if (!e.key.empty()) throw Failure(p.origin(e.key) + ": key '" + e.key + "': " + e.what());
+// A plugin's refusal, blamed on what the user wrote: "file:line: key 'k': message" when the
+// key's value is at fault; the overrides (--set ...) when the config without them is accepted,
+// since one override can make another key's value invalid (input_lower above a file's
+// input_upper). `accepted_without_sets` re-creates the plugin from the config alone; `path` is
+// the config's (or empty).
+[[noreturn]] void rethrow_with_origin(const plugins::PluginError& e, const config::ParamSet& p,
+                                      const std::string& path,
+                                      const std::vector<std::string>& sets, const std::string& sets_option,
+                                      const std::function<bool()>& accepted_without_sets) {
+  const std::string origin = e.key.empty() ? "" : p.origin(e.key);
+  if (!sets.empty() && origin != sets_option && accepted_without_sets()) {
+    std::string given;
+    for (const auto& s : sets) given += (given.empty() ? "" : " ") + sets_option + " " + s;
+    throw Failure(given + ": " + e.what() +
+                  (origin.empty() ? "" : " (with key '" + e.key + "' from " + origin + ")"));
+  }
+  if (origin == "default")
+    throw Failure((path.empty() ? "" : path + ": ") + "key '" + e.key + "' is not set (the plugin's "
+                  "default applies): " + e.what());
+  if (!origin.empty()) throw Failure(origin + ": key '" + e.key + "': " + e.what());
   throw Failure(e.what());
 }
 
@@ -55,9 +73,16 @@ config::ParamSet configured(const nrtrack_plugin& plugin, const std::optional<co
   return params;
 }
 
+// A config file the user named: a folder or a file without a single key is said so, about that
+// file (an empty --config would otherwise run on the plugin's defaults as if it were one).
 std::optional<config::ConfigFile> load_config(const std::string& path) {
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw Failure(path + ": is a folder, not a config file");
   try {
-    return config::ConfigFile::load(path);
+    auto file = config::ConfigFile::load(path);
+    if (file.entries().empty())
+      throw Failure(path + ": has no keys (an empty config file; give 'plugin: <name>' and its parameters)");
+    return file;
   } catch (const config::ConfigError& e) {
     throw Failure(e.what());
   }
@@ -72,6 +97,10 @@ VehicleSetup make_vehicle(const plugins::Registry& registry, const std::string& 
     path = spec;
   } else if (auto found = config::find_config(NRTRACK_KIND_VEHICLE, spec)) {
     path = *found;
+  } else if (std::error_code ec; fs::exists(spec, ec)) {
+    // Not an installed name: a file or folder of that name in this folder, unless a plugin is.
+    const auto plugins = registry.names(NRTRACK_KIND_VEHICLE);
+    if (std::find(plugins.begin(), plugins.end(), spec) == plugins.end()) path = spec;
   }
   std::optional<config::ConfigFile> file;
   if (!path.empty()) {
@@ -95,7 +124,14 @@ VehicleSetup make_vehicle(const plugins::Registry& registry, const std::string& 
     spdlog::debug("vehicle '{}' from {}", plugin_name, path.empty() ? "plugin defaults" : path);
     return VehicleSetup{spec, path, std::move(params), std::move(v), plugin};
   } catch (const plugins::PluginError& e) {
-    rethrow_with_origin(e, params);
+    rethrow_with_origin(e, params, path, sets, sets_option, [&] {
+      try {
+        plugins::Vehicle alone(*plugin, configured(*plugin->desc, file, {}, sets_option).values());
+        return true;
+      } catch (const plugins::PluginError&) {
+        return false;
+      }
+    });
   }
 }
 
@@ -104,12 +140,14 @@ ControllerSetup make_controller(const plugins::Registry& registry, const std::st
                                 const std::vector<std::string>& sets, const VehicleSetup& model) {
   std::string path = config_path;
   if (!path.empty() && !looks_like_file(path)) {
-    // A bare name is an installed config: --config nr-blimp-hardware.
+    // A bare name is an installed config (--config nr-blimp-hardware); else a file or folder of
+    // that name is meant.
     const auto found = config::find_config(NRTRACK_KIND_CONTROLLER, path, "");
-    if (!found)
+    std::error_code ec;
+    if (!found && !fs::exists(path, ec))
       throw Failure("--config '" + path + "': no installed controller config of that name "
                     "(configs/controllers/) and not a YAML file");
-    path = *found;
+    if (found) path = *found;
   }
   std::optional<config::ConfigFile> file;
   std::string plugin_name = name;
@@ -160,7 +198,14 @@ ControllerSetup make_controller(const plugins::Registry& registry, const std::st
     spdlog::debug("controller '{}' from {}", plugin_name, path.empty() ? "plugin defaults" : path);
     return ControllerSetup{path, std::move(params), std::move(c)};
   } catch (const plugins::PluginError& e) {
-    rethrow_with_origin(e, params);
+    rethrow_with_origin(e, params, path, sets, "--set", [&] {
+      try {
+        plugins::Controller alone(*plugin, configured(*plugin->desc, file, {}, "--set").values(), model.vehicle);
+        return true;
+      } catch (const plugins::PluginError&) {
+        return false;
+      }
+    });
   }
 }
 

@@ -14,10 +14,13 @@ namespace fs = std::filesystem;
 
 struct BadInput {
   const char* args;     // after the binary; {out} is the output path, {in} the input file,
-                        // {log} a flight log (a copy of one of data/)
+                        // {log} a flight log (a copy of one of data/), {empty} an empty file,
+                        // {dir} a folder, {cfg} an nr config without alpha
   int code;
-  const char* message;  // part of the error line
+  const char* message;  // part of the error line (placeholders expanded)
 };
+
+using Placeholders = std::vector<std::pair<std::string, std::string>>;
 
 size_t error_lines(const std::string& err) {
   size_t n = 0;
@@ -31,8 +34,8 @@ bool has_control_bytes(const std::string& s) {
   return false;
 }
 
-std::string expand(std::string s, const std::string& out, const std::string& in, const std::string& log) {
-  for (auto [key, value] : {std::pair<std::string, std::string>{"{out}", out}, {"{in}", in}, {"{log}", log}})
+std::string expand(std::string s, const Placeholders& values) {
+  for (const auto& [key, value] : values)
     for (size_t p; (p = s.find(key)) != std::string::npos;) s.replace(p, key.size(), value);
   return s;
 }
@@ -42,6 +45,11 @@ TEST(Contract, EveryBadInputExitsWithItsCodeAndOneCleanErrorLine) {
   write_text(in, "t,x,y,z,yaw\n0,0,0,-1,0\n5,1,0,-1,0\n");
   const std::string log = scratch_path("contract_in.log");
   write_text(log, slurp(std::string(NRTRACK_TEST_DATA_DIR) + "/blimp/official_NR_CH.log"));
+  const std::string empty = scratch_path("contract_empty.yaml"), dir = scratch_path("contract_dir");
+  const std::string cfg = scratch_path("contract_no_alpha.yaml");
+  write_text(empty, "");
+  write_text(cfg, "plugin: nr\nrate_hz: 25\n");
+  fs::create_directories(dir);
   const std::vector<BadInput> cases = {
       // parse errors: exit 2, never CLI11's own codes
       {"simulate --speed abc", 2, "--speed"},
@@ -120,7 +128,24 @@ TEST(Contract, EveryBadInputExitsWithItsCodeAndOneCleanErrorLine) {
       {"tune alpha --optimize --points 5 --write {out}", 2, "--points and --linear shape a sweep's grid"},
       // one spelling per concept: a vehicle parameter is --vehicle-set everywhere
       {"model eval --set mass=2", 2, "--set"},
-      // the right source named
+      // the right source named: the file the user gave, the override the user typed
+      {"simulate --config {empty} --log {out}", 2, "{empty}: has no keys"},
+      {"simulate --controller nmpc --config {empty} --log {out}", 2, "{empty}: has no keys"},
+      {"simulate --config {dir} --log {out}", 2, "{dir}: is a folder, not a config file"},
+      {"simulate --vehicle {dir} --log {out}", 2, "{dir}: is a folder, not a config file"},
+      {"simulate --vehicle {empty} --log {out}", 2, "{empty}: has no keys"},
+      {"simulate --config {cfg} --log {out}", 2, "{cfg}: key 'alpha' is not set"},
+      {"codegen --vehicle quadrotor --config {empty} --out {out}", 2, "{empty}: has no keys"},
+      {"replay {log} --controller nr --config {dir} --commands-csv {out}", 2, "{dir}: is a folder"},
+      {"tune alpha --config {empty} --csv {out}", 2, "{empty}: has no keys"},
+      {"simulate --controller nmpc --set input_lower=1,2,3,4 --log {out}", 2,
+       "error: --set input_lower=1,2,3,4: controller 'nmpc' refused its parameters"},
+      {"simulate --vehicle-set input_upper=-5,-5,-5,-5 --log {out}", 2,
+       "error: --vehicle-set input_upper=-5,-5,-5,-5: vehicle 'blimp' refused its parameters"},
+      {"simulate --vehicle quadrotor --plant-set input_upper=-5,-5,-5,-5 --log {out}", 2,
+       "error: --plant-set input_upper=-5,-5,-5,-5: vehicle 'quadrotor'"},
+      {"model eval --vehicle quadrotor --vehicle-set input_upper=-5,-5,-5,-5", 2,
+       "error: --vehicle-set input_upper=-5,-5,-5,-5: vehicle 'quadrotor'"},
       {"simulate --vehicle quadrotor --plant-set mass=-1 --log {out}", 2, "--plant-set: key 'mass'"},
       {"simulate --vehicle-set bogus=1 --log {out}", 2, "--vehicle-set: key 'bogus'"},
       // hostile bytes are escaped
@@ -130,11 +155,13 @@ TEST(Contract, EveryBadInputExitsWithItsCodeAndOneCleanErrorLine) {
     const std::string out = scratch_path("contract_out.csv");
     fs::remove(out);
     const std::string before = slurp(in), log_before = slurp(log);
-    const std::string args = expand(c.args, out, in, log);
+    const Placeholders values{{"{out}", out}, {"{in}", in}, {"{log}", log}, {"{empty}", empty},
+                              {"{dir}", dir}, {"{cfg}", cfg}};
+    const std::string args = expand(c.args, values);
     const auto r = nrtrack(args);
     EXPECT_EQ(r.code, c.code) << args << "\n" << r.err;
     EXPECT_EQ(error_lines(r.err), 1u) << args << "\n" << r.err;
-    EXPECT_NE(r.err.find(c.message), std::string::npos) << args << "\n" << r.err;
+    EXPECT_NE(r.err.find(expand(c.message, values)), std::string::npos) << args << "\n" << r.err;
     EXPECT_FALSE(has_control_bytes(r.err)) << args;
     EXPECT_FALSE(fs::exists(out)) << args << ": an output appeared";
     EXPECT_EQ(slurp(in), before) << args << ": the input changed";
