@@ -9,6 +9,7 @@
 
 #include <nrtrack/metrics/metrics.hpp>
 #include <nrtrack/metrics/paper.hpp>
+#include <nrtrack/sdk/integrator.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -18,20 +19,6 @@ namespace nrtrack::cli::replay {
 namespace {
 
 constexpr double kMaxStep = 0.01;  // s; RK4 sub-step inside each logged interval
-
-// One classical RK4 step of the plugin model with the input held.
-void rk4(const plugins::Vehicle& v, double* x, const double* u, double h, std::vector<double>& k1,
-         std::vector<double>& k2, std::vector<double>& k3, std::vector<double>& k4, std::vector<double>& tmp) {
-  const size_t n = static_cast<size_t>(v.nx());
-  v.f(x, u, k1.data());
-  for (size_t i = 0; i < n; ++i) tmp[i] = x[i] + 0.5 * h * k1[i];
-  v.f(tmp.data(), u, k2.data());
-  for (size_t i = 0; i < n; ++i) tmp[i] = x[i] + 0.5 * h * k2[i];
-  v.f(tmp.data(), u, k3.data());
-  for (size_t i = 0; i < n; ++i) tmp[i] = x[i] + h * k3[i];
-  v.f(tmp.data(), u, k4.data());
-  for (size_t i = 0; i < n; ++i) x[i] += h / 6.0 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
-}
 
 }  // namespace
 
@@ -46,7 +33,9 @@ ModelFit fit_model(const flightlog::FlightLog& log, const plugins::Vehicle& vehi
   const auto& info = vehicle.info();
   const std::vector<size_t> target = metrics::lookahead_pairs(run.t, 0, rows, lookahead_s);
 
-  std::vector<double> x(nx), x_end(nx), u(nu), k1(nx), k2(nx), k3(nx), k4(nx), tmp(nx);
+  std::vector<double> x(nx), x_end(nx), u(nu);
+  sdk::ExplicitIntegrator<> rk4(vehicle.nx());
+  auto model = [&](int, const double* z, double* zdot) { vehicle.f(z, u.data(), zdot); };
   struct Sums {
     double sum = 0, sum2 = 0, max_abs = 0;
   } sums[4];
@@ -66,7 +55,7 @@ ModelFit fit_model(const flightlog::FlightLog& log, const plugins::Vehicle& vehi
       }
       const int steps = static_cast<int>(std::ceil(dt / kMaxStep - 1e-9));
       const double h = dt / steps;
-      for (int s = 0; s < steps; ++s) rk4(vehicle, x.data(), u.data(), h, k1, k2, k3, k4, tmp);
+      for (int s = 0; s < steps; ++s) rk4.step<sdk::Integrator::kRk4>(h, x.data(), model);
       for (double v : x) ok = ok && std::isfinite(v);
     }
     if (!ok) {

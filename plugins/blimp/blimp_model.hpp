@@ -56,8 +56,10 @@ class BlimpModel {
   const BlimpParams& params() const { return p_; }
   const double (&mass_matrix_inverse() const)[6][6] { return minv_; }
 
+  // `force_world` (N, world frame, at the CB; may be null): an external force such as wind,
+  // rotated into the body frame and added to the generalised force, without a moment.
   template <class S>
-  void f(const S* x, const S* u, S* xdot) const {
+  void f(const S* x, const S* u, S* xdot, const double* force_world = nullptr) const {
     using std::cos;
     using std::sin;
     using std::tan;
@@ -96,9 +98,19 @@ class BlimpModel {
     const S a2z = m_[5][5] * wz;
     // tau(u) - C(nu) nu - D nu - g(Theta), with C(nu) nu = [w x a1; v x a1 + w x a2] (Fossen,
     // built from the full M).
-    const S rx = fx - (wy * a1z - wz * a1y) - p_.damping[0] * vx;
-    const S ry = fy - (wz * a1x - wx * a1z) - p_.damping[1] * vy;
-    const S rz = fz - (wx * a1y - wy * a1x) - p_.damping[2] * vz;
+    S rx = fx - (wy * a1z - wz * a1y) - p_.damping[0] * vx;
+    S ry = fy - (wz * a1x - wx * a1z) - p_.damping[1] * vy;
+    S rz = fz - (wx * a1y - wy * a1x) - p_.damping[2] * vz;
+    if (force_world) {
+      // R^T F = Rx(phi)^T Ry(theta)^T Rz(psi)^T F, the kinematics' rotation run backwards.
+      const double* F = force_world;
+      const S f1x = cpsi * F[0] + spsi * F[1];  // Rz^T F
+      const S f1y = cpsi * F[1] - spsi * F[0];
+      const S f2z = sth * f1x + cth * F[2];     // Ry^T Rz^T F
+      rx += cth * f1x - sth * F[2];
+      ry += cphi * f1y + sphi * f2z;
+      rz += cphi * f2z - sphi * f1y;
+    }
     const S kx = -p_.thrust_lever * fy - ((vy * a1z - vz * a1y) + (wy * a2z - wz * a2y)) -
                  p_.damping[3] * wx - restoring_ * cth * sphi;
     const S ky = p_.thrust_lever * fx - ((vz * a1x - vx * a1z) + (wz * a2x - wx * a2z)) -
@@ -113,25 +125,6 @@ class BlimpModel {
     xdot[5] = minv_[5][5] * kz;
   }
 
-  // f with an external world-frame force at the CB (wind): rotated into the body frame and
-  // added to the generalised force, without a moment.
-  void f_ext(const double* x, const double* u, const double* fw, double* xdot) const {
-    f<double>(x, u, xdot);
-    double sphi, cphi, sth, cth, spsi, cpsi;
-    sincos(x[9], sphi, cphi);
-    sincos(x[10], sth, cth);
-    sincos(x[11], spsi, cpsi);
-    // R^T fw, with R = Rz Ry Rx.
-    const double fb[6] = {
-        cpsi * cth * fw[0] + spsi * cth * fw[1] - sth * fw[2],
-        (cpsi * sth * sphi - spsi * cphi) * fw[0] + (spsi * sth * sphi + cpsi * cphi) * fw[1] +
-            cth * sphi * fw[2],
-        (cpsi * sth * cphi + spsi * sphi) * fw[0] + (spsi * sth * cphi - cpsi * sphi) * fw[1] +
-            cth * cphi * fw[2],
-        0.0, 0.0, 0.0};
-    for (int i = 0; i < 6; ++i) xdot[i] += sparse_row(minv_[i], fb);
-  }
-
   // At rest at position y[0..2] with heading y[3]; no input is needed (neutral buoyancy).
   void equilibrium(const double* y, double* x, double* u) const {
     for (int i = 0; i < nx; ++i) x[i] = 0.0;
@@ -143,16 +136,6 @@ class BlimpModel {
   }
 
  private:
-  // Row of a constant matrix times a vector, skipping the structural zeros (M^-1 has 10
-  // non-zeros out of 36); f_ext only, f writes the pattern out branch-free.
-  template <class S>
-  static S sparse_row(const double (&row)[6], const S (&v)[6]) {
-    S acc(0.0);
-    for (int j = 0; j < 6; ++j)
-      if (row[j] != 0.0) acc += row[j] * v[j];
-    return acc;
-  }
-
   // Gauss-Jordan with partial pivoting; M is symmetric positive definite, so this is safe.
   static void invert6(double (&a)[6][6], double (&inv)[6][6]) {
     for (int i = 0; i < 6; ++i)
@@ -179,7 +162,7 @@ class BlimpModel {
         }
       }
     }
-    // Exact structural zeros: f relies on this pattern and sparse_row skips them.
+    // Exact structural zeros: f relies on this pattern.
     for (int i = 0; i < 6; ++i)
       for (int j = 0; j < 6; ++j)
         if (std::fabs(inv[i][j]) < 1e-12) inv[i][j] = 0.0;

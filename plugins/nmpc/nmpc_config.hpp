@@ -5,11 +5,14 @@
 // file is broadcast before it gets here.
 #pragma once
 
+#include <nrtrack/sdk/integrator.hpp>
+
 #include <vector>
 
 namespace nrtrack::nmpc {
 
-enum class Integrator { kEuler = 0, kRk4 = 1 };
+// The shooting integrator: the SDK's one integrator (explicit Euler or classical RK4).
+using sdk::Integrator;
 
 // NLopt local gradient algorithms that accept bound constraints natively.
 enum class Algorithm { kSlsqp = 0, kLbfgs = 1, kMma = 2, kCcsaq = 3 };

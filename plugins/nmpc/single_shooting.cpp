@@ -31,8 +31,9 @@ SingleShooting::SingleShooting(const NmpcConfig& config, const sdk::Vehicle& veh
       nu_(vehicle.nu()),
       ny_(vehicle.ny()),
       n_(config.horizon_steps),
-      stages_(config.integrator == Integrator::kRk4 ? 4 : 1),
-      h_(config.step_s) {
+      stages_(sdk::stages(config.integrator)),
+      h_(config.step_s),
+      stepper_(vehicle.nx()) {
   rate_from_model_ = false;
   if (c_.rate_states.empty())
     for (double q : c_.q_output_rate) rate_from_model_ = rate_from_model_ || q != 0.0;
@@ -51,10 +52,6 @@ SingleShooting::SingleShooting(const NmpcConfig& config, const sdk::Vehicle& veh
   term_A_.assign(nx_ * nx_, 0.0);
   term_B_.assign(nx_ * nu_, 0.0);
   gx_.assign((n_ + 1) * nx_, 0.0);
-  k_.assign(4 * nx_, 0.0);
-  z_.assign(nx_, 0.0);
-  kbar_.assign(4 * nx_, 0.0);
-  zbar_.assign(nx_, 0.0);
   lam_.assign(nx_, 0.0);
   lam_prev_.assign(nx_, 0.0);
 }
@@ -64,30 +61,15 @@ void SingleShooting::set_initial_state(const double* x0) {
 }
 
 void SingleShooting::step_forward(int i, const double* u, bool jac) {
-  const double* x = &X_[i * nx_];
+  // X_{i+1} starts as X_i and is stepped in place; stage 0 is f(X_i, U_i), the node's f.
   double* xn = &X_[(i + 1) * nx_];
-  auto eval = [&](const double* at, int s, double* out) {
+  for (int r = 0; r < nx_; ++r) xn[r] = X_[i * nx_ + r];
+  stepper_.step(c_.integrator, h_, xn, [&](int s, const double* at, double* out) {
     if (jac) v_.jacobian(at, u, out, stage_A(i, s), stage_B(i, s));
     else v_.f(at, u, out);
-  };
-  double* f1 = node_f(i);
-  eval(x, 0, f1);
-  if (stages_ == 1) {
-    for (int r = 0; r < nx_; ++r) xn[r] = x[r] + h_ * f1[r];
-    return;
-  }
-  // Classic RK4 with the input held over the interval (acados ERK, 4 stages, 1 step).
-  double* k2 = &k_[1 * nx_];
-  double* k3 = &k_[2 * nx_];
-  double* k4 = &k_[3 * nx_];
-  for (int r = 0; r < nx_; ++r) z_[r] = x[r] + 0.5 * h_ * f1[r];
-  eval(z_.data(), 1, k2);
-  for (int r = 0; r < nx_; ++r) z_[r] = x[r] + 0.5 * h_ * k2[r];
-  eval(z_.data(), 2, k3);
-  for (int r = 0; r < nx_; ++r) z_[r] = x[r] + h_ * k3[r];
-  eval(z_.data(), 3, k4);
-  for (int r = 0; r < nx_; ++r)
-    xn[r] = x[r] + h_ / 6.0 * (f1[r] + 2.0 * k2[r] + 2.0 * k3[r] + k4[r]);
+    if (s == 0)
+      for (int r = 0; r < nx_; ++r) node_f(i)[r] = out[r];
+  });
 }
 
 double SingleShooting::node_cost(int i, const double* f, const double* A, const double* B,
@@ -180,29 +162,12 @@ double SingleShooting::evaluate(const double* U, double* grad) {
 }
 
 void SingleShooting::step_adjoint(int i, const double* lam, double* lam_prev, double* gu) {
-  for (int r = 0; r < nx_; ++r) lam_prev[r] = lam[r];
-  if (stages_ == 1) {
-    // X+ = X + h f(X, U): dX+/dX = I + h A, dX+/dU = h B.
-    add_transpose_times(stage_A(i, 0), nx_, nx_, h_, lam, lam_prev);
-    add_transpose_times(stage_B(i, 0), nx_, nu_, h_, lam, gu);
-    return;
-  }
-  // RK4 reversed. Stages z1 = X, z2 = X + h/2 k1, z3 = X + h/2 k2, z4 = X + h k3, k_s = f(z_s, U),
-  // X+ = X + h/6 (k1 + 2 k2 + 2 k3 + k4). With kbar_s = dJ/dk_s and zbar_s = A_s^T kbar_s:
-  // kbar4 = h/6 lam, kbar3 = h/3 lam + h zbar4, kbar2 = h/3 lam + h/2 zbar3,
-  // kbar1 = h/6 lam + h/2 zbar2; dJ/dX = lam + sum zbar_s, dJ/dU = sum B_s^T kbar_s.
-  const double wk[4] = {h_ / 6.0, h_ / 3.0, h_ / 3.0, h_ / 6.0};
-  const double wz[4] = {0.0, 0.5 * h_, 0.5 * h_, h_};  // how z_s depends on k_{s-1}
-  for (int r = 0; r < nx_; ++r) zbar_[r] = 0.0;        // zbar of the stage after
-  for (int s = 3; s >= 0; --s) {
-    double* kb = &kbar_[s * nx_];
-    const double carry = s < 3 ? wz[s + 1] : 0.0;
-    for (int r = 0; r < nx_; ++r) kb[r] = wk[s] * lam[r] + carry * zbar_[r];
-    for (int r = 0; r < nx_; ++r) zbar_[r] = 0.0;
-    add_transpose_times(stage_A(i, s), nx_, nx_, 1.0, kb, zbar_.data());
-    for (int r = 0; r < nx_; ++r) lam_prev[r] += zbar_[r];
-    add_transpose_times(stage_B(i, s), nx_, nu_, 1.0, kb, gu);
-  }
+  // Through the stages the forward step recorded: zbar_s = A_s^T kbar_s, dJ/dU_i += B_s^T kbar_s.
+  stepper_.adjoint(c_.integrator, h_, lam, lam_prev, [&](int s, const double* kbar, double* zbar) {
+    for (int r = 0; r < nx_; ++r) zbar[r] = 0.0;
+    add_transpose_times(stage_A(i, s), nx_, nx_, 1.0, kbar, zbar);
+    add_transpose_times(stage_B(i, s), nx_, nu_, 1.0, kbar, gu);
+  });
 }
 
 }  // namespace nrtrack::nmpc

@@ -19,6 +19,7 @@
 #include "nmpc_config.hpp"
 
 #include <nrtrack/sdk/controller.hpp>
+#include <nrtrack/sdk/integrator.hpp>
 
 #include <vector>
 
@@ -57,13 +58,14 @@ class SingleShooting {
   const HorizonTargets& targets_;
   int nx_, nu_, ny_, n_, stages_;
   double h_;
+  sdk::ExplicitIntegrator<> stepper_;  // the step and its reverse through the same stages
   bool rate_from_model_;  // q_output_rate != 0 with model rates: needs f (and A, B) at nodes
   std::vector<int> out_state_;
   std::vector<char> out_angle_, state_angle_;
   std::vector<double> X_, f_, A_, B_;  // states, f at (X_i, U_i), stage Jacobians
   std::vector<double> term_A_, term_B_;  // at (X_N, U_{N-1}) for the terminal rate term
   std::vector<double> gx_;               // dJ/dX_i from the node costs
-  std::vector<double> k_, z_, kbar_, zbar_, lam_, lam_prev_;
+  std::vector<double> lam_, lam_prev_;
 };
 
 }  // namespace nrtrack::nmpc

@@ -14,9 +14,10 @@ FiniteDifferencePredictor::FiniteDifferencePredictor(const sdk::Vehicle& vehicle
       nu_(vehicle.nu()),
       ny_(vehicle.ny()),
       rate_(rate),
-      step_(step) {
+      step_(step),
+      stepper_(nx_) {
   for (int i = 0; i < ny_; ++i) outputs_[i] = vehicle.output_state(i);
-  for (StateVector* v : {&state_, &stage_, &k_, &sum_, &shifted_, &end_state_}) v->setZero(nx_);
+  for (StateVector* v : {&state_, &k_, &shifted_, &end_state_}) v->setZero(nx_);
   perturbed_u_.setZero(nu_);
   y_plus_.setZero(ny_);
   y_minus_.setZero(ny_);
@@ -25,27 +26,9 @@ FiniteDifferencePredictor::FiniteDifferencePredictor(const sdk::Vehicle& vehicle
 void FiniteDifferencePredictor::outputs_after_lookahead(const double* x, const double* u,
                                                         double* y) {
   state_ = Eigen::Map<const Eigen::VectorXd>(x, nx_);
-  const double h = horizon_.step_s;
-  auto f = [&](const StateVector& s, StateVector& ds) { vehicle_.f(s.data(), u, ds.data()); };
-  for (int n = 0; n < horizon_.steps; ++n) {
-    if (horizon_.integrator == Integrator::kEuler) {
-      f(state_, k_);
-      state_ += h * k_;
-      continue;
-    }
-    f(state_, k_);
-    sum_ = k_;
-    stage_ = state_ + 0.5 * h * k_;
-    f(stage_, k_);
-    sum_ += 2.0 * k_;
-    stage_ = state_ + 0.5 * h * k_;
-    f(stage_, k_);
-    sum_ += 2.0 * k_;
-    stage_ = state_ + h * k_;
-    f(stage_, k_);
-    sum_ += k_;
-    state_ += (h / 6.0) * sum_;
-  }
+  auto f = [&](int, const double* s, double* ds) { vehicle_.f(s, u, ds); };
+  for (int n = 0; n < horizon_.steps; ++n)
+    stepper_.step(horizon_.integrator, horizon_.step_s, state_.data(), f);
   for (int i = 0; i < ny_; ++i) y[i] = state_(outputs_[i]);
 }
 

@@ -7,6 +7,7 @@
 #include "prediction.hpp"
 
 #include <nrtrack/sdk/controller.hpp>
+#include <nrtrack/sdk/integrator.hpp>
 
 #include <array>
 
@@ -29,8 +30,9 @@ class FiniteDifferencePredictor final : public Predictor {
   int nx_, nu_, ny_;
   RateTerm rate_;
   double step_;
+  sdk::ExplicitIntegrator<> stepper_;  // the stage workspace, sized once
   std::array<int, kMaxChannels> outputs_{};
-  StateVector state_, stage_, k_, sum_, shifted_, end_state_;
+  StateVector state_, k_, shifted_, end_state_;
   ChannelVector perturbed_u_, y_plus_, y_minus_;
 };
 

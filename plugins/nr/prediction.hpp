@@ -10,6 +10,7 @@
 #pragma once
 
 #include <nrtrack/abi.h>
+#include <nrtrack/sdk/integrator.hpp>
 
 #include <Eigen/Core>
 
@@ -49,8 +50,8 @@ struct Prediction {
 // original's jax.jacfwd did, at the price of one more tangent in every model evaluation.
 enum class RateTerm { kOff, kEndState, kSensitivity };
 
-// The numerical scheme of the lookahead integration.
-enum class Integrator { kEuler, kRk4 };
+// The numerical scheme of the lookahead integration: the SDK's one integrator.
+using sdk::Integrator;
 
 // How the lookahead is integrated: `steps` steps of `step_s` with the input held.
 struct Horizon {

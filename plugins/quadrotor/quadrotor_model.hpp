@@ -29,8 +29,10 @@ class QuadrotorModel {
   explicit QuadrotorModel(const QuadrotorParams& p = {}) : p_(p), inv_mass_(1.0 / p.mass) {}
   const QuadrotorParams& params() const { return p_; }
 
+  // `force_world` (N, world frame; may be null): an external force such as wind, an acceleration
+  // F / m of the body.
   template <class S>
-  void f(const S* x, const S* u, S* xdot) const {
+  void f(const S* x, const S* u, S* xdot, const double* force_world = nullptr) const {
     S sphi, cphi, sth, cth, spsi, cpsi;
     sincos(x[6], sphi, cphi);
     sincos(x[7], sth, cth);
@@ -42,17 +44,13 @@ class QuadrotorModel {
     xdot[3] = -a * (sphi * spsi + cphi * cpsi * sth);
     xdot[4] = -a * (cphi * spsi * sth - cpsi * sphi);
     xdot[5] = p_.g - a * cphi * cth;
+    if (force_world)
+      for (int i = 0; i < 3; ++i) xdot[3 + i] += force_world[i] * inv_mass_;
     const S inv_cth = 1.0 / cth;
     const S tth = sth * inv_cth;
     xdot[6] = u[1] + sphi * tth * u[2] + cphi * tth * u[3];
     xdot[7] = cphi * u[2] - sphi * u[3];
     xdot[8] = (sphi * u[2] + cphi * u[3]) * inv_cth;
-  }
-
-  // f with an external world-frame force (wind) on the body: a = F_ext / m.
-  void f_ext(const double* x, const double* u, const double* fw, double* xdot) const {
-    f<double>(x, u, xdot);
-    for (int i = 0; i < 3; ++i) xdot[3 + i] += fw[i] * inv_mass_;
   }
 
   // Hovering at position y[0..2], heading y[3], with thrust m g.

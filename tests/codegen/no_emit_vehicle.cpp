@@ -16,7 +16,6 @@ struct Drifter {
   void f(const S* x, const S* u, S* xdot) const {
     for (int i = 0; i < nx; ++i) xdot[i] = u[i] - 0.1 * x[i];
   }
-  void f_ext(const double* x, const double* u, const double*, double* xdot) const { f(x, u, xdot); }
   void equilibrium(const double* y, double* x, double* u) const {
     for (int i = 0; i < nx; ++i) x[i] = y[i], u[i] = 0.1 * y[i];
   }
@@ -48,7 +47,7 @@ const nrtrack_vehicle_vtable kVtable = {
     &Adapter::jvp,
     &Adapter::jacobian,
     &Adapter::equilibrium,
-    &Adapter::f_ext,
+    nullptr,  // f_ext: no wind
     &trap,
     &Adapter::input_limits};
 

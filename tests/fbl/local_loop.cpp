@@ -1,24 +1,18 @@
 // local_loop.cpp — RK4 plant + ZOH controller, recording one row per controller tick.
 #include "local_loop.hpp"
 
+#include <nrtrack/sdk/integrator.hpp>
+
 #include <cmath>
 
 namespace nrtrack::fbl::testing {
 namespace {
 
 void rk4_step(const vehicles::BlimpModel& m, BlimpState& x, const BlimpInput& u, double h) {
-  BlimpState k1, k2, k3, k4, tmp;
-  auto stage = [&](const BlimpState& base, const BlimpState& k, double s) {
-    for (int i = 0; i < 12; ++i) tmp[i] = base[i] + s * k[i];
-  };
-  m.f<double>(x.data(), u.data(), k1.data());
-  stage(x, k1, 0.5 * h);
-  m.f<double>(tmp.data(), u.data(), k2.data());
-  stage(x, k2, 0.5 * h);
-  m.f<double>(tmp.data(), u.data(), k3.data());
-  stage(x, k3, h);
-  m.f<double>(tmp.data(), u.data(), k4.data());
-  for (int i = 0; i < 12; ++i) x[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+  sdk::ExplicitIntegrator<12> rk4;
+  rk4.step<sdk::Integrator::kRk4>(h, x.data(), [&](int, const double* z, double* zdot) {
+    m.f<double>(z, u.data(), zdot);
+  });
 }
 
 bool finite_and_upright(const BlimpState& x) {

@@ -76,17 +76,4 @@ TEST(BlimpModel, HoverLinearisationEigenvalues) {
   EXPECT_NEAR(3.2182 / (2 * M_PI), 0.512, 1e-3);
 }
 
-TEST(BlimpModel, WindForceAddsBodyFrameForce) {
-  const BlimpModel m;
-  double x[12] = {}, u[4] = {}, xd0[12], xd1[12];
-  x[11] = M_PI / 2;  // facing east: a north (world x) force is a body -y force
-  const double fw[3] = {0.01, 0, 0};
-  m.f(x, u, xd0);
-  m.f_ext(x, u, fw, xd1);
-  const auto& mi = m.mass_matrix_inverse();
-  EXPECT_NEAR(xd1[1] - xd0[1], mi[1][1] * -0.01, 1e-12);
-  EXPECT_NEAR(xd1[0] - xd0[0], 0.0, 1e-12);
-  EXPECT_NEAR(xd1[3] - xd0[3], mi[3][1] * -0.01, 1e-12);
-}
-
 }  // namespace

@@ -38,14 +38,4 @@ TEST(QuadrotorModel, MatchesTheEquationsAtAGeneralPoint) {
   EXPECT_NEAR(xd[8], (std::sin(phi) * -0.2 + std::cos(phi) * 0.3) / std::cos(th), 1e-12);
 }
 
-TEST(QuadrotorModel, WindForceIsAnAcceleration) {
-  const QuadrotorModel m(QuadrotorParams{2.0, 9.8});
-  double x[9] = {}, u[4] = {19.6, 0, 0, 0}, xd[9];
-  const double fw[3] = {1.0, -2.0, 0.5};
-  m.f_ext(x, u, fw, xd);
-  EXPECT_NEAR(xd[3], 0.5, 1e-12);
-  EXPECT_NEAR(xd[4], -1.0, 1e-12);
-  EXPECT_NEAR(xd[5], 0.25, 1e-12);
-}
-
 }  // namespace

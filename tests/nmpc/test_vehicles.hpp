@@ -58,9 +58,6 @@ struct LinearVehicle {
     for (int i = 0; i < nx; ++i) x[i] = i < 4 ? y[i] : 0.0;
     for (int i = 0; i < nu; ++i) u[i] = 0.0;
   }
-  void f_ext(const double* x, const double* u, const double*, double* xdot) const {
-    f<double>(x, u, xdot);
-  }
 };
 
 inline InProcessVehicle<LinearVehicle> make_linear() {

@@ -104,17 +104,13 @@ struct BlimpWithClock {
   static constexpr int nx = 13, nu = 4, ny = 4;
   vehicles::BlimpModel blimp{vehicles::BlimpParams{}};
   template <class S>
-  void f(const S* x, const S* u, S* xdot) const {
-    blimp.f<S>(x, u, xdot);
+  void f(const S* x, const S* u, S* xdot, const double* force_world = nullptr) const {
+    blimp.f<S>(x, u, xdot, force_world);
     xdot[12] = S(1.0);
   }
   void equilibrium(const double* y, double* x, double* u) const {
     blimp.equilibrium(y, x, u);
     x[12] = 0.0;
-  }
-  void f_ext(const double* x, const double* u, const double* fw, double* xdot) const {
-    blimp.f_ext(x, u, fw, xdot);
-    xdot[12] = 1.0;
   }
 };
 

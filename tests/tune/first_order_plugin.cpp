@@ -14,7 +14,6 @@ struct FirstOrder {
   void f(const S* x, const S* u, S* xdot) const {
     for (int i = 0; i < 4; ++i) xdot[i] = -a * x[i] + b * u[i];
   }
-  void f_ext(const double* x, const double* u, const double*, double* xdot) const { f(x, u, xdot); }
   void equilibrium(const double* y, double* x, double* u) const {
     for (int i = 0; i < 4; ++i) x[i] = y[i], u[i] = a * y[i] / b;
   }

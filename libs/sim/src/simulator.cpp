@@ -3,6 +3,8 @@
 // saturated at the plant's actuator limits.
 #include <nrtrack/sim/simulator.hpp>
 
+#include <nrtrack/sdk/integrator.hpp>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -43,28 +45,6 @@ class CommandQueue {
   size_t head_ = 0, size_ = 0;
 };
 
-// Classical RK4 of x' = deriv(x, out) over h, in place, with preallocated scratch.
-class Rk4 {
- public:
-  explicit Rk4(int n) : k1_(n), k2_(n), k3_(n), k4_(n), xs_(n) {}
-  template <class Deriv>
-  void step(const Deriv& deriv, std::vector<double>& x, double h) {
-    const size_t n = x.size();
-    deriv(x, k1_);
-    for (size_t i = 0; i < n; ++i) xs_[i] = x[i] + 0.5 * h * k1_[i];
-    deriv(xs_, k2_);
-    for (size_t i = 0; i < n; ++i) xs_[i] = x[i] + 0.5 * h * k2_[i];
-    deriv(xs_, k3_);
-    for (size_t i = 0; i < n; ++i) xs_[i] = x[i] + h * k3_[i];
-    deriv(xs_, k4_);
-    for (size_t i = 0; i < n; ++i) x[i] += h / 6.0 * (k1_[i] + 2.0 * k2_[i] + 2.0 * k3_[i] + k4_[i]);
-  }
-
- private:
-  std::vector<double> k1_, k2_, k3_, k4_, xs_;
-};
-      case Latency::Mode::kReported: return l_.step_cost_s();
-
 // How long each step takes on the emulated computer (Latency::Mode), seeded apart from noise so
 // adding a compute model does not change the noise a run sees.
 class ComputeClock {
@@ -83,6 +63,7 @@ class ComputeClock {
       case Latency::Mode::kFixed: return l_.fixed_s;
       case Latency::Mode::kMeasured: return measured_s * l_.cpu_scale;
       case Latency::Mode::kLognormal: return l_.std_s > 0 ? lognormal_(rng_) : l_.mean_s;
+      case Latency::Mode::kReported: return l_.step_cost_s();
     }
     return 0.0;
   }
@@ -121,8 +102,6 @@ int diverged_state(const nrtrack_vehicle_info& info, const std::vector<double>& 
   }
   return -1;
 }
-  if (l.mode == Latency::Mode::kReported && !l.step_cost_s)
-    throw std::runtime_error("a reported compute time needs the controller's step cost");
 
 void validate(const plugins::Vehicle& plant, double period, const Options& o) {
   const int nx = plant.nx(), nu = plant.nu();
@@ -142,6 +121,8 @@ void validate(const plugins::Vehicle& plant, double period, const Options& o) {
     throw std::runtime_error("delays must be non-negative and the CPU scale positive");
   if (l.mode == Latency::Mode::kLognormal && (!(l.mean_s > 0) || !(l.std_s >= 0)))
     throw std::runtime_error("a compute-time distribution needs a positive mean and std >= 0");
+  if (l.mode == Latency::Mode::kReported && !l.step_cost_s)
+    throw std::runtime_error("a reported compute time needs the controller's step cost");
   if (l.delay_compensation) {
     if (l.architecture != Latency::Architecture::kDecoupled)
       throw std::runtime_error("delay compensation goes with the decoupled architecture");
@@ -215,17 +196,17 @@ Result simulate(const plugins::Vehicle& plant, plugins::Controller& controller,
     for (int i = 0; i < nx; ++i)
       y[i] = x[i] + (o.noise_std.empty() ? 0.0 : o.noise_std[i] * normal(rng));
   };
-  auto plant_deriv = [&](const std::vector<double>& xv, std::vector<double>& out) {
+  auto plant_deriv = [&](int, const double* xv, double* out) {
     if (disturbed) {
       const double fw[3] = {o.wind_force_n[0] + gust[0], o.wind_force_n[1] + gust[1],
                             o.wind_force_n[2] + gust[2]};
-      plant.model().vt->f_ext(plant.model().self, xv.data(), u.data(), fw, out.data());
+      plant.model().vt->f_ext(plant.model().self, xv, u.data(), fw, out);
     } else {
-      plant.f(xv.data(), u.data(), out.data());
+      plant.f(xv, u.data(), out);
     }
   };
-  auto model_deriv = [&](const std::vector<double>& xv, std::vector<double>& out) {
-    lat.prediction_model->f(xv.data(), u.data(), out.data());
+  auto model_deriv = [&](int, const double* xv, double* out) {
+    lat.prediction_model->f(xv, u.data(), out);
   };
 
   Result res;
@@ -243,7 +224,7 @@ Result simulate(const plugins::Vehicle& plant, plugins::Controller& controller,
   // Pending commands: at most one per tick within delay + latency overlap.
   CommandQueue queue(nu, static_cast<size_t>(std::ceil(o.input_delay_s / period)) + 4);
   ComputeClock clock(lat, o.seed);
-  Rk4 plant_rk4(nx), model_rk4(nx);
+  sdk::ExplicitIntegrator<> plant_rk4(nx), model_rk4(nx);  // RK4 workspaces, sized once
   double busy_until = -1.0;  // the controller is still computing until then
   double last_compute_s = 0.0;
 
@@ -259,7 +240,8 @@ Result simulate(const plugins::Vehicle& plant, plugins::Controller& controller,
         x_pred = y;
         const double horizon = publish_wait * period;
         const int n = std::max(1, static_cast<int>(std::ceil(horizon / o.plant_step_s - 1e-9)));
-        for (int i = 0; i < n; ++i) model_rk4.step(model_deriv, x_pred, horizon / n);
+        for (int i = 0; i < n; ++i)
+          model_rk4.step<sdk::Integrator::kRk4>(horizon / n, x_pred.data(), model_deriv);
         t_step = t + horizon;
         state = x_pred.data();
       }
@@ -325,7 +307,7 @@ Result simulate(const plugins::Vehicle& plant, plugins::Controller& controller,
       queue.release(ts, u.data());
       saturate(u);
       const double h = std::min(o.plant_step_s, t_next - ts);
-      plant_rk4.step(plant_deriv, x, h);
+      plant_rk4.step<sdk::Integrator::kRk4>(h, x.data(), plant_deriv);
       ts += h;
       if (o.gust_std_n > 0)
         for (auto& g : gust) g = gust_decay * g + gust_kick * normal(rng);

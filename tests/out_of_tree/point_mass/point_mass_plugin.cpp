@@ -9,17 +9,17 @@ struct PointMass {
   double drag;
   explicit PointMass(const nrtrack::sdk::Params& p) : drag(p.real("drag")) {}
 
+  // The one model: simulation, exact Jacobians and generated C all come from this f.
+  // `force_world` (N, world frame) is wind, or null; on a unit mass it is an acceleration.
   template <class S>
-  void f(const S* x, const S* u, S* xdot) const {
+  void f(const S* x, const S* u, S* xdot, const double* force_world = nullptr) const {
     xdot[0] = x[4];
     xdot[1] = x[5];
     xdot[2] = x[6];
     xdot[3] = u[3];
     for (int i = 0; i < 3; ++i) xdot[4 + i] = u[i] - drag * x[4 + i];
-  }
-  void f_ext(const double* x, const double* u, const double* fw, double* xdot) const {
-    f(x, u, xdot);
-    for (int i = 0; i < 3; ++i) xdot[4 + i] += fw[i];  // unit mass
+    if (force_world)
+      for (int i = 0; i < 3; ++i) xdot[4 + i] += force_world[i];
   }
   void equilibrium(const double* y, double* x, double* u) const {
     for (int i = 0; i < nx; ++i) x[i] = i < 4 ? y[i] : 0.0;

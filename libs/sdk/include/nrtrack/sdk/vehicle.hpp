@@ -3,15 +3,19 @@
 // A model is a class with
 //   static constexpr int nx, nu, ny;
 //   explicit Model(const nrtrack::sdk::Params&);                  // may throw ParamError
-//   template <class S> void f(const S* x, const S* u, S* xdot) const;   // the one definition
+//   template <class S>                                               // the one definition
+//   void f(const S* x, const S* u, S* xdot, const double* force_world = nullptr) const;
 //   void equilibrium(const double* y, double* x, double* u) const;
-//   void f_ext(const double* x, const double* u, const double* force_world, double* xdot) const;
 // and optionally
 //   void input_limits(double* lo, double* hi) const;   // the actuators' limits (plant saturation)
 // and NRTRACK_VEHICLE_PLUGIN(Model, "name", "version", "description", info, params) exports it.
 // f<double> is the simulation model; f<Dual<K>> gives exact Jacobian-vector products and
 // f<codegen::Sym> the generated C (`nrtrack codegen`, docs/codegen.md). These instantiations
 // live only in the plugin's own translation unit.
+// `force_world` is an external force (N, world frame, 3 values) at the vehicle's reference
+// point, or null: how `simulate` applies wind and gusts (the vtable's f_ext is this f with the
+// force). Derivatives and generated code take f without it. A model whose f has no such
+// parameter supports no wind.
 #pragma once
 
 #include <nrtrack/abi.h>
@@ -117,10 +121,21 @@ struct VehicleAdapter {
     return 0;
   }
 
+  // f_ext is the model's own f with the force: a model whose f takes no force has no f_ext
+  // (NULL in the vtable; this entry then reports failure).
+  template <class M, class = void>
+  struct TakesForce : std::false_type {};
+  template <class M>
+  struct TakesForce<M, std::void_t<decltype(std::declval<const M&>().template f<double>(
+                           static_cast<const double*>(nullptr), static_cast<const double*>(nullptr),
+                           static_cast<double*>(nullptr), static_cast<const double*>(nullptr)))>>
+      : std::true_type {};
+  static constexpr bool kTakesForce = TakesForce<Model>::value;
   static int f_ext(void* self, const double* x, const double* u, const double* force_world,
                    double* xdot) {
-    static_cast<const Model*>(self)->f_ext(x, u, force_world, xdot);
-    return 0;
+    if constexpr (kTakesForce)
+      static_cast<const Model*>(self)->template f<double>(x, u, xdot, force_world);
+    return kTakesForce ? 0 : 1;
   }
 
   // C for f and its Jacobians, from f<codegen::Sym>: every plugin built on this adapter can
@@ -155,7 +170,7 @@ struct VehicleAdapter {
                                            &jvp,
                                            &jacobian,
                                            &equilibrium,
-                                           &f_ext,
+                                           kTakesForce ? &f_ext : nullptr,
                                            &emit_c,
                                            kHasLimits ? &input_limits : nullptr};
     return &vt;
