@@ -26,13 +26,13 @@ class LoggedReference {
   explicit LoggedReference(const flightlog::FlightLog& log) {
     const runlog::RunLog& run = log.log;
     for (size_t r = 0; r < run.rows(); ++r) {
-      const double* ref = &run.ref[r * 4];
+      const double* ref = &run.ref[r * NRTRACK_NY];
       if (!std::isfinite(ref[0]) || !std::isfinite(ref[1]) || !std::isfinite(ref[2]) || !std::isfinite(ref[3]))
         continue;
       const double t = run.t[r] + log.reference_lead_s;
       if (!t_.empty() && !(t > t_.back())) continue;  // keep time strictly increasing
       t_.push_back(t);
-      r_.insert(r_.end(), ref, ref + 4);
+      r_.insert(r_.end(), ref, ref + NRTRACK_NY);
     }
   }
   bool empty() const { return t_.empty(); }
@@ -43,8 +43,8 @@ class LoggedReference {
     size_t i = static_cast<size_t>(std::upper_bound(t_.begin(), t_.end(), t) - t_.begin());
     if (i == 0 || i >= n) {
       const size_t k = i == 0 ? 0 : n - 1;
-      for (int a = 0; a < 4; ++a) {
-        r[a] = r_[k * 4 + static_cast<size_t>(a)];
+      for (int a = 0; a < NRTRACK_NY; ++a) {
+        r[a] = r_[k * NRTRACK_NY + static_cast<size_t>(a)];
         if (rdot) rdot[a] = 0;
         if (rddot) rddot[a] = 0;
       }
@@ -52,8 +52,9 @@ class LoggedReference {
     }
     const size_t k = i - 1;
     const double dt = t_[i] - t_[k], f = (t - t_[k]) / dt;
-    for (int a = 0; a < 4; ++a) {
-      const double r0 = r_[k * 4 + static_cast<size_t>(a)], r1 = r_[i * 4 + static_cast<size_t>(a)];
+    for (int a = 0; a < NRTRACK_NY; ++a) {
+      const double r0 = r_[k * NRTRACK_NY + static_cast<size_t>(a)];
+      const double r1 = r_[i * NRTRACK_NY + static_cast<size_t>(a)];
       r[a] = r0 + f * (r1 - r0);
       if (rdot) rdot[a] = (r1 - r0) / dt;
       if (rddot) rddot[a] = 0;
@@ -81,7 +82,8 @@ Counterfactual run_counterfactual(const flightlog::FlightLog& log, plugins::Cont
   const size_t rows = run.rows(), nx = run.state_names.size(), nu = run.input_names.size();
   const LoggedReference reference(log);
   if (reference.empty()) throw Failure(log.path + ": the log has no reference rows for the controller to track");
-  nrtrack_reference ref{const_cast<LoggedReference*>(&reference), 4, &LoggedReference::sample_thunk};
+  nrtrack_reference ref{const_cast<LoggedReference*>(&reference), NRTRACK_NY,
+                        &LoggedReference::sample_thunk};
 
   cf.commands.assign(rows * nu, std::numeric_limits<double>::quiet_NaN());
   cf.step_us.assign(rows, std::numeric_limits<double>::quiet_NaN());

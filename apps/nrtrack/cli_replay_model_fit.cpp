@@ -38,7 +38,7 @@ ModelFit fit_model(const flightlog::FlightLog& log, const plugins::Vehicle& vehi
   auto model = [&](int, const double* z, double* zdot) { vehicle.f(z, u.data(), zdot); };
   struct Sums {
     double sum = 0, sum2 = 0, max_abs = 0;
-  } sums[4];
+  } sums[NRTRACK_NY];
   for (size_t r = 0; r < rows; r += std::max<size_t>(stride, 1)) {
     const size_t j = target[r];
     if (j >= rows || !io.state(log, r, x.data()) || !io.state(log, j, x_end.data())) {
@@ -62,7 +62,7 @@ ModelFit fit_model(const flightlog::FlightLog& log, const plugins::Vehicle& vehi
       ++fit.skipped;
       continue;
     }
-    for (int o = 0; o < 4 && o < info.ny; ++o) {
+    for (int o = 0; o < info.ny; ++o) {
       const size_t idx = static_cast<size_t>(info.output_state[o]);
       double e = x[idx] - x_end[idx];
       if (info.output_is_angle && info.output_is_angle[o]) e = metrics::wrap_angle(e);
@@ -72,7 +72,7 @@ ModelFit fit_model(const flightlog::FlightLog& log, const plugins::Vehicle& vehi
     }
     ++fit.samples;
   }
-  for (int o = 0; o < 4 && o < info.ny; ++o) {
+  for (int o = 0; o < info.ny; ++o) {
     OutputError e;
     e.name = info.state_names[info.output_state[o]];
     if (fit.samples) {

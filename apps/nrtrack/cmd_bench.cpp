@@ -9,16 +9,18 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <map>
+#include <optional>
 
 namespace nrtrack::cli {
 namespace {
 
 struct BenchOptions {
-  std::vector<std::string> vehicles{"blimp", "quadrotor"};
+  std::vector<std::string> vehicles;     // empty: every vehicle plugin found
   std::vector<std::string> controllers;  // empty: every controller supporting the vehicle
   std::string trajectory = "circle_horz";
   std::vector<std::string> sets;
@@ -36,9 +38,8 @@ struct BenchRow {
   metrics::Compute stats;
 };
 
-BenchRow bench_one(const plugins::Registry& registry, const VehicleSetup& vehicle,
-                   const std::string& controller, const BenchOptions& o) {
-  auto ctrl = make_controller(registry, controller, o.config, o.sets, vehicle);
+BenchRow bench_one(const VehicleSetup& vehicle, ControllerSetup& ctrl, const BenchOptions& o) {
+  const std::string& controller = ctrl.controller.name();
   auto traj = make_trajectory(o.trajectory, vehicle, {});
   // States from a closed-loop run of this controller, so warm starts see consecutive states.
   sim::Options sopt;
@@ -69,16 +70,38 @@ BenchRow bench_one(const plugins::Registry& registry, const VehicleSetup& vehicl
 void run(const BenchOptions& o, const Globals& g) {
   auto registry = open_registry(g);
   std::vector<BenchRow> rows;
-  for (const auto& vname : o.vehicles) {
+  const auto vehicles = o.vehicles.empty() ? registry->names(NRTRACK_KIND_VEHICLE) : o.vehicles;
+  const auto controllers =
+      o.controllers.empty() ? registry->names(NRTRACK_KIND_CONTROLLER) : o.controllers;
+  for (const auto& vname : vehicles) {
     auto vehicle = make_vehicle(*registry, vname);
-    std::vector<std::string> ctrls = o.controllers;
-    if (ctrls.empty())
-      for (const auto& p : registry->plugins())
-        if (p.desc->kind == NRTRACK_KIND_CONTROLLER && p.supports(vehicle.vehicle.name()))
-          ctrls.emplace_back(p.desc->name);
-    for (const auto& c : ctrls) {
+    for (const auto& c : controllers) {
+      const plugins::LoadedPlugin* plugin = nullptr;
+      try {
+        plugin = &registry->find(NRTRACK_KIND_CONTROLLER, c);
+      } catch (const plugins::PluginError& e) {
+        throw Failure(std::string("--controller: ") + e.what());
+      }
+      if (!plugin->supports(vehicle.vehicle.name())) {
+        // Expected when every pair is tried; a warning when the user named both.
+        const auto level = o.controllers.empty() || o.vehicles.empty() ? spdlog::level::info
+                                                                        : spdlog::level::warn;
+        spdlog::log(level, "bench: skipping {} on {}: it supports {}", c, vname,
+                    plugin->desc->supported_vehicles);
+        continue;
+      }
+      std::optional<ControllerSetup> ctrl;
+      try {
+        ctrl.emplace(make_controller(*registry, c, o.config, o.sets, vehicle));
+      } catch (const Failure& e) {
+        // A controller tried by default may still refuse a vehicle it does not know (no config
+        // for it and defaults that do not suffice); one the user named makes that an error.
+        if (!o.controllers.empty()) throw;
+        spdlog::warn("bench: skipping {} on {}: {}", c, vname, e.what());
+        continue;
+      }
       spdlog::info("bench: {} on {} ({} steps)", c, vname, o.steps);
-      rows.push_back(bench_one(*registry, vehicle, c, o));
+      rows.push_back(bench_one(vehicle, *ctrl, o));
     }
   }
   std::map<std::string, double> nr_median;
@@ -100,7 +123,13 @@ void run(const BenchOptions& o, const Globals& g) {
     std::cout << j.str() << "\n";
     return;
   }
-  std::printf("%-10s %-10s %8s %11s %11s %11s %11s %9s\n", "vehicle", "controller", "steps",
+  // Name columns as wide as the longest name (plugins from anywhere), at least the headers.
+  int wv = 10, wc = 10;
+  for (const auto& r : rows) {
+    wv = std::max(wv, static_cast<int>(r.vehicle.size()));
+    wc = std::max(wc, static_cast<int>(r.controller.size()));
+  }
+  std::printf("%-*s %-*s %8s %11s %11s %11s %11s %9s\n", wv, "vehicle", wc, "controller", "steps",
               "median us", "mean us", "p99 us", "max us", "vs NR");
   for (const auto& r : rows) {
     char ratio[32] = "-";
@@ -110,7 +139,7 @@ void run(const BenchOptions& o, const Globals& g) {
       const double q = r.stats.median_us / nr_median[r.vehicle];
       std::snprintf(ratio, sizeof ratio, q >= 10.0 ? "%.0fx" : "%.2gx", q);
     }
-    std::printf("%-10s %-10s %8zu %11.2f %11.2f %11.2f %11.2f %9s\n", r.vehicle.c_str(),
+    std::printf("%-*s %-*s %8zu %11.2f %11.2f %11.2f %11.2f %9s\n", wv, r.vehicle.c_str(), wc,
                 r.controller.c_str(), r.stats.samples, r.stats.median_us, r.stats.mean_us,
                 r.stats.p99_us, r.stats.max_us, ratio);
   }
@@ -119,13 +148,14 @@ void run(const BenchOptions& o, const Globals& g) {
 const Registration reg{"bench", 30, [](CLI::App& parent, Globals& g) {
   auto o = std::make_shared<BenchOptions>();
   auto* cmd = parent.add_subcommand("bench", "Time controller steps (median, p99, max) and compare with NR");
-  cmd->add_option("--vehicle", o->vehicles, "Vehicles to bench (repeatable)")->capture_default_str();
+  cmd->add_option("--vehicle", o->vehicles,
+                  "Vehicles to bench (repeatable; default: every vehicle plugin found)");
   cmd->add_option("--controller", o->controllers,
                   "Controllers to bench (repeatable; default: every one supporting the vehicle)");
   cmd->add_option("--trajectory,-t", o->trajectory, "Trajectory whose closed-loop states are used")
       ->capture_default_str();
-  cmd->add_option("--config", o->config, "Controller YAML (default: the installed paper config)")
-      ->type_name("FILE");
+  cmd->add_option("--config", o->config, "Controller config: an installed name (nr-blimp-hardware) or "
+                  "a YAML file (default: the vehicle's for each controller)")->type_name("NAME|FILE");
   cmd->add_option("--set", o->sets, "Override a controller parameter")->type_name("KEY=VALUE");
   as_count_option(cmd->add_option("--steps", o->steps, "Timed steps per controller, 1 to 10^7")
                       ->capture_default_str(), 1, kMaxSteps);

@@ -60,9 +60,9 @@ const int kOutputIsAngle[] = {0, 0, 0, 1};
 // |x_i| beyond these is divergence: theta near 90 deg makes the Euler rates singular.
 const double kStateLimit[] = {20, 20, 20, 50, 50, 50, 1e4, 1e4, 1e4, 0, 1.55, 0};
 
-const nrtrack_vehicle_info kInfo = {12,           4,           4,         kStateNames,
-                                    kStateUnits,  kInputNames, kInputUnits, kOutputState,
-                                    kOutputIsAngle, kStateLimit, "blimp"};
+constexpr nrtrack_vehicle_info kInfo = nrtrack::sdk::vehicle_info<BlimpModel>(
+    kStateNames, kStateUnits, kInputNames, kInputUnits, kOutputState, kOutputIsAngle, kStateLimit,
+    "blimp");
 
 struct BlimpPlugin : BlimpModel, nrtrack::sdk::InputLimits<4> {
   explicit BlimpPlugin(const nrtrack::sdk::Params& p)

@@ -42,9 +42,9 @@ const int kOutputIsAngle[] = {0, 0, 0, 1};
 // theta near 90 deg makes W(phi, theta) singular; anything past these is divergence.
 const double kStateLimit[] = {1e4, 1e4, 1e4, 100, 100, 100, 3.2, 1.55, 0};
 
-const nrtrack_vehicle_info kInfo = {9,           4,           4,           kStateNames,
-                                    kStateUnits, kInputNames, kInputUnits, kOutputState,
-                                    kOutputIsAngle, kStateLimit, "quadrotor"};
+constexpr nrtrack_vehicle_info kInfo = nrtrack::sdk::vehicle_info<QuadrotorModel>(
+    kStateNames, kStateUnits, kInputNames, kInputUnits, kOutputState, kOutputIsAngle, kStateLimit,
+    "quadrotor");
 
 struct QuadrotorPlugin : QuadrotorModel, nrtrack::sdk::InputLimits<4> {
   explicit QuadrotorPlugin(const nrtrack::sdk::Params& p)

@@ -29,8 +29,8 @@ const char* const kInputs[] = {"ux", "uy", "uz", "uw"};
 const int kOutputs[] = {0, 1, 2, 3};
 const int kAngles[] = {0, 0, 0, 0};
 const double kLimits[] = {100, 100, 100, 100};
-const nrtrack_vehicle_info kInfo = {4, 4, 4, kStates, kUnits, kInputs, kUnits,
-                                    kOutputs, kAngles, kLimits, "quadrotor"};
+constexpr nrtrack_vehicle_info kInfo = nrtrack::sdk::vehicle_info<FirstOrder>(
+    kStates, kUnits, kInputs, kUnits, kOutputs, kAngles, kLimits, "quadrotor");
 
 }  // namespace
 

@@ -1,6 +1,7 @@
 // model_code.cpp — see model_code.hpp.
 #include <nrtrack/codegen/model_code.hpp>
 #include <nrtrack/sdk/codegen_c_model.hpp>
+#include <nrtrack/sdk/vehicle_model.hpp>
 
 #include <cstring>
 
@@ -15,17 +16,19 @@ void append(void* ctx, const char* text, size_t length) {
 
 GeneratedFiles model_code(const nrtrack_vehicle_model& vehicle, const std::string& vehicle_name,
                           const CodeNames& names) {
-  if (!vehicle.vt->emit_c)
+  const sdk::Vehicle v(vehicle, vehicle_name);
+  if (!v.has_emit_c())
     throw CodegenError("vehicle '" + vehicle_name +
                        "' cannot generate code: its plugin provides no emit_c (plugins built on "
                        "the SDK's NRTRACK_VEHICLE_PLUGIN get it automatically; rebuild it "
                        "against this nrtrack)");
   const nrtrack_codegen_request request{names.prefix.c_str(), names.precision.single ? 1 : 0};
   std::string text;
-  nrtrack_error err{};
-  if (vehicle.vt->emit_c(vehicle.self, &request, &append, &text, &err) != 0)
-    throw CodegenError("vehicle '" + vehicle_name + "' failed to generate its model code: " +
-                       (err.message[0] ? err.message : "no reason given"));
+  try {
+    v.emit_c(request, &append, &text);
+  } catch (const sdk::PluginError& e) {
+    throw CodegenError(e.what());
+  }
   if (text.empty())
     throw CodegenError("vehicle '" + vehicle_name + "' generated no model code");
   return split_bundle(text, names.prefix + "model.c");

@@ -1,7 +1,8 @@
 // instances.cpp — RAII ownership of plugin-created objects.
 #include <nrtrack/plugin_loader/instances.hpp>
 
-#include <limits>
+#include <algorithm>
+#include <cmath>
 #include <utility>
 
 namespace nrtrack::plugins {
@@ -15,33 +16,22 @@ PluginError error_from(const std::string& what, const nrtrack_error& e) {
 }  // namespace
 
 Vehicle::Vehicle(const LoadedPlugin& plugin, const nrtrack_param_value* values)
-    : name_(plugin.desc->name), info_(plugin.desc->vehicle), vt_(plugin.vehicle_vt.get()) {
+    : sdk::Vehicle({plugin.desc->vehicle, plugin.vehicle_vt.get(), nullptr}, plugin.desc->name) {
   nrtrack_error err{};
-  self_ = vt_->create(values, &err);
-  if (!self_) throw error_from("vehicle '" + name_ + "' refused its parameters", err);
+  m_.self = m_.vt->create(values, &err);
+  if (!m_.self) throw error_from("vehicle '" + name_ + "' refused its parameters", err);
 }
-Vehicle::Vehicle(Vehicle&& o) noexcept
-    : name_(std::move(o.name_)), info_(o.info_), vt_(o.vt_), self_(std::exchange(o.self_, nullptr)) {}
+Vehicle::Vehicle(Vehicle&& o) noexcept : sdk::Vehicle(std::move(o)) { o.m_.self = nullptr; }
 Vehicle& Vehicle::operator=(Vehicle&& o) noexcept {
   if (this != &o) {
-    if (self_) vt_->destroy(self_);
-    name_ = std::move(o.name_);
-    info_ = o.info_;
-    vt_ = o.vt_;
-    self_ = std::exchange(o.self_, nullptr);
+    if (m_.self) m_.vt->destroy(m_.self);
+    sdk::Vehicle::operator=(std::move(o));
+    o.m_.self = nullptr;
   }
   return *this;
 }
-bool Vehicle::input_limits(double* lo, double* hi) const {
-  for (int i = 0; i < nu(); ++i) {
-    lo[i] = -std::numeric_limits<double>::infinity();
-    hi[i] = std::numeric_limits<double>::infinity();
-  }
-  return vt_->input_limits && vt_->input_limits(self_, lo, hi) == 0;
-}
-
 Vehicle::~Vehicle() {
-  if (self_) vt_->destroy(self_);
+  if (m_.self) m_.vt->destroy(m_.self);
 }
 
 Controller::Controller(const LoadedPlugin& plugin, const nrtrack_param_value* values,
@@ -51,8 +41,7 @@ Controller::Controller(const LoadedPlugin& plugin, const nrtrack_param_value* va
     throw PluginError("controller '" + name_ + "' does not support vehicle '" + model.name() +
                       "' (it supports: " + plugin.desc->supported_vehicles + ")");
   nrtrack_error err{};
-  const nrtrack_vehicle_model m = model.model();
-  self_ = vt_->create(values, &m, &err);
+  self_ = vt_->create(values, &model.model(), &err);
   if (!self_) throw error_from("controller '" + name_ + "' refused its parameters", err);
 }
 Controller::Controller(Controller&& o) noexcept
@@ -71,9 +60,20 @@ Controller::~Controller() {
   if (self_) vt_->destroy(self_);
 }
 
+PluginError Controller::failure(const char* function, const std::string& what) const {
+  return PluginError("controller '" + name_ + "': " + function + " " + what);
+}
+
+double Controller::period() const {
+  const double p = vt_->period(self_);
+  if (!(p > 0) || !std::isfinite(p)) throw failure("period", "gave " + std::to_string(p) + " s");
+  return p;
+}
+
 void Controller::reset(double t, const double* x, const double* u0) {
   nrtrack_error err{};
-  if (vt_->reset(self_, t, x, u0, &err) != 0) throw error_from("controller '" + name_ + "' reset", err);
+  if (vt_->reset(self_, t, x, u0, &err) != 0)
+    throw error_from("controller '" + name_ + "': reset failed", err);
 }
 
 bool Controller::step(double t, const double* x, const nrtrack_reference& ref, double* u,
@@ -84,10 +84,20 @@ bool Controller::step(double t, const double* x, const nrtrack_reference& ref, d
   return false;
 }
 
+void Controller::input_limits(double* lo, double* hi) const {
+  if (const int rc = vt_->input_limits(self_, lo, hi))
+    throw failure("input_limits", "failed (returned " + std::to_string(rc) + ")");
+}
+
 std::vector<nrtrack_counter> Controller::counters() const {
   const int n = vt_->counters(self_, nullptr, 0);
-  std::vector<nrtrack_counter> out(n > 0 ? n : 0);
-  if (n > 0) vt_->counters(self_, out.data(), n);
+  if (n < 0) throw failure("counters", "failed (returned " + std::to_string(n) + ")");
+  std::vector<nrtrack_counter> out(n);
+  if (n > 0) {
+    const int again = vt_->counters(self_, out.data(), n);
+    if (again < 0) throw failure("counters", "failed (returned " + std::to_string(again) + ")");
+    out.resize(std::min(n, again));
+  }
   return out;
 }
 

@@ -52,9 +52,12 @@ std::string descriptor_problem(const nrtrack_plugin* d) {
     if (!v || !vt || !vt->create || !vt->destroy || !vt->f || !vt->jvp || !vt->jacobian ||
         !vt->equilibrium)
       return "vehicle descriptor lacks a required function";
-    if (v->nx <= 0 || v->nu <= 0 || v->ny != 4 || !v->state_names || !v->input_names ||
-        !v->output_state || !v->output_is_angle)
-      return "vehicle description is incomplete (nrtrack tracks 4 outputs: x, y, z, yaw)";
+    if (v->nx <= 0 || v->nu <= 0 || !v->state_names || !v->input_names || !v->output_state ||
+        !v->output_is_angle)
+      return "vehicle description is incomplete (sizes, state and input names, output map)";
+    if (v->ny != NRTRACK_NY)
+      return "vehicle has ny = " + std::to_string(v->ny) + " outputs; nrtrack tracks exactly " +
+             std::to_string(NRTRACK_NY) + " (NRTRACK_NY: x, y, z, yaw)";
     for (int i = 0; i < v->ny; ++i)
       if (v->output_state[i] < 0 || v->output_state[i] >= v->nx)
         return "output index out of range";

@@ -3,6 +3,9 @@
 
 namespace nrtrack::sim {
 
+static_assert(trajectory::kOutputs == NRTRACK_NY,
+              "a trajectory's outputs are the ABI's tracked outputs (x, y, z, yaw)");
+
 namespace {
 int sample_trajectory(void* ctx, double t, double* r, double* rdot, double* rddot) {
   static_cast<const trajectory::Trajectory*>(ctx)->sample(t, r, rdot, rddot);

@@ -187,7 +187,7 @@ Result simulate(const plugins::Vehicle& plant, plugins::Controller& controller,
   std::normal_distribution<double> normal(0.0, 1.0);
   const bool disturbed = o.gust_std_n > 0 || o.wind_force_n[0] != 0 || o.wind_force_n[1] != 0 ||
                          o.wind_force_n[2] != 0;
-  if (disturbed && !plant.model().vt->f_ext)
+  if (disturbed && !plant.has_f_ext())
     throw std::runtime_error("vehicle '" + plant.name() + "' does not support wind forces");
   std::array<double, 3> gust{};
   const double gust_decay = std::exp(-o.plant_step_s / o.gust_tau_s);
@@ -200,7 +200,7 @@ Result simulate(const plugins::Vehicle& plant, plugins::Controller& controller,
     if (disturbed) {
       const double fw[3] = {o.wind_force_n[0] + gust[0], o.wind_force_n[1] + gust[1],
                             o.wind_force_n[2] + gust[2]};
-      plant.model().vt->f_ext(plant.model().self, xv, u.data(), fw, out);
+      plant.f_ext(xv, u.data(), fw, out);
     } else {
       plant.f(xv, u.data(), out);
     }

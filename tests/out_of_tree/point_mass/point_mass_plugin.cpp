@@ -37,8 +37,9 @@ const char* const kInputUnits[] = {"m/s^2", "m/s^2", "m/s^2", "rad/s"};
 const int kOutputs[] = {0, 1, 2, 3};
 const int kAngles[] = {0, 0, 0, 1};
 const double kLimits[] = {1e4, 1e4, 1e4, 0, 100, 100, 100};
-const nrtrack_vehicle_info kInfo = {7, 4, 4, kStates, kStateUnits, kInputs, kInputUnits,
-                                    kOutputs, kAngles, kLimits, "quadrotor"};
+// Sizes from the model; each table's length is checked against them when this compiles.
+constexpr nrtrack_vehicle_info kInfo = nrtrack::sdk::vehicle_info<PointMass>(
+    kStates, kStateUnits, kInputs, kInputUnits, kOutputs, kAngles, kLimits, "quadrotor");
 
 }  // namespace
 

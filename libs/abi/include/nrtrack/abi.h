@@ -40,6 +40,10 @@ extern "C" {
 #define NRTRACK_ENTRY_SYMBOL "nrtrack_plugin_entry"
 /* Upper bound on tangent directions in one nrtrack_vehicle_vtable::jvp call. */
 #define NRTRACK_MAX_TANGENTS 16
+/* Outputs every vehicle tracks: x, y, z (m, world frame) and yaw (rad), in that order, as the
+ * trajectories and nrtrack_reference give them. nrtrack_vehicle_info::ny must equal it (the host
+ * refuses any other value); the field stays so that the ABI can grow other output sets. */
+#define NRTRACK_NY 4
 
 #if defined(_WIN32)
 #define NRTRACK_EXPORT __declspec(dllexport)
@@ -89,7 +93,7 @@ typedef struct nrtrack_param_value {
  * Vehicles: x' = f(x, u) and its exact derivatives.
  * ------------------------------------------------------------------------------------------- */
 typedef struct nrtrack_vehicle_info {
-  int nx, nu, ny;
+  int nx, nu, ny; /* ny == NRTRACK_NY */
   const char* const* state_names;  /* nx, e.g. "vx"; used as CSV column names */
   const char* const* state_units;  /* nx */
   const char* const* input_names;  /* nu */
@@ -166,7 +170,8 @@ typedef struct nrtrack_controller_vtable {
   void* (*create)(const nrtrack_param_value* params, const nrtrack_vehicle_model* model,
                   nrtrack_error* err);
   void (*destroy)(void* self);
-  /* Control period in seconds (the controller's own configured rate). */
+  /* Control period in seconds (the controller's own configured rate); NaN when it cannot be
+   * given (the host refuses anything but a positive finite period). */
   double (*period)(void* self);
   /* Start (or restart) at time t from state x with input u0 (nu values). */
   int (*reset)(void* self, double t, const double* x, const double* u0, nrtrack_error* err);
@@ -176,7 +181,7 @@ typedef struct nrtrack_controller_vtable {
               nrtrack_error* err);
   /* Input limits used for plots and saturation statistics (nu each; +-INFINITY if none). */
   int (*input_limits)(void* self, double* lo, double* hi);
-  /* Writes up to `max` counters, returns how many there are. */
+  /* Writes up to `max` counters, returns how many there are; negative on failure. */
   int (*counters)(void* self, nrtrack_counter* out, int max);
 } nrtrack_controller_vtable;
 

@@ -9,39 +9,19 @@
 
 namespace nrtrack::plugins {
 
-// A vehicle instance: the model f(x, u) with its Jacobians, plus its description.
-class Vehicle {
+// A vehicle instance the host owns: created from the plugin on construction, destroyed with
+// it. Every call goes through sdk::Vehicle, which checks each result and throws PluginError
+// naming this vehicle and the function that failed.
+class Vehicle : public sdk::Vehicle {
  public:
   // `values` must hold one entry per schema parameter, in schema order (see config::ParamSet).
+  // Throws PluginError when the vehicle refuses them (PluginError::key names the parameter).
   Vehicle(const LoadedPlugin& plugin, const nrtrack_param_value* values);
   Vehicle(Vehicle&&) noexcept;
   Vehicle& operator=(Vehicle&&) noexcept;
   Vehicle(const Vehicle&) = delete;
+  Vehicle& operator=(const Vehicle&) = delete;
   ~Vehicle();
-
-  const std::string& name() const { return name_; }
-  const nrtrack_vehicle_info& info() const { return *info_; }
-  int nx() const { return info_->nx; }
-  int nu() const { return info_->nu; }
-  int ny() const { return info_->ny; }
-  nrtrack_vehicle_model model() const { return {info_, vt_, self_}; }
-
-  void f(const double* x, const double* u, double* xdot) const { vt_->f(self_, x, u, xdot); }
-  void jacobian(const double* x, const double* u, double* xdot, double* A, double* B) const {
-    vt_->jacobian(self_, x, u, xdot, A, B);
-  }
-  void equilibrium(const double* y, double* x, double* u) const {
-    vt_->equilibrium(self_, y, x, u);
-  }
-  // The actuators' limits (nu each); +-infinity where the vehicle states none. False when the
-  // plugin has no limits at all (older plugins, or none declared).
-  bool input_limits(double* lo, double* hi) const;
-
- private:
-  std::string name_;
-  const nrtrack_vehicle_info* info_ = nullptr;
-  const nrtrack_vehicle_vtable* vt_ = nullptr;
-  void* self_ = nullptr;
 };
 
 // A controller instance bound to one vehicle model (which must outlive it).
@@ -56,16 +36,20 @@ class Controller {
   ~Controller();
 
   const std::string& name() const { return name_; }
-  double period() const { return vt_->period(self_); }
+  // The control period (s); throws PluginError unless it is positive and finite.
+  double period() const;
   // Throws PluginError on failure.
   void reset(double t, const double* x, const double* u0);
-  // Returns false (and fills `error`) when no command could be computed.
+  // Returns false (and fills `error`) when no command could be computed: a status, not an
+  // exception, because the closed loop reports it as a run's outcome.
   bool step(double t, const double* x, const nrtrack_reference& ref, double* u,
             std::string* error = nullptr);
-  void input_limits(double* lo, double* hi) const { vt_->input_limits(self_, lo, hi); }
+  // Throws PluginError on failure.
+  void input_limits(double* lo, double* hi) const;
   std::vector<nrtrack_counter> counters() const;
 
  private:
+  PluginError failure(const char* function, const std::string& what) const;
   std::string name_;
   const nrtrack_controller_vtable* vt_ = nullptr;
   void* self_ = nullptr;

@@ -9,18 +9,16 @@
 #pragma once
 
 #include <nrtrack/abi.h>
+#include <nrtrack/sdk/vehicle_model.hpp>
 
 #include <memory>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace nrtrack::plugins {
 
-struct PluginError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-  std::string key;  // the offending parameter, when a plugin reported one
-};
+// A plugin refused its parameters (PluginError::key names the one), or one of its calls failed.
+using PluginError = sdk::PluginError;
 
 // A file the plugin carries inside itself (nrtrack_shipped_file), copied at load.
 struct ShippedFile {

@@ -14,38 +14,11 @@
 #include <nrtrack/abi.h>
 #include <nrtrack/sdk/params.hpp>
 #include <nrtrack/sdk/shipped_files.hpp>
+#include <nrtrack/sdk/vehicle_model.hpp>
+
+#include <limits>
 
 namespace nrtrack::sdk {
-
-// A vehicle instance seen from a controller: sizes, output map and the model's derivatives.
-class Vehicle {
- public:
-  explicit Vehicle(const nrtrack_vehicle_model& m) : m_(m) {}
-  int nx() const { return m_.info->nx; }
-  int nu() const { return m_.info->nu; }
-  int ny() const { return m_.info->ny; }
-  int output_state(int i) const { return m_.info->output_state[i]; }
-  bool output_is_angle(int i) const { return m_.info->output_is_angle[i] != 0; }
-  const nrtrack_vehicle_info& info() const { return *m_.info; }
-
-  void f(const double* x, const double* u, double* xdot) const {
-    m_.vt->f(m_.self, x, u, xdot);
-  }
-  // k <= NRTRACK_MAX_TANGENTS columns; see nrtrack_vehicle_vtable::jvp.
-  void jvp(const double* x, const double* u, int k, const double* dx, const double* du,
-           double* xdot, double* dxdot) const {
-    m_.vt->jvp(m_.self, x, u, k, dx, du, xdot, dxdot);
-  }
-  void jacobian(const double* x, const double* u, double* xdot, double* A, double* B) const {
-    m_.vt->jacobian(m_.self, x, u, xdot, A, B);
-  }
-  void equilibrium(const double* y, double* x, double* u) const {
-    m_.vt->equilibrium(m_.self, y, x, u);
-  }
-
- private:
-  nrtrack_vehicle_model m_;
-};
 
 class Reference {
  public:
@@ -71,26 +44,36 @@ struct ControllerAdapter {
     return n;
   }
   static void* create(const nrtrack_param_value* values, const nrtrack_vehicle_model* model,
-                      nrtrack_error* err) {
+                      nrtrack_error* err) noexcept {
     C* c = nullptr;
     guarded(err, [&] { c = new C(Params(specs(), spec_count(), values), Vehicle(*model)); });
     return c;
   }
-  static void destroy(void* self) { delete static_cast<C*>(self); }
-  static double period(void* self) { return static_cast<C*>(self)->period(); }
-  static int reset(void* self, double t, const double* x, const double* u0, nrtrack_error* err) {
+  // A destructor cannot throw (it is noexcept), so destroy needs no guard.
+  static void destroy(void* self) noexcept { delete static_cast<C*>(self); }
+  // The functions without an error slot catch everything too (caught), and say so by their
+  // result: nothing may unwind across the C ABI.
+  static double period(void* self) noexcept {
+    // NaN: the host refuses a non-finite period.
+    return caught(std::numeric_limits<double>::quiet_NaN(),
+                  [&] { return static_cast<C*>(self)->period(); });
+  }
+  static int reset(void* self, double t, const double* x, const double* u0,
+                   nrtrack_error* err) noexcept {
     return guarded(err, [&] { static_cast<C*>(self)->reset(t, x, u0); });
   }
   static int step(void* self, double t, const double* x, const nrtrack_reference* ref, double* u,
-                  nrtrack_error* err) {
+                  nrtrack_error* err) noexcept {
     return guarded(err, [&] { static_cast<C*>(self)->step(t, x, Reference(*ref), u); });
   }
-  static int input_limits(void* self, double* lo, double* hi) {
-    static_cast<C*>(self)->input_limits(lo, hi);
-    return 0;
+  static int input_limits(void* self, double* lo, double* hi) noexcept {
+    return caught(1, [&] {
+      static_cast<C*>(self)->input_limits(lo, hi);
+      return 0;
+    });
   }
-  static int counters(void* self, nrtrack_counter* out, int max) {
-    return static_cast<C*>(self)->counters(out, max);
+  static int counters(void* self, nrtrack_counter* out, int max) noexcept {
+    return caught(-1, [&] { return static_cast<C*>(self)->counters(out, max); });
   }
   static const nrtrack_controller_vtable* vtable() {
     static const nrtrack_controller_vtable vt{sizeof(nrtrack_controller_vtable),

@@ -136,4 +136,14 @@ int guarded(nrtrack_error* err, Fn&& fn) noexcept {
   return 1;
 }
 
+// The same for an ABI function without an error slot: any exception becomes `failed`.
+template <class R, class Fn>
+R caught(R failed, Fn&& fn) noexcept {
+  try {
+    return fn();
+  } catch (...) {
+    return failed;
+  }
+}
+
 }  // namespace nrtrack::sdk

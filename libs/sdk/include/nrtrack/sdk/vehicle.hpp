@@ -23,6 +23,7 @@
 #include <nrtrack/sdk/codegen_c_model.hpp>
 #include <nrtrack/sdk/params.hpp>
 #include <nrtrack/sdk/shipped_files.hpp>
+#include <nrtrack/sdk/vehicle_info.hpp>
 
 #include <array>
 #include <type_traits>
@@ -43,7 +44,7 @@ struct VehicleAdapter {
     return n;
   }
 
-  static void* create(const nrtrack_param_value* values, nrtrack_error* err) {
+  static void* create(const nrtrack_param_value* values, nrtrack_error* err) noexcept {
     Model* m = nullptr;
     if constexpr (std::is_constructible_v<Model, const Params&>) {
       guarded(err, [&] { m = new Model(Params(specs(), spec_count(), values)); });
@@ -53,11 +54,15 @@ struct VehicleAdapter {
     }
     return m;
   }
-  static void destroy(void* self) { delete static_cast<Model*>(self); }
+  static void destroy(void* self) noexcept { delete static_cast<Model*>(self); }
 
-  static int f(void* self, const double* x, const double* u, double* xdot) {
-    static_cast<const Model*>(self)->template f<double>(x, u, xdot);
-    return 0;
+  // Every function below catches all exceptions (caught, or guarded where there is an error
+  // slot) and returns non-zero instead: nothing may unwind across the C ABI.
+  static int f(void* self, const double* x, const double* u, double* xdot) noexcept {
+    return caught(1, [&] {
+      static_cast<const Model*>(self)->template f<double>(x, u, xdot);
+      return 0;
+    });
   }
 
   template <int K>
@@ -81,17 +86,19 @@ struct VehicleAdapter {
   }
 
   static int jvp(void* self, const double* x, const double* u, int k, const double* dx,
-                 const double* du, double* xdot, double* dxdot) {
+                 const double* du, double* xdot, double* dxdot) noexcept {
     static constexpr auto table =
         jvp_table(std::make_integer_sequence<int, NRTRACK_MAX_TANGENTS>{});
     if (k < 1 || k > NRTRACK_MAX_TANGENTS) return 1;
-    table[k - 1](*static_cast<const Model*>(self), x, u, dx, du, xdot, dxdot);
-    return 0;
+    return caught(1, [&] {
+      table[k - 1](*static_cast<const Model*>(self), x, u, dx, du, xdot, dxdot);
+      return 0;
+    });
   }
 
   // Identity seeds over [x; u] in chunks of at most NRTRACK_MAX_TANGENTS directions.
   static int jacobian(void* self, const double* x, const double* u, double* xdot, double* A,
-                      double* B) {
+                      double* B) noexcept {
     constexpr int total = nx + nu;
     constexpr int chunk = total < NRTRACK_MAX_TANGENTS ? total : NRTRACK_MAX_TANGENTS;
     std::array<double, nx * chunk> dx{};
@@ -106,7 +113,8 @@ struct VehicleAdapter {
         if (dir < nx) dx[j * nx + dir] = 1.0;
         else du[j * nu + (dir - nx)] = 1.0;
       }
-      jvp(self, x, u, k, dx.data(), du.data(), start == 0 ? xdot : nullptr, out.data());
+      if (jvp(self, x, u, k, dx.data(), du.data(), start == 0 ? xdot : nullptr, out.data()) != 0)
+        return 1;
       for (int j = 0; j < k; ++j) {
         const int dir = start + j;
         double* col = dir < nx ? A + dir * nx : B + (dir - nx) * nx;
@@ -116,9 +124,11 @@ struct VehicleAdapter {
     return 0;
   }
 
-  static int equilibrium(void* self, const double* y, double* x, double* u) {
-    static_cast<const Model*>(self)->equilibrium(y, x, u);
-    return 0;
+  static int equilibrium(void* self, const double* y, double* x, double* u) noexcept {
+    return caught(1, [&] {
+      static_cast<const Model*>(self)->equilibrium(y, x, u);
+      return 0;
+    });
   }
 
   // f_ext is the model's own f with the force: a model whose f takes no force has no f_ext
@@ -132,17 +142,19 @@ struct VehicleAdapter {
       : std::true_type {};
   static constexpr bool kTakesForce = TakesForce<Model>::value;
   static int f_ext(void* self, const double* x, const double* u, const double* force_world,
-                   double* xdot) {
-    if constexpr (kTakesForce)
-      static_cast<const Model*>(self)->template f<double>(x, u, xdot, force_world);
-    return kTakesForce ? 0 : 1;
+                   double* xdot) noexcept {
+    return caught(1, [&] {
+      if constexpr (kTakesForce)
+        static_cast<const Model*>(self)->template f<double>(x, u, xdot, force_world);
+      return kTakesForce ? 0 : 1;
+    });
   }
 
   // C for f and its Jacobians, from f<codegen::Sym>: every plugin built on this adapter can
   // generate code without writing any (codegen_c_model.hpp describes the text).
   static int emit_c(void* self, const nrtrack_codegen_request* request,
                     void (*write)(void* ctx, const char* text, size_t length), void* ctx,
-                    nrtrack_error* err) {
+                    nrtrack_error* err) noexcept {
     return guarded(err, [&] {
       codegen::ModelTrace trace = codegen::trace_model(*static_cast<const Model*>(self));
       const std::string text = codegen::model_c_bundle(trace, *request);
@@ -157,9 +169,11 @@ struct VehicleAdapter {
                           static_cast<double*>(nullptr), static_cast<double*>(nullptr)))>>
       : std::true_type {};
   static constexpr bool kHasLimits = HasLimits<Model>::value;
-  static int input_limits(void* self, double* lo, double* hi) {
-    if constexpr (kHasLimits) static_cast<const Model*>(self)->input_limits(lo, hi);
-    return kHasLimits ? 0 : 1;
+  static int input_limits(void* self, double* lo, double* hi) noexcept {
+    return caught(1, [&] {
+      if constexpr (kHasLimits) static_cast<const Model*>(self)->input_limits(lo, hi);
+      return kHasLimits ? 0 : 1;
+    });
   }
 
   static const nrtrack_vehicle_vtable* vtable() {
@@ -179,9 +193,13 @@ struct VehicleAdapter {
 
 }  // namespace nrtrack::sdk
 
-// Exports the entry point of a vehicle plugin. `info` is a nrtrack_vehicle_info and `params`
-// an array of nrtrack_param_spec, both with static storage.
+// Exports the entry point of a vehicle plugin. `info` is a constexpr nrtrack_vehicle_info
+// (best made by sdk::vehicle_info<MODEL>, vehicle_info.hpp) and `params` an array of
+// nrtrack_param_spec, both with static storage; the info's sizes are checked against the model.
 #define NRTRACK_VEHICLE_PLUGIN(MODEL, NAME, VERSION, DESCRIPTION, INFO, PARAMS)                 \
+  static_assert(INFO.nx == MODEL::nx && INFO.nu == MODEL::nu && INFO.ny == MODEL::ny,         \
+                "the vehicle info's nx, nu, ny differ from the model's");                     \
+  static_assert(MODEL::ny == NRTRACK_NY, "Model::ny must be NRTRACK_NY (x, y, z, yaw)");       \
   extern "C" NRTRACK_EXPORT const nrtrack_plugin* nrtrack_plugin_entry(void) {                \
     using Adapter = ::nrtrack::sdk::VehicleAdapter<MODEL>;                                     \
     Adapter::specs() = PARAMS;                                                                 \
