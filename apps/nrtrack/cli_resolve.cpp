@@ -264,6 +264,8 @@ std::unique_ptr<trajectory::Trajectory> make_trajectory(const std::string& spec,
       return trajectory::make(spec.substr(0, slash), spec.substr(slash + 1), options);
     return trajectory::make(vehicle_set, spec, options);
   } catch (const trajectory::TrajectoryError& e) {
+    // No trajectory of that name; a folder of that name is the likelier slip, and said so.
+    if (std::error_code ec; fs::is_directory(spec, ec)) throw Failure(spec + ": is a folder, not a trajectory file");
     std::string also;
     if (vehicle.plugin)
       for (const auto& n : shipped_trajectories(*vehicle.plugin)) also += (also.empty() ? "" : ", ") + n;

@@ -403,6 +403,11 @@ RunOutput simulate_run(const SimulateOptions& o, const plugins::Registry& regist
                     " and --platform both set the compute model; give one of them");
     entry = platform->find(controller.name(), model.vehicle.name(), traj->name());
     if (!entry)
+      throw Failure(platform->path + ": no compute entry for controller '" + controller.name() +
+                    "' on vehicle '" + model.vehicle.name() + "'");
+    sopt.latency = entry->latency;
+    sopt.latency.prediction_model = &model.vehicle;
+  }
   if (pil) {
     const double t_end = sopt.duration_s > 0 ? sopt.duration_s : traj->duration();
     pil->reserve(static_cast<size_t>(t_end / controller.period()) + 2);
@@ -414,11 +419,6 @@ RunOutput simulate_run(const SimulateOptions& o, const plugins::Registry& regist
     char buf[160];
     std::snprintf(buf, sizeof buf, "%s / %.6g Hz, blocking", pil->hello().unit.c_str(), *o.mcu_hz);
     compute_model = buf;
-  }
-      throw Failure(platform->path + ": no compute entry for controller '" + controller.name() +
-                    "' on vehicle '" + model.vehicle.name() + "'");
-    sopt.latency = entry->latency;
-    sopt.latency.prediction_model = &model.vehicle;
   }
   sopt.progress = progress;
   sim::Result res;
@@ -464,12 +464,12 @@ RunOutput simulate_run(const SimulateOptions& o, const plugins::Registry& regist
     log.metadata["platform"] = platform->name;
     const bool installed = find_installed("platforms", platform->name) == platform->path;
     log.metadata["option.platform"] = Json::array({installed ? platform->name : platform->path}).dump();
-    if (pil && key == "controller") continue;  // the process is the controller
   }
   log.metadata["nrtrack_version"] = NRTRACK_VERSION;
   // Every option that shaped the run, so the log describes it and `simulate --rerun` repeats it.
   for (const auto& key : simulate_option_keys()) {
     const auto values = simulate_option_values(o, key);
+    if (pil && key == "controller") continue;  // the process is the controller
     if (!values.empty()) log.metadata["option." + key] = Json(values).dump(-1, ' ', false, Json::error_handler_t::replace);
   }
   std::error_code ec;
@@ -545,14 +545,14 @@ void print_run_table(const RunOutput& run) {
   std::printf("\n  controller compute (%s)\n",
               emulated ? ("emulated: " + meta("compute_model")).c_str() : "wall clock per step");
   if (c.samples == 0)
-  if (const std::string unit = meta("pil_count_unit"); !unit.empty())
-    std::printf("    pil counts         median %s, max %s %s per step\n", meta("pil_count_median").c_str(),
-                meta("pil_count_max").c_str(), unit.c_str());
     std::printf("    n/a (no controller step ran)\n");
   else
     std::printf("    median %.2f us, mean %.2f us, p99 %.2f us, max %.2f us over %zu steps\n",
                 c.median_us, c.mean_us, c.p99_us, c.max_us, c.samples);
   std::printf("    deadline misses    %zu   (period %.1f ms)\n", c.deadline_misses, run.period_s * 1e3);
+  if (const std::string unit = meta("pil_count_unit"); !unit.empty())
+    std::printf("    pil counts         median %s, max %s %s per step\n", meta("pil_count_median").c_str(),
+                meta("pil_count_max").c_str(), unit.c_str());
   if (!run.events.empty()) {
     std::printf("    events             ");
     for (size_t i = 0; i < run.events.size(); ++i)

@@ -1,7 +1,9 @@
 // cmd_codegen.cpp — `nrtrack codegen`: self-contained C99 of a vehicle model (and the NR
 // controller) for fixed-size embedded targets, generated from the model's one templated
 // definition (docs/codegen.md).
+#include "generated_folder.hpp"
 #include "resolve.hpp"
+#include "terminal_text.hpp"
 
 #include <nrtrack/codegen/example_project.hpp>
 #include <nrtrack/codegen/in_the_loop.hpp>
@@ -23,7 +25,7 @@ namespace {
 namespace fs = std::filesystem;
 
 struct CodegenOptions {
-  std::string vehicle;
+  std::string vehicle = "blimp";  // every command's default vehicle
   std::vector<std::string> vehicle_sets;
   std::string controller;  // empty: the model only (unless --config names a controller)
   std::string config;
@@ -33,6 +35,7 @@ struct CodegenOptions {
   std::string prefix;  // empty: "<vehicle plugin>_"
   std::string target = "host";
   std::string out;
+  bool force = false;  // overwrite files in --out that codegen did not write
 };
 
 int count_lines(const std::string& text) {
@@ -150,21 +153,14 @@ void run(const CodegenOptions& o, const Globals& g) {
   }
   add_project_files(target, controller, names, files);
 
-  std::error_code ec;
-  fs::create_directories(o.out, ec);
-  if (ec || !fs::is_directory(o.out))
-    throw Failure("--out " + o.out + ": cannot create the folder (" + ec.message() + ")",
-                  kOutputFailed);
-  for (const auto& f : files) {
-    const fs::path path = fs::path(o.out) / f.name;
-    fs::create_directories(path.parent_path(), ec);  // nrtrack/abi.h
-    write_file_atomically(path.string(), f.text);
-  }
+  // Every file is generated before any is written; then all of them or none.
+  const FolderWrite written = write_generated_folder(o.out, files, o.force, "--out");
 
   std::printf("%s: %s C99 for %s, prefix '%s', in %s\n", v.name().c_str(),
               names.precision.single ? "float" : "double", codegen::target_name(target),
-              names.prefix.c_str(), o.out.c_str());
+              names.prefix.c_str(), terminal_safe(o.out).c_str());
   for (const auto& f : files) std::printf("  %-20s %6d lines\n", f.name.c_str(), count_lines(f.text));
+  for (const auto& n : written.removed) std::printf("  %-20s removed (the previous run's)\n", terminal_safe(n).c_str());
 }
 
 const Registration reg{"codegen", 60, [](CLI::App& parent, Globals& g) {
@@ -181,7 +177,7 @@ const Registration reg{"codegen", 60, [](CLI::App& parent, Globals& g) {
       "vehicle's order and SI units (docs/models.md; <prefix>nr.h lists them). See "
       "docs/codegen.md.");
   cmd->add_option("--vehicle", o->vehicle, "Vehicle plugin, installed config name or YAML file")
-      ->required();
+      ->capture_default_str();
   cmd->add_option("--vehicle-set", o->vehicle_sets,
                   "Override a vehicle model parameter (SI units), e.g. mass=1.6")
       ->type_name("KEY=VALUE");
@@ -189,9 +185,9 @@ const Registration reg{"codegen", 60, [](CLI::App& parent, Globals& g) {
                   "Also generate this controller (only nr); default: the model only")
       ->type_name("NAME");
   cmd->add_option("--config", o->config,
-                  "Controller YAML (implies --controller nr); default: the installed "
-                  "configs/controllers/nr-<vehicle>.yaml")
-      ->type_name("FILE");
+                  "Controller config (implies --controller nr): an installed name "
+                  "(nr-blimp-hardware) or a YAML file; default: the vehicle's nr config")
+      ->type_name("NAME|FILE");
   cmd->add_option("--set", o->sets,
                   "Override a controller parameter (its units: Hz, s, 1/s, input units), e.g. "
                   "alpha=20,20,20,10")
@@ -208,10 +204,14 @@ const Registration reg{"codegen", 60, [](CLI::App& parent, Globals& g) {
                   "(static, qemu-aarch64)")
       ->capture_default_str()
       ->type_name("T");
-  cmd->add_option("--out", o->out, "Folder to write into (created if missing; files replaced "
-                                   "atomically)")
+  cmd->add_option("--out", o->out,
+                  "Folder to write into, created if missing: one generated project (main.c, "
+                  "Makefile, ... keep their names; --prefix names the library). All files or none "
+                  "are written; files of an earlier codegen there (listed in its .nrtrack-codegen) "
+                  "are replaced or removed, any other file is left alone and never overwritten")
       ->required()
       ->type_name("DIR");
+  cmd->add_flag("--force", o->force, "Overwrite files in --out that codegen did not write");
   cmd->callback([o, &g] { run(*o, g); });
 }};
 

@@ -172,7 +172,8 @@ const Registration reg{"replay", 30, [](CLI::App& parent, Globals& g) {
                                                  "gz_x500_sitl (default: from the log's platform)")->type_name("NAME");
   cmd->add_option("--controller", o->controller, "Run this controller on each logged state and reference "
                                                  "(not applied) and compare its commands")->type_name("NAME");
-  cmd->add_option("--config", o->config, "Controller YAML for --controller")->type_name("FILE");
+  cmd->add_option("--config", o->config, "Controller config for --controller: an installed name "
+                  "(nr-blimp-hardware) or a YAML file")->type_name("NAME|FILE");
   cmd->add_option("--set", o->sets, "Override a controller parameter")->type_name("KEY=VALUE");
   cmd->add_flag("--reset-each-row", o->reset_each_row, "Restart the controller at every row from the logged "
                                                        "previous input");

@@ -5,7 +5,11 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
 #include <filesystem>
+#include <map>
+#include <set>
 #include <vector>
 
 namespace {
@@ -15,7 +19,8 @@ namespace fs = std::filesystem;
 struct BadInput {
   const char* args;     // after the binary; {out} is the output path, {in} the input file,
                         // {log} a flight log (a copy of one of data/), {empty} an empty file,
-                        // {dir} a folder, {cfg} an nr config without alpha
+                        // {dir} a folder, {cfg} an nr config without alpha, {foreign} a folder
+                        // with the user's main.c and Makefile
   int code;
   const char* message;  // part of the error line (placeholders expanded)
 };
@@ -50,13 +55,18 @@ TEST(Contract, EveryBadInputExitsWithItsCodeAndOneCleanErrorLine) {
   write_text(empty, "");
   write_text(cfg, "plugin: nr\nrate_hz: 25\n");
   fs::create_directories(dir);
+  const std::string foreign = scratch_path("contract_foreign");
+  fs::create_directories(foreign);
+  write_text(foreign + "/main.c", "int main(void) { return 0; }\n");
+  write_text(foreign + "/Makefile", "all:\n");
   const std::vector<BadInput> cases = {
       // parse errors: exit 2, never CLI11's own codes
       {"simulate --speed abc", 2, "--speed"},
       {"simulate --bogus", 2, "--bogus"},
       {"nosuchcmd", 2, "unknown command 'nosuchcmd'"},
       {"tune", 2, "nrtrack tune: a command is required"},
-      {"codegen --float --double --out {out}", 2, "--vehicle is required"},
+      {"codegen --float --double --out {out}", 2, "--float excludes --double"},
+      {"codegen --vehicle quadrotor", 2, "--out is required"},
       // tune options
       {"tune alpha --vehicle quadrotor --channel bogus --csv {out}", 2,
        "--channel 'bogus': expected all, a channel name (thrust, p, q, r)"},
@@ -116,6 +126,8 @@ TEST(Contract, EveryBadInputExitsWithItsCodeAndOneCleanErrorLine) {
       {"simulate --log {out} --plot {out}", 2, "name the same file"},
       {"simulate --log /nonexistent/dir/run.csv", 3, "is not writable"},
       {"replay {in} --commands-csv {in} --controller nr", 2, "is one of the inputs"},
+      {"codegen --out {foreign}", 2, "would overwrite Makefile, main.c, which nrtrack codegen did not write"},
+      {"codegen --out {in}", 3, "is not a folder"},
       // bounded work
       {"tune map --points 1000 --t-points 1000 --csv {out}", 2, "more than 100000): fewer --points"},
       // options that cannot act are refused, not ignored
@@ -134,6 +146,7 @@ TEST(Contract, EveryBadInputExitsWithItsCodeAndOneCleanErrorLine) {
       {"simulate --config {dir} --log {out}", 2, "{dir}: is a folder, not a config file"},
       {"simulate --vehicle {dir} --log {out}", 2, "{dir}: is a folder, not a config file"},
       {"simulate --vehicle {empty} --log {out}", 2, "{empty}: has no keys"},
+      {"simulate -t {dir} --log {out}", 2, "{dir}: is a folder, not a trajectory file"},
       {"simulate --config {cfg} --log {out}", 2, "{cfg}: key 'alpha' is not set"},
       {"codegen --vehicle quadrotor --config {empty} --out {out}", 2, "{empty}: has no keys"},
       {"replay {log} --controller nr --config {dir} --commands-csv {out}", 2, "{dir}: is a folder"},
@@ -156,7 +169,7 @@ TEST(Contract, EveryBadInputExitsWithItsCodeAndOneCleanErrorLine) {
     fs::remove(out);
     const std::string before = slurp(in), log_before = slurp(log);
     const Placeholders values{{"{out}", out}, {"{in}", in}, {"{log}", log}, {"{empty}", empty},
-                              {"{dir}", dir}, {"{cfg}", cfg}};
+                              {"{dir}", dir}, {"{cfg}", cfg}, {"{foreign}", foreign}};
     const std::string args = expand(c.args, values);
     const auto r = nrtrack(args);
     EXPECT_EQ(r.code, c.code) << args << "\n" << r.err;
@@ -166,6 +179,8 @@ TEST(Contract, EveryBadInputExitsWithItsCodeAndOneCleanErrorLine) {
     EXPECT_FALSE(fs::exists(out)) << args << ": an output appeared";
     EXPECT_EQ(slurp(in), before) << args << ": the input changed";
     EXPECT_EQ(slurp(log), log_before) << args << ": the log changed";
+    EXPECT_EQ(slurp(foreign + "/main.c"), "int main(void) { return 0; }\n") << args;
+    EXPECT_FALSE(fs::exists(foreign + "/.nrtrack-codegen")) << args;
   }
 }
 
@@ -315,6 +330,86 @@ TEST(Contract, SuiteAndPlatformFilesTakeTheSameUnits) {
   const auto sb = nrtrack("simulate --suite " + suite);
   EXPECT_EQ(sb.code, 2);
   EXPECT_NE(sb.err.find("key 'duration': unknown unit 'fortnights'"), std::string::npos) << sb.err;
+}
+
+}  // namespace
+
+namespace {
+
+// Every file below `dir` (relative name -> bytes), and each one's permission bits.
+std::map<std::string, std::string> folder_files(const std::string& dir) {
+  std::map<std::string, std::string> files;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    if (e.is_regular_file()) files[fs::relative(e.path(), dir).string()] = slurp(e.path().string());
+  return files;
+}
+
+std::string fresh_folder(const std::string& name) {
+  const std::string dir = scratch_path(name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+TEST(Contract, CodegenNeverOverwritesAFileItDidNotWrite) {
+  const std::string dir = fresh_folder("contract_codegen_foreign");
+  write_text(dir + "/main.c", "my program\n");
+  write_text(dir + "/Makefile", "my build\n");
+  write_text(dir + "/README", "my notes\n");
+  const auto before = folder_files(dir);
+  const auto r = nrtrack("codegen --vehicle quadrotor --controller nr --out " + dir);
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("would overwrite Makefile, main.c, which nrtrack codegen did not write"), std::string::npos) << r.err;
+  EXPECT_EQ(folder_files(dir), before);  // not one file written, no temporary left
+  // --force overwrites them; a file codegen does not generate stays.
+  const auto f = nrtrack("codegen --vehicle quadrotor --controller nr --force --out " + dir);
+  ASSERT_EQ(f.code, 0) << f.err;
+  const auto after = folder_files(dir);
+  EXPECT_EQ(after.at("README"), "my notes\n");
+  EXPECT_NE(after.at("main.c"), "my program\n");
+  EXPECT_NE(after.at(".nrtrack-codegen").find("\nmain.c\n"), std::string::npos);
+  EXPECT_EQ(after.at(".nrtrack-codegen").find("README"), std::string::npos);
+}
+
+TEST(Contract, CodegenReplacesItsOwnFilesRemovesStaleOnesAndHonoursTheUmask) {
+  const std::string dir = fresh_folder("contract_codegen_own");
+  write_text(dir + "/notes.txt", "kept\n");
+  const mode_t old_mask = ::umask(027);
+  const auto first = nrtrack("codegen --vehicle quadrotor --controller nr --out " + dir);
+  ::umask(old_mask);
+  ASSERT_EQ(first.code, 0) << first.err;
+  EXPECT_TRUE(fs::exists(dir + "/nrtrack/abi.h"));
+  EXPECT_EQ(fs::status(dir + "/quadrotor_nr.c").permissions() & fs::perms::all,
+            fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);  // 0666 & ~027
+  // Another prefix, model only: the first run's files that this one does not write are gone.
+  const auto second = nrtrack("codegen --vehicle quadrotor --prefix q_ --out " + dir);
+  ASSERT_EQ(second.code, 0) << second.err;
+  EXPECT_NE(second.out.find("quadrotor_nr.c"), std::string::npos) << second.out;  // reported removed
+  std::set<std::string> names;
+  for (const auto& [name, text] : folder_files(dir)) names.insert(name);
+  const std::set<std::string> expected{".nrtrack-codegen", "CMakeLists.txt", "Makefile", "main.c",
+                                       "notes.txt", "q_counter.h", "q_model.c", "q_model.h",
+                                       "stack_usage.awk"};
+  EXPECT_EQ(names, expected);
+  EXPECT_FALSE(fs::exists(dir + "/nrtrack"));  // the folder it made for abi.h too
+}
+
+TEST(Contract, AFailedCodegenLeavesTheFolderAsItWas) {
+  // A file named like the folder abi.h goes in: the last file cannot be written, so none is.
+  const std::string dir = fresh_folder("contract_codegen_failed");
+  ASSERT_EQ(nrtrack("codegen --vehicle quadrotor --out " + dir).code, 0);
+  write_text(dir + "/nrtrack", "in the way\n");
+  const auto before = folder_files(dir);
+  const auto r = nrtrack("codegen --vehicle quadrotor --controller nr --out " + dir);
+  EXPECT_EQ(r.code, 3) << r.err;
+  EXPECT_EQ(error_lines(r.err), 1u) << r.err;
+  EXPECT_EQ(folder_files(dir), before);  // the earlier run's files, byte for byte, and no temporaries
+  // Into a folder that did not exist: it does not appear.
+  const std::string parent = fresh_folder("contract_codegen_failed_new");
+  write_text(parent + "/nrtrack", "in the way\n");
+  const auto n = nrtrack("codegen --vehicle quadrotor --controller nr --out " + parent + "/nrtrack/gen");
+  EXPECT_EQ(n.code, 3) << n.err;
+  EXPECT_EQ(folder_files(parent).size(), 1u);
 }
 
 }  // namespace
