@@ -60,6 +60,26 @@ class BlimpModel {
   // rotated into the body frame and added to the generalised force, without a moment.
   template <class S>
   void f(const S* x, const S* u, S* xdot, const double* force_world = nullptr) const {
+    // The one body below, instantiated with and without the force: the derivative and code
+    // generation paths (never a force) then compile as if there were no wind (a run-time
+    // branch inside kept the attitude terms live across it: 2% on jvp).
+    if (force_world) dynamics<true>(x, u, xdot, force_world);
+    else dynamics<false>(x, u, xdot, nullptr);
+  }
+
+  // At rest at position y[0..2] with heading y[3]; no input is needed (neutral buoyancy).
+  void equilibrium(const double* y, double* x, double* u) const {
+    for (int i = 0; i < nx; ++i) x[i] = 0.0;
+    x[6] = y[0];
+    x[7] = y[1];
+    x[8] = y[2];
+    x[11] = y[3];
+    for (int i = 0; i < nu; ++i) u[i] = 0.0;
+  }
+
+ private:
+  template <bool kWithForce, class S>
+  void dynamics(const S* x, const S* u, S* xdot, const double* force_world) const {
     using std::cos;
     using std::sin;
     using std::tan;
@@ -101,7 +121,7 @@ class BlimpModel {
     S rx = fx - (wy * a1z - wz * a1y) - p_.damping[0] * vx;
     S ry = fy - (wz * a1x - wx * a1z) - p_.damping[1] * vy;
     S rz = fz - (wx * a1y - wy * a1x) - p_.damping[2] * vz;
-    if (force_world) {
+    if constexpr (kWithForce) {
       // R^T F = Rx(phi)^T Ry(theta)^T Rz(psi)^T F, the kinematics' rotation run backwards.
       const double* F = force_world;
       const S f1x = cpsi * F[0] + spsi * F[1];  // Rz^T F
@@ -125,17 +145,6 @@ class BlimpModel {
     xdot[5] = minv_[5][5] * kz;
   }
 
-  // At rest at position y[0..2] with heading y[3]; no input is needed (neutral buoyancy).
-  void equilibrium(const double* y, double* x, double* u) const {
-    for (int i = 0; i < nx; ++i) x[i] = 0.0;
-    x[6] = y[0];
-    x[7] = y[1];
-    x[8] = y[2];
-    x[11] = y[3];
-    for (int i = 0; i < nu; ++i) u[i] = 0.0;
-  }
-
- private:
   // Gauss-Jordan with partial pivoting; M is symmetric positive definite, so this is safe.
   static void invert6(double (&a)[6][6], double (&inv)[6][6]) {
     for (int i = 0; i < 6; ++i)
