@@ -1,6 +1,7 @@
 // simulator.cpp — the closed loop: controller ticks at its own period, the plant integrated by
 // RK4 at a fine step in between, commands applied after compute latency and transport delay and
-// saturated at the plant's actuator limits.
+// saturated at the plant's actuator limits. simulate() reads as the loop; its parts below are the
+// disturbances, the plant, the computer the controller runs on, and the log.
 #include <nrtrack/sim/simulator.hpp>
 
 #include <nrtrack/sdk/integrator.hpp>
@@ -152,115 +153,227 @@ bool beyond_limits(const runlog::RunLog& log, const std::vector<double>& u) {
   return false;
 }
 
+
+// Measurement noise, constant wind and Ornstein-Uhlenbeck gusts. One seeded generator, drawn in
+// a fixed order (the noise at every tick, the gusts after every plant step), so a seed fixes the
+// whole run.
+class Disturbances {
+ public:
+  Disturbances(const plugins::Vehicle& plant, const Options& o)
+      : o_(o),
+        rng_(o.seed),
+        acts_(o.gust_std_n > 0 || o.wind_force_n[0] != 0 || o.wind_force_n[1] != 0 ||
+              o.wind_force_n[2] != 0),
+        gust_decay_(std::exp(-o.plant_step_s / o.gust_tau_s)),
+        gust_kick_(o.gust_std_n * std::sqrt(1.0 - gust_decay_ * gust_decay_)) {
+    if (acts_ && !plant.has_f_ext())
+      throw std::runtime_error("vehicle '" + plant.name() + "' does not support wind forces");
+  }
+  // y = x + noise.
+  void measure(const std::vector<double>& x, std::vector<double>& y) {
+    for (size_t i = 0; i < x.size(); ++i)
+      y[i] = x[i] + (o_.noise_std.empty() ? 0.0 : o_.noise_std[i] * normal_(rng_));
+  }
+  bool force_acts() const { return acts_; }
+  // The world-frame force on the vehicle now (N).
+  void force(double* fw) const {
+    for (int i = 0; i < 3; ++i) fw[i] = o_.wind_force_n[i] + gust_[i];
+  }
+  // The gusts one plant step later.
+  void advance() {
+    if (o_.gust_std_n > 0)
+      for (auto& g : gust_) g = gust_decay_ * g + gust_kick_ * normal_(rng_);
+  }
+
+ private:
+  const Options& o_;
+  std::mt19937_64 rng_;
+  std::normal_distribution<double> normal_{0.0, 1.0};
+  bool acts_;
+  double gust_decay_, gust_kick_;
+  std::array<double, 3> gust_{};
+};
+
+// The plant between two ticks: its state, the input acting on it (saturated at the actuator
+// limits), RK4 at the plant step with commands taking effect at sub-step boundaries.
+class Plant {
+ public:
+  Plant(const plugins::Vehicle& v, const Options& o, const trajectory::Trajectory& reference,
+        Disturbances& disturbances)
+      : v_(v), o_(o), dist_(disturbances), x(v.nx()), u(v.nu()), lo(v.nu()), hi(v.nu()),
+        rk4_(v.nx()) {
+    // At rest on the reference's first point unless given.
+    double r0[trajectory::kOutputs];
+    reference.sample(0.0, r0, nullptr, nullptr);
+    v.equilibrium(r0, x.data(), u.data());
+    if (!o.x0.empty()) x = o.x0;
+    if (!o.u0.empty()) u = o.u0;
+    v.input_limits(lo.data(), hi.data());
+    saturate();
+  }
+  // From t to t_next.
+  void advance(double t, double t_next, CommandQueue& queue) {
+    auto deriv = [&](int, const double* xv, double* out) {
+      if (dist_.force_acts()) {
+        double fw[3];
+        dist_.force(fw);
+        v_.f_ext(xv, u.data(), fw, out);
+      } else {
+        v_.f(xv, u.data(), out);
+      }
+    };
+    for (double ts = t; ts < t_next - 1e-12;) {
+      queue.release(ts, u.data());
+      saturate();
+      const double h = std::min(o_.plant_step_s, t_next - ts);
+      rk4_.step<sdk::Integrator::kRk4>(h, x.data(), deriv);
+      ts += h;
+      dist_.advance();
+    }
+  }
+
+ private:
+  void saturate() {
+    for (size_t i = 0; i < u.size(); ++i) u[i] = std::clamp(u[i], lo[i], hi[i]);
+  }
+  const plugins::Vehicle& v_;
+  const Options& o_;
+  Disturbances& dist_;
+
+ public:
+  std::vector<double> x, u;  // the true state; the input acting now
+  std::vector<double> lo, hi;  // the actuators' limits
+
+ private:
+  sdk::ExplicitIntegrator<> rk4_;  // workspace, sized once
+};
+
+// The computer the controller runs on: whether a tick finds it free, how long a step takes
+// there, when its command goes out (blocking or decoupled, with delay compensation) and when it
+// acts (plus the transport delay).
+class ControlComputer {
+ public:
+  ControlComputer(plugins::Controller& c, const nrtrack_reference& ref, double period,
+                  int nx, int nu, const Options& o)
+      : c_(c), ref_(ref), period_(period), o_(o), lat_(o.latency),
+        decoupled_(lat_.architecture == Latency::Architecture::kDecoupled), clock_(lat_, o.seed),
+        queue(nu, static_cast<size_t>(std::ceil(o.input_delay_s / period)) + 4),
+        u_cmd(nu), x_pred_(nx), model_rk4_(nx) {}
+
+  bool busy(double t) const { return t + 1e-12 < busy_until_; }
+
+  // Starts a step at tick time t from the measurement y while the plant receives u_now; false
+  // (and `error`) when it failed.
+  bool step(double t, const std::vector<double>& y, const std::vector<double>& u_now,
+            int64_t& solve_ns, std::string& error) {
+    double t_step = t;
+    const double* state = y.data();
+    if (decoupled_ && lat_.delay_compensation) {
+      // Predict the state at the publish tick with the controller's own model.
+      const double publish_wait = std::max(1.0, std::ceil(clock_.expected(last_compute_s_) / period_ - 1e-9));
+      const double horizon = publish_wait * period_;
+      x_pred_ = y;
+      const int n = std::max(1, static_cast<int>(std::ceil(horizon / o_.plant_step_s - 1e-9)));
+      auto model = [&](int, const double* xv, double* out) {
+        lat_.prediction_model->f(xv, u_now.data(), out);
+      };
+      for (int i = 0; i < n; ++i) model_rk4_.step<sdk::Integrator::kRk4>(horizon / n, x_pred_.data(), model);
+      t_step = t + horizon;
+      state = x_pred_.data();
+    }
+    const auto start = std::chrono::steady_clock::now();
+    const bool ok = c_.step(t_step, state, ref_, u_cmd.data(), &error);
+    const auto wall_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                             std::chrono::steady_clock::now() - start).count();
+    if (!ok) return false;
+    const double compute_s = clock_.duration(1e-9 * static_cast<double>(wall_ns));
+    last_compute_s_ = compute_s;
+    solve_ns = clock_.emulated() ? static_cast<int64_t>(std::llround(compute_s * 1e9)) : wall_ns;
+    busy_until_ = t + compute_s;
+    double t_apply = t + compute_s;
+    if (decoupled_)  // published at the first tick after the step finished
+      t_apply = t + std::max(1.0, std::ceil(compute_s / period_ - 1e-9)) * period_;
+    queue.push(t_apply + o_.input_delay_s, u_cmd.data());
+    return true;
+  }
+
+ private:
+  plugins::Controller& c_;
+  const nrtrack_reference& ref_;
+  double period_;
+  const Options& o_;
+  const Latency& lat_;
+  bool decoupled_;
+  ComputeClock clock_;
+
+ public:
+  CommandQueue queue;          // commands waiting to act, oldest first
+  std::vector<double> u_cmd;   // the newest command
+
+ private:
+  std::vector<double> x_pred_;
+  sdk::ExplicitIntegrator<> model_rk4_;
+  double busy_until_ = -1.0;   // still computing until then
+  double last_compute_s_ = 0.0;
+};
+
+// The log's columns and limits, sized for the whole run.
+void start_log(runlog::RunLog& log, const plugins::Vehicle& plant,
+               const plugins::Controller& controller, const Plant& p, size_t ticks) {
+  const auto& info = plant.info();
+  log.state_names.assign(info.state_names, info.state_names + plant.nx());
+  log.input_names.assign(info.input_names, info.input_names + plant.nu());
+  log.output_state.assign(info.output_state, info.output_state + info.ny);
+  log_limits(controller, p.lo, p.hi, log);
+  log.reserve(ticks);
+}
+
+// One row: the true state at the tick with the reference at the same instant.
+void log_tick(runlog::RunLog& log, double t, const trajectory::Trajectory& reference,
+              const std::vector<double>& x, const std::vector<double>& u_cmd, int64_t solve_ns,
+              uint32_t flags) {
+  double r[trajectory::kOutputs];
+  reference.sample(t, r, nullptr, nullptr);
+  log.t.push_back(t);
+  log.x.insert(log.x.end(), x.begin(), x.end());
+  log.u.insert(log.u.end(), u_cmd.begin(), u_cmd.end());
+  log.ref.insert(log.ref.end(), r, r + trajectory::kOutputs);
+  log.solve_ns.push_back(solve_ns);
+  if (beyond_limits(log, u_cmd)) flags |= runlog::kSaturated;
+  log.flags.push_back(flags);
+}
+
+// "diverged at t = ... (state = value beyond its limit): <every state>", or "" when none did.
+std::string divergence(const plugins::Vehicle& plant, const std::vector<double>& x, double t) {
+  const auto& info = plant.info();
+  const int bad = diverged_state(info, x);
+  if (bad < 0) return "";
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "diverged at t = %.3f s (%s = %.6g%s): ", t,
+                info.state_names[bad], x[bad], std::isfinite(x[bad]) ? " beyond its limit" : "");
+  return buf + state_text(plant, x);
+}
+
 }  // namespace
 
 Result simulate(const plugins::Vehicle& plant, plugins::Controller& controller,
                 const trajectory::Trajectory& reference, const Options& o) {
   const double period = controller.period();
   validate(plant, period, o);
-  const int nx = plant.nx(), nu = plant.nu();
   const double t_end = o.duration_s > 0 ? o.duration_s : reference.duration();
   const nrtrack_reference ref = as_reference(reference);
-  const auto& info = plant.info();
-  const auto& lat = o.latency;
-  const bool decoupled = lat.architecture == Latency::Architecture::kDecoupled;
-
-  // Initial condition: at rest on the reference's first point unless given.
-  std::vector<double> x(nx), u(nu), u_cmd(nu), y(nx), x_pred(nx);
-  {
-    double r0[trajectory::kOutputs];
-    reference.sample(0.0, r0, nullptr, nullptr);
-    plant.equilibrium(r0, x.data(), u.data());
-    if (!o.x0.empty()) x = o.x0;
-    if (!o.u0.empty()) u = o.u0;
-  }
-  u_cmd = u;
-  std::vector<double> plant_lo(nu), plant_hi(nu);
-  plant.input_limits(plant_lo.data(), plant_hi.data());
-  auto saturate = [&](std::vector<double>& v) {
-    for (int i = 0; i < nu; ++i) v[i] = std::clamp(v[i], plant_lo[i], plant_hi[i]);
-  };
-  saturate(u);
-
-  // Disturbances: measurement noise, constant wind and Ornstein-Uhlenbeck gusts.
-  std::mt19937_64 rng(o.seed);
-  std::normal_distribution<double> normal(0.0, 1.0);
-  const bool disturbed = o.gust_std_n > 0 || o.wind_force_n[0] != 0 || o.wind_force_n[1] != 0 ||
-                         o.wind_force_n[2] != 0;
-  if (disturbed && !plant.has_f_ext())
-    throw std::runtime_error("vehicle '" + plant.name() + "' does not support wind forces");
-  std::array<double, 3> gust{};
-  const double gust_decay = std::exp(-o.plant_step_s / o.gust_tau_s);
-  const double gust_kick = o.gust_std_n * std::sqrt(1.0 - gust_decay * gust_decay);
-  auto measure = [&] {
-    for (int i = 0; i < nx; ++i)
-      y[i] = x[i] + (o.noise_std.empty() ? 0.0 : o.noise_std[i] * normal(rng));
-  };
-  auto plant_deriv = [&](int, const double* xv, double* out) {
-    if (disturbed) {
-      const double fw[3] = {o.wind_force_n[0] + gust[0], o.wind_force_n[1] + gust[1],
-                            o.wind_force_n[2] + gust[2]};
-      plant.f_ext(xv, u.data(), fw, out);
-    } else {
-      plant.f(xv, u.data(), out);
-    }
-  };
-  auto model_deriv = [&](int, const double* xv, double* out) {
-    lat.prediction_model->f(xv, u.data(), out);
-  };
-
-  Result res;
-  auto& log = res.log;
-  log.state_names.assign(info.state_names, info.state_names + nx);
-  log.input_names.assign(info.input_names, info.input_names + nu);
-  log.output_state.assign(info.output_state, info.output_state + info.ny);
-  log_limits(controller, plant_lo, plant_hi, log);
   const size_t ticks = static_cast<size_t>(std::floor(t_end / period + 1e-9)) + 1;
-  log.reserve(ticks);
 
-  measure();
-  controller.reset(0.0, y.data(), u.data());
+  Disturbances disturbances(plant, o);
+  Plant p(plant, o, reference, disturbances);
+  ControlComputer computer(controller, ref, period, plant.nx(), plant.nu(), o);
+  computer.u_cmd = p.u;
+  Result res;
+  start_log(res.log, plant, controller, p, ticks);
 
-  // Pending commands: at most one per tick within delay + latency overlap.
-  CommandQueue queue(nu, static_cast<size_t>(std::ceil(o.input_delay_s / period)) + 4);
-  ComputeClock clock(lat, o.seed);
-  sdk::ExplicitIntegrator<> plant_rk4(nx), model_rk4(nx);  // RK4 workspaces, sized once
-  double busy_until = -1.0;  // the controller is still computing until then
-  double last_compute_s = 0.0;
-
-  // Starts a step at tick time t from the measurement; returns false when it failed.
-  auto control_step = [&](double t, int64_t& solve_ns, std::string& error) {
-    double t_step = t;
-    const double* state = y.data();
-    double publish_wait = 0.0;  // decoupled: ticks until the command goes out
-    if (decoupled) {
-      publish_wait = std::max(1.0, std::ceil(clock.expected(last_compute_s) / period - 1e-9));
-      if (lat.delay_compensation) {
-        // Predict the state at the publish tick with the controller's own model.
-        x_pred = y;
-        const double horizon = publish_wait * period;
-        const int n = std::max(1, static_cast<int>(std::ceil(horizon / o.plant_step_s - 1e-9)));
-        for (int i = 0; i < n; ++i)
-          model_rk4.step<sdk::Integrator::kRk4>(horizon / n, x_pred.data(), model_deriv);
-        t_step = t + horizon;
-        state = x_pred.data();
-      }
-    }
-    const auto start = std::chrono::steady_clock::now();
-    const bool ok = controller.step(t_step, state, ref, u_cmd.data(), &error);
-    const auto wall_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
-                             std::chrono::steady_clock::now() - start).count();
-    if (!ok) return false;
-    const double compute_s = clock.duration(1e-9 * static_cast<double>(wall_ns));
-    last_compute_s = compute_s;
-    solve_ns = clock.emulated() ? static_cast<int64_t>(std::llround(compute_s * 1e9)) : wall_ns;
-    busy_until = t + compute_s;
-    double t_apply = t + compute_s;
-    if (decoupled)  // published at the first tick after the step finished
-      t_apply = t + std::max(1.0, std::ceil(compute_s / period - 1e-9)) * period;
-    queue.push(t_apply + o.input_delay_s, u_cmd.data());
-    return true;
-  };
+  std::vector<double> y(plant.nx());
+  disturbances.measure(p.x, y);
+  controller.reset(0.0, y.data(), p.u.data());
 
   double next_progress = 0.0;
   std::string step_error;
@@ -270,11 +383,11 @@ Result simulate(const plugins::Vehicle& plant, plugins::Controller& controller,
       o.progress(t, t_end);
       next_progress = t + std::max(1.0, t_end / 50.0);
     }
-    measure();
+    disturbances.measure(p.x, y);
     uint32_t flags = 0;
     int64_t solve_ns = -1;
-    if (t + 1e-12 >= busy_until) {
-      if (!control_step(t, solve_ns, step_error)) {
+    if (!computer.busy(t)) {
+      if (!computer.step(t, y, p.u, solve_ns, step_error)) {
         res.diverged = true;
         res.message = "controller failed at t = " + std::to_string(t) + " s: " + step_error;
         res.t_end = t;
@@ -286,39 +399,15 @@ Result simulate(const plugins::Vehicle& plant, plugins::Controller& controller,
       ++res.deadline_misses;
     }
     ++res.ticks;
-
-    // Log the true state at the tick with the reference at the same instant.
-    double r[trajectory::kOutputs];
-    reference.sample(t, r, nullptr, nullptr);
-    log.t.push_back(t);
-    log.x.insert(log.x.end(), x.begin(), x.end());
-    log.u.insert(log.u.end(), u_cmd.begin(), u_cmd.end());
-    log.ref.insert(log.ref.end(), r, r + trajectory::kOutputs);
-    log.solve_ns.push_back(solve_ns);
-    if (beyond_limits(log, u_cmd)) flags |= runlog::kSaturated;
-    log.flags.push_back(flags);
+    log_tick(res.log, t, reference, p.x, computer.u_cmd, solve_ns, flags);
     res.t_end = t;
     if (k + 1 == ticks) break;
 
-    // Plant: RK4 from t to the next tick, commands taking effect at sub-step boundaries.
     const double t_next = static_cast<double>(k + 1) * period;
-    double ts = t;
-    while (ts < t_next - 1e-12) {
-      queue.release(ts, u.data());
-      saturate(u);
-      const double h = std::min(o.plant_step_s, t_next - ts);
-      plant_rk4.step<sdk::Integrator::kRk4>(h, x.data(), plant_deriv);
-      ts += h;
-      if (o.gust_std_n > 0)
-        for (auto& g : gust) g = gust_decay * g + gust_kick * normal(rng);
-    }
-    if (const int bad = diverged_state(info, x); bad >= 0) {
+    p.advance(t, t_next, computer.queue);
+    if (auto why = divergence(plant, p.x, t_next); !why.empty()) {
       res.diverged = true;
-      char buf[160];
-      std::snprintf(buf, sizeof buf, "diverged at t = %.3f s (%s = %.6g%s): ", t_next,
-                    info.state_names[bad], x[bad],
-                    std::isfinite(x[bad]) ? " beyond its limit" : "");
-      res.message = buf + state_text(plant, x);
+      res.message = std::move(why);
       res.t_end = t_next;
       break;
     }
