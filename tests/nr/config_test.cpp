@@ -35,7 +35,9 @@ const nrtrack_plugin& plugin_descriptor() {
                                 nullptr,
                                 nullptr,
                                 "*",
-                                Adapter::vtable()};
+                                Adapter::vtable(),
+                                nullptr,
+                                0};
   return p;
 }
 
@@ -124,8 +126,8 @@ TEST(NrConfig, SchemaKeysHaveUnitsAndHelp) {
 
 NrConfig load_config_file(const std::string& name) {
   config::ParamSet set(plugin_descriptor());
-  const auto file = config::ConfigFile::load(std::string(NRTRACK_SOURCE_DIR) +
-                                             "/configs/controllers/" + name);
+  const auto file = config::ConfigFile::load(std::string(NRTRACK_CONFIG_DIR) +
+                                             "/controllers/" + name);
   EXPECT_EQ(file.plugin(), "nr");
   set.apply(file);
   return config_from_params(
