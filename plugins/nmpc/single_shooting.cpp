@@ -61,15 +61,14 @@ void SingleShooting::set_initial_state(const double* x0) {
 }
 
 void SingleShooting::step_forward(int i, const double* u, bool jac) {
-  // X_{i+1} starts as X_i and is stepped in place; stage 0 is f(X_i, U_i), the node's f.
-  double* xn = &X_[(i + 1) * nx_];
-  for (int r = 0; r < nx_; ++r) xn[r] = X_[i * nx_ + r];
-  stepper_.step(c_.integrator, h_, xn, [&](int s, const double* at, double* out) {
-    if (jac) v_.jacobian(at, u, out, stage_A(i, s), stage_B(i, s));
-    else v_.f(at, u, out);
-    if (s == 0)
-      for (int r = 0; r < nx_; ++r) node_f(i)[r] = out[r];
-  });
+  // Stage 0 is f(X_i, U_i), the node's f: the step leaves it in node_f(i).
+  stepper_.step(
+      c_.integrator, h_, &X_[i * nx_], &X_[(i + 1) * nx_],
+      [&](int s, const double* at, double* out) {
+        if (jac) v_.jacobian(at, u, out, stage_A(i, s), stage_B(i, s));
+        else v_.f(at, u, out);
+      },
+      node_f(i));
 }
 
 double SingleShooting::node_cost(int i, const double* f, const double* A, const double* B,

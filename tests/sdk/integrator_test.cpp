@@ -143,6 +143,22 @@ TEST(ExplicitIntegrator, DynamicSizeGivesTheFixedSizesBits) {
   }
 }
 
+TEST(ExplicitIntegrator, AStepOutOfPlaceEqualsInPlaceAndKeepsTheFirstStage) {
+  const double x0[2] = {0.8, -0.5}, u = 0.6, h = 0.1;
+  auto f = [&](int, const double* z, double* dz) { pendulum(z, u, dz); };
+  for (Integrator integrator : {Integrator::kRk4, Integrator::kEuler}) {
+    ExplicitIntegrator<2> step;
+    double in_place[2] = {x0[0], x0[1]}, out[2], first[2], f0[2];
+    step.step(integrator, h, in_place, f);
+    step.step(integrator, h, x0, out, f, first);
+    pendulum(x0, u, f0);
+    for (int i = 0; i < 2; ++i) {
+      EXPECT_EQ(out[i], in_place[i]);
+      EXPECT_EQ(first[i], f0[i]);
+    }
+  }
+}
+
 TEST(ExplicitIntegrator, AdjointIsTheTransposeOfTheTangentStep) {
   // lam^T (dx+/dx) and lam^T (dx+/du) from the reverse pass equal the forward tangents'.
   const double x0[2] = {0.8, -0.5}, u = 0.6, h = 0.1, lam[2] = {0.7, -1.9};

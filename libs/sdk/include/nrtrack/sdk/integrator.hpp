@@ -86,37 +86,53 @@ class ExplicitIntegrator {
   int nx() const { return nx_; }
   int size() const { return kSize == kDynamicSize ? size_ : kSize; }  // nx (1 + nt) doubles
 
-  // One step of length h on z (size() doubles), in place. deriv(s, z_s, k_s) writes the block's
-  // derivative at stage point z_s into k_s (size() doubles); stages come in order s = 0, 1, ...
-  // and stage 0 is evaluated at z itself.
+  // One step of length h from `from` to `to` (size() doubles each; the same block for a step in
+  // place). deriv(s, z_s, k_s) writes the block's derivative at stage point z_s into k_s (size()
+  // doubles); stages come in order s = 0, 1, ... and stage 0 is evaluated at `from` itself. With
+  // `first_stage`, stage 0's derivative f(from) is written there and stays (the NMPC keeps it as
+  // the node's f) instead of in the workspace.
   template <Integrator I, class Deriv>
-  void step(double h, double* z, Deriv&& deriv) {
+  void step(double h, const double* from, double* to, Deriv&& deriv,
+            double* first_stage = nullptr) {
     constexpr ButcherTableau t = tableau(I);
     const int n = size();
-    double *stage = stage_.data(), *k = k_.data(), *sum = sum_.data();
-    deriv(0, static_cast<const double*>(z), k);
+    double *stage = stage_.data(), *sum = sum_.data();
+    double* k = first_stage ? first_stage : k_.data();
+    deriv(0, from, k);
     for (int s = 1; s < t.stages; ++s) {
       // Stage s-1's share of the sum and stage s's point, in one pass over the block.
       const double w = t.weight[s - 1], to_stage = t.a[s] * h;
       if (s == 1) {
-        for (int i = 0; i < n; ++i) sum[i] = w * k[i], stage[i] = z[i] + to_stage * k[i];
+        for (int i = 0; i < n; ++i) sum[i] = w * k[i], stage[i] = from[i] + to_stage * k[i];
       } else {
-        for (int i = 0; i < n; ++i) sum[i] += w * k[i], stage[i] = z[i] + to_stage * k[i];
+        for (int i = 0; i < n; ++i) sum[i] += w * k[i], stage[i] = from[i] + to_stage * k[i];
       }
+      k = k_.data();
       deriv(s, static_cast<const double*>(stage), k);
     }
     const double scale = h / t.denominator, w = t.weight[t.stages - 1];
     if (t.stages == 1) {
-      for (int i = 0; i < n; ++i) z[i] += scale * (w * k[i]);
+      for (int i = 0; i < n; ++i) to[i] = from[i] + scale * (w * k[i]);
     } else {
-      for (int i = 0; i < n; ++i) z[i] += scale * (sum[i] + w * k[i]);
+      for (int i = 0; i < n; ++i) to[i] = from[i] + scale * (sum[i] + w * k[i]);
     }
+  }
+
+  template <Integrator I, class Deriv>
+  void step(double h, double* z, Deriv&& deriv) {
+    step<I>(h, z, z, deriv);
+  }
+
+  template <class Deriv>
+  void step(Integrator integrator, double h, const double* from, double* to, Deriv&& deriv,
+            double* first_stage = nullptr) {
+    if (integrator == Integrator::kRk4) step<Integrator::kRk4>(h, from, to, deriv, first_stage);
+    else step<Integrator::kEuler>(h, from, to, deriv, first_stage);
   }
 
   template <class Deriv>
   void step(Integrator integrator, double h, double* z, Deriv&& deriv) {
-    if (integrator == Integrator::kRk4) step<Integrator::kRk4>(h, z, deriv);
-    else step<Integrator::kEuler>(h, z, deriv);
+    step(integrator, h, z, z, deriv);
   }
 
   // The reverse of one step of the state (column 0): from lam = dJ/dx_{n+1} (nx values) to
