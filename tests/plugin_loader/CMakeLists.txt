@@ -47,6 +47,6 @@ add_dependencies(config_test blimp)
 # Files a plugin ships: an older descriptor without the table, and a corrupt table.
 set(_shipped_dir ${PROJECT_BINARY_DIR}/tests/shipped_plugins)
 test_plugins(${_shipped_dir} shipped shipped old_descriptor bad_files)
-nrtrack_add_test(shipped_files_test SOURCES shipped_files_test.cpp LIBRARIES nrtrack_plugin_loader)
+nrtrack_add_test(shipped_files_test SOURCES shipped_files_test.cpp LIBRARIES nrtrack_plugin_loader nrtrack_runlog)
 target_compile_definitions(shipped_files_test PRIVATE NRTRACK_SHIPPED_PLUGIN_DIR="${_shipped_dir}")
 add_dependencies(shipped_files_test shipped_old_descriptor shipped_bad_files blimp quadrotor)

@@ -2,22 +2,15 @@
 // defaults byte for byte, an older descriptor without the table loads with none, and a corrupt
 // table is refused with its reason.
 #include <nrtrack/plugin_loader/registry.hpp>
+#include <nrtrack/runlog/file_text.hpp>
 
 #include <gtest/gtest.h>
 
-#include <fstream>
-#include <sstream>
 
 namespace {
 
 using nrtrack::plugins::Registry;
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using nrtrack::runlog::read_file_text;
 
 TEST(ShippedFiles, VehiclesCarryTheirControllerDefaults) {
   Registry r;
@@ -30,11 +23,11 @@ TEST(ShippedFiles, VehiclesCarryTheirControllerDefaults) {
     const auto* f = p.shipped(relative);
     ASSERT_NE(f, nullptr) << vehicle << " does not ship " << relative;
     const std::string source =
-        read_text(std::string(NRTRACK_SOURCE_DIR) + "/plugins/" + vehicle + "/" + relative);
+        read_file_text(std::string(NRTRACK_SOURCE_DIR) + "/plugins/" + vehicle + "/" + relative);
     ASSERT_FALSE(source.empty());
     EXPECT_EQ(f->text, source) << vehicle << " " << relative;
     // Installed under the name --config takes.
-    EXPECT_EQ(read_text(std::string(NRTRACK_CONFIG_DIR) + "/controllers/" + controller + "-" +
+    EXPECT_EQ(read_file_text(std::string(NRTRACK_CONFIG_DIR) + "/controllers/" + controller + "-" +
                         vehicle + ".yaml"),
               source);
   }

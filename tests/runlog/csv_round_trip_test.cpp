@@ -1,13 +1,13 @@
 // csv_round_trip_test.cpp — write_csv then read_csv gives back the same log, bit for bit.
 #include "sample_log.hpp"
 
+#include <nrtrack/runlog/file_text.hpp>
 #include <nrtrack/runlog/number_text.hpp>
 
 #include <gtest/gtest.h>
 
 #include <cstring>
 #include <fstream>
-#include <sstream>
 #include <unistd.h>
 
 namespace nrtrack::runlog {
@@ -21,13 +21,6 @@ bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; 
 void expect_same_doubles(const std::vector<double>& a, const std::vector<double>& b) {
   ASSERT_EQ(a.size(), b.size());
   for (size_t i = 0; i < a.size(); ++i) EXPECT_TRUE(same_bits(a[i], b[i])) << i << ": " << a[i] << " vs " << b[i];
-}
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 TEST(CsvRoundTrip, EveryFieldComesBackExactly) {
@@ -72,7 +65,7 @@ TEST(CsvRoundTrip, EmptyLogHasHeaderOnly) {
 TEST(CsvRoundTrip, LayoutIsTheDocumentedOne) {
   TempDir dir;
   write_csv(sample_log(1), dir.file("layout.csv"));
-  const std::string text = slurp(dir.file("layout.csv"));
+  const std::string text = read_file_text(dir.file("layout.csv"));
   EXPECT_EQ(text.rfind("# format: nrtrack-log 1\n", 0), 0u);
   EXPECT_NE(text.find("# output_state: 0,1,2,3\n"), std::string::npos);
   EXPECT_NE(text.find("# input_lo: -0.035,-inf\n"), std::string::npos);
@@ -85,7 +78,7 @@ TEST(CsvRoundTrip, LayoutIsTheDocumentedOne) {
 TEST(CsvRoundTrip, CrlfAndTrailingBlankLinesAreAccepted) {
   TempDir dir;
   write_csv(sample_log(3), dir.file("a.csv"));
-  std::string text = slurp(dir.file("a.csv"));
+  std::string text = read_file_text(dir.file("a.csv"));
   std::string crlf;
   for (char c : text) {
     if (c == '\n') crlf += '\r';
