@@ -116,6 +116,15 @@ void add_controller(const plugins::Registry& registry, const CodegenOptions& o,
   for (const auto& note : settings.notes) spdlog::warn("{}", note);
   files.push_back(codegen::nr_header(settings, names));
   files.push_back(codegen::nr_source(settings, names));
+  // The algorithm itself: the C core the nr plugin runs, as it ships it.
+  const plugins::LoadedPlugin& nr = registry.find(NRTRACK_KIND_CONTROLLER, "nr");
+  for (const char* core : {"nr_core.h", "nr_core.c"}) {
+    const plugins::ShippedFile* f = nr.shipped(std::string("core/") + core);
+    if (!f)
+      throw Failure("the nr plugin (" + terminal_safe(nr.path) + ") ships no core/" + core +
+                    "; rebuild it against this nrtrack");
+    files.push_back({core, f->text});
+  }
   files.push_back(codegen::example_main_nr(settings, names));
   files.push_back(codegen::pil_main(settings, names));
   if (target == codegen::Target::kHost) {  // software in the loop: a plugin nrtrack loads

@@ -12,6 +12,8 @@ target_link_libraries(nrtrack_nr_config PUBLIC nrtrack_sdk)
 target_compile_features(nrtrack_nr_config PUBLIC cxx_std_20)
 
 add_library(nrtrack_nr_core STATIC
+  core/nr_core_double.c
+  core_setup.cpp
   forward_sensitivity.cpp
   finite_difference_predictor.cpp
   jacobian_inverse.cpp
@@ -29,4 +31,7 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   target_compile_options(nrtrack_nr_config PRIVATE -Wno-maybe-uninitialized)
 endif()
 
-nrtrack_add_plugin(nr SOURCES nr_plugin.cpp LIBRARIES nrtrack_nr_core)
+# The plugin ships its C core (FILES): `nrtrack codegen` copies the very files this plugin was
+# compiled from next to each generated controller.
+nrtrack_add_plugin(nr SOURCES nr_plugin.cpp LIBRARIES nrtrack_nr_core
+                   FILES core/nr_core.h core/nr_core.c)

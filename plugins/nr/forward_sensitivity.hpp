@@ -1,5 +1,5 @@
 // forward_sensitivity.hpp — the exact predictor: the lookahead integration and its derivatives in
-// one forward-mode sweep.
+// one forward-mode sweep (the C core's steps 1-2, core/nr_core.c predict, for C++ callers).
 //
 // The integrator carries, next to the state x, one tangent per input direction (seeded with
 // dx = 0, du = e_j) and, with RateTerm::kSensitivity, one along the state's current motion
@@ -17,10 +17,7 @@
 
 namespace nrtrack::nr {
 
-// Picks a version with compile-time sizes for the vehicles and tangent counts nrtrack ships
-// (blimp 12 states, quadrotor 9; 4 inputs with or without the rate direction) and a
-// fixed-capacity dynamic one otherwise. Requires nx <= kMaxStates and
-// nu + (rate == kSensitivity) <= NRTRACK_MAX_TANGENTS.
+// Requires nx <= kMaxStates and nu + (rate == kSensitivity) <= NRTRACK_MAX_TANGENTS.
 std::unique_ptr<Predictor> make_forward_sensitivity(const sdk::Vehicle& vehicle,
                                                     const Horizon& horizon, RateTerm rate);
 

@@ -1,27 +1,19 @@
 // integral_cbf.cpp — see integral_cbf.hpp.
 #include "integral_cbf.hpp"
 
-#include <algorithm>
-
 namespace nrtrack::nr {
 
 bool IntegralCbf::correct(const double* u, const ChannelVector& phi, ChannelVector& v) const {
-  const int n = static_cast<int>(phi.size());
-  v.setZero(n);
-  bool active = false;
-  for (int i = 0; i < n; ++i) {
-    const double upper_room = s_.gamma(i) * (s_.upper(i) - u[i]) - phi(i);  // < 0: too fast up
-    const double lower_room = s_.gamma(i) * (s_.lower(i) - u[i]) - phi(i);  // > 0: too fast down
-    if (s_.both_bounds) {
-      v(i) = std::min(0.0, upper_room) + std::max(0.0, lower_room);
-    } else if (u[i] >= s_.switch_value(i)) {
-      v(i) = std::min(0.0, upper_room);
-    } else {
-      v(i) = std::max(0.0, lower_room);
-    }
-    active = active || v(i) != 0.0;
-  }
-  return active;
+  nrtrack_nr_core_setup c{};
+  c.nu = static_cast<int>(phi.size());
+  c.cbf = 1;
+  c.cbf_both_bounds = s_.both_bounds ? 1 : 0;
+  c.cbf_lower = s_.lower.data();
+  c.cbf_upper = s_.upper.data();
+  c.cbf_gamma = s_.gamma.data();
+  c.cbf_switch = s_.switch_value.data();
+  v.resize(c.nu);
+  return nrtrack_nr_core_barrier(&c, u, phi.data(), v.data()) != 0;
 }
 
 }  // namespace nrtrack::nr

@@ -1,5 +1,5 @@
-// integral_cbf.hpp — the integral control barrier function that keeps each input in [lo, hi]
-// (paper eq. (21); the originals: docs/original-code.md#blimp-nr-tick step 9,
+// integral_cbf.hpp — the integral control barrier function that keeps each input in [lo, hi]:
+// the C core's barrier (core/nr_core.c) for C++ callers (paper eq. (21); the originals: docs/original-code.md#blimp-nr-tick step 9,
 // docs/original-code.md#quadrotor-i-cbf).
 //
 // The NR flow proposes a rate phi for input u. With the barrier h = hi - u (or u - lo), the rule

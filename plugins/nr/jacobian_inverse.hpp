@@ -1,9 +1,9 @@
-// jacobian_inverse.hpp — phi = J^-1 b for the Newton-Raphson direction, robust near singularity.
+// jacobian_inverse.hpp — phi = J^-1 b for the Newton-Raphson direction, robust near singularity:
+// the C core's solve (core/nr_core.c) for C++ callers.
 //
-// Well-conditioned square J (the normal case): the closed-form inverse for 4 x 4, LU with
-// partial pivoting for other sizes. The inverse is formed to get the exact 1-norm condition number
-// kappa_1 = |J|_1 |J^-1|_1; 1/kappa_1 is within a factor n of sigma_min/sigma_max, and it is
-// what LAPACK's rcond reports.
+// Well-conditioned square J (the normal case): the LU inverse, formed to get the exact 1-norm
+// condition number kappa_1 = |J|_1 |J^-1|_1; 1/kappa_1 is within a factor n of
+// sigma_min/sigma_max, and it is what LAPACK's rcond reports.
 // Near-singular J (1/kappa_1 < singular_threshold, or a zero pivot) or a non-square J: damped
 // least squares through an SVD, phi = sum_i sigma_i / (sigma_i^2 + lambda^2) v_i u_i^T b with
 // lambda = pinv_damping * sigma_max. It bounds the gain of any direction by 1/(2 lambda) where
@@ -13,6 +13,8 @@
 #pragma once
 
 #include "prediction.hpp"
+
+#include <memory>
 
 namespace nrtrack::nr {
 
@@ -24,28 +26,17 @@ struct JacobianInverseSettings {
 
 class JacobianInverse {
  public:
-  explicit JacobianInverse(const JacobianInverseSettings& settings) : s_(settings) {}
+  explicit JacobianInverse(const JacobianInverseSettings& settings);
 
   // phi = J^-1 b. Returns true when the damped least-squares path was taken.
   bool apply(const ChannelMatrix& J, const ChannelVector& b, ChannelVector& phi);
 
   // 1/kappa_1 of the last square J handled by LU (0 if singular or not square).
-  double last_reciprocal_condition() const { return rcond_; }
+  double last_reciprocal_condition() const { return work_->rcond; }
 
  private:
-  // phi = a_^-1 b if a_ is invertible and well conditioned (setting rcond_); false otherwise.
-  // solve4 keeps a_; solve_lu (any n, LU with partial pivoting) overwrites it with its factors.
-  bool solve4(const ChannelVector& b, ChannelVector& phi);
-  bool solve_lu(int n, const ChannelVector& b, ChannelVector& phi);
-  bool factor_and_invert(int n);  // inverse_ = a_^-1 through LU; false on a zero pivot
-  bool accept(double norm1, double inverse_norm1);  // rcond_ and the threshold test
-  void damped_least_squares(const ChannelVector& b, ChannelVector& phi) const;
-
   JacobianInverseSettings s_;
-  ChannelMatrix a_, inverse_;
-  Eigen::Matrix<int, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxChannels, 1> pivot_;
-  ChannelVector inverse_pivot_;
-  double rcond_ = 0.0;
+  std::unique_ptr<nrtrack_nr_core_work> work_;
 };
 
 }  // namespace nrtrack::nr

@@ -1,62 +1,34 @@
 // newton_flow.cpp — see newton_flow.hpp.
 #include "newton_flow.hpp"
 
-#include <cmath>
-#include <numbers>
+#include "core_setup.hpp"
 
 namespace nrtrack::nr {
 
-double wrap_angle(double a) {
-  const double w = std::remainder(a, 2.0 * std::numbers::pi);  // [-pi, pi]
-  return w <= -std::numbers::pi ? w + 2.0 * std::numbers::pi : w;
-}
+double wrap_angle(double a) { return nrtrack_nr_core_wrap_angle(a); }
 
-NewtonFlow::NewtonFlow(const NewtonFlowSettings& settings) : s_(settings), inverse_(settings.inverse) {
-  if (s_.cbf) cbf_.emplace(*s_.cbf);
-}
+NewtonFlow::NewtonFlow(const NewtonFlowSettings& settings)
+    : s_(settings), work_(std::make_unique<nrtrack_nr_core_work>()) {}
+
+NewtonFlow::~NewtonFlow() = default;
 
 FlowEvents NewtonFlow::advance(const Prediction& p, const double* r, const double* rdot,
                                double* u) {
-  const int ny = static_cast<int>(p.y.size());
-  const int nu = static_cast<int>(p.J.cols());
-  const bool on_outputs = s_.alpha_on == AlphaOn::kOutputs;
-  FlowEvents events;
-
-  e_.resize(ny);
-  edot_.setZero(ny);
+  const int ny = static_cast<int>(p.y.size()), nu = static_cast<int>(p.J.cols());
+  if (!core_ || ny != ny_ || nu != nu_) {  // sized by the first prediction (not in a loop)
+    ny_ = ny;
+    nu_ = nu;
+    core_ = std::make_unique<CoreSetup>(ny, nu, s_);
+  }
+  nrtrack_nr_core_work& w = *work_;
   for (int i = 0; i < ny; ++i) {
-    const double e = r[i] - p.y(i);
-    // Both r and y are continuous angles; the shortest way round is what the vehicle should
-    // turn. The rate error is a rate, never wrapped.
-    e_(i) = s_.output_is_angle(i) ? wrap_angle(e) : e;
-    if (s_.rate_term) edot_(i) = rdot[i] - p.rate(i);
+    w.y[i] = p.y(i);
+    w.rate[i] = p.rate(i);
+    for (int j = 0; j < nu; ++j) w.J[i + ny * j] = p.J(i, j);
   }
-  if (!on_outputs) {
-    target_ = e_ + edot_;
-  } else if (s_.alpha_matrix) {
-    target_.noalias() = *s_.alpha_matrix * e_;
-    target_ += edot_;
-  } else {
-    target_ = s_.alpha.cwiseProduct(e_) + edot_;
-  }
-
-  events.damped_pinv = inverse_.apply(p.J, target_, phi_);
-
-  if (cbf_) {
-    events.cbf_active = cbf_->correct(u, phi_, v_);
-  } else {
-    v_.setZero(nu);
-  }
-
-  udot_ = phi_ + v_;
-  if (!on_outputs && s_.alpha_matrix) {
-    target_.noalias() = *s_.alpha_matrix * udot_;  // target_ is free once phi is computed
-    udot_ = target_;
-  } else if (!on_outputs) {
-    udot_ = s_.alpha.cwiseProduct(udot_);
-  }
-  for (int j = 0; j < nu; ++j) u[j] += s_.dt * udot_(j);
-  return events;
+  nrtrack_nr_core_flow(&core_->c(), &w, r, rdot, u);
+  for (int j = 0; j < nu; ++j) u[j] = w.next[j];
+  return {w.damped != 0, w.cbf_active != 0};
 }
 
 }  // namespace nrtrack::nr

@@ -5,14 +5,15 @@
 // with e = r(t+T) - y (angles wrapped to (-pi, pi]), edot = rdot(t+T) - rate when the rate term
 // is on (else 0), v the integral-CBF correction, and u+ = u + dt u'.
 //
-// Separate from the predictor on purpose: tests drive it with any prediction (e.g. a memoryless
-// plant y = g(u)), and the controller is this plus a predictor.
+// The C core's steps 3-6 (core/nr_core.c, flow) for C++ callers: tests drive it with any
+// prediction (e.g. a memoryless plant y = g(u)).
 #pragma once
 
 #include "integral_cbf.hpp"
 #include "jacobian_inverse.hpp"
 #include "prediction.hpp"
 
+#include <memory>
 #include <optional>
 
 namespace nrtrack::nr {
@@ -36,28 +37,32 @@ struct FlowEvents {
   bool cbf_active = false;
 };
 
+class CoreSetup;
+
 class NewtonFlow {
  public:
   explicit NewtonFlow(const NewtonFlowSettings& settings);
+  ~NewtonFlow();
 
   // One update of u (nu values, in place) from prediction p and the reference r, rdot (ny each;
   // rdot is read only with the rate term). Must not allocate.
   FlowEvents advance(const Prediction& p, const double* r, const double* rdot, double* u);
 
-  // The terms of the last update, for logs and tests.
-  const ChannelVector& error() const { return e_; }          // e (wrapped)
-  const ChannelVector& rate_error() const { return edot_; }  // edot (0 without the rate term)
-  const ChannelVector& direction() const { return phi_; }    // phi
-  const ChannelVector& cbf_correction() const { return v_; }  // v
-  const ChannelVector& input_rate() const { return udot_; }  // u'
-  double reciprocal_condition() const { return inverse_.last_reciprocal_condition(); }
+  // The terms of the last update, for tests.
+  using Terms = Eigen::Map<const Eigen::VectorXd>;
+  Terms error() const { return {work_->e, ny_}; }           // e (wrapped)
+  Terms rate_error() const { return {work_->edot, ny_}; }   // edot (0 without the rate term)
+  Terms direction() const { return {work_->phi, nu_}; }     // phi
+  Terms cbf_correction() const { return {work_->v, nu_}; }  // v
+  Terms input_rate() const { return {work_->udot, nu_}; }   // u'
+  double reciprocal_condition() const { return work_->rcond; }
   const NewtonFlowSettings& settings() const { return s_; }
 
  private:
   NewtonFlowSettings s_;
-  JacobianInverse inverse_;
-  std::optional<IntegralCbf> cbf_;
-  ChannelVector e_, edot_, target_, phi_, v_, udot_;
+  int ny_ = 0, nu_ = 0;  // known at the first update
+  std::unique_ptr<CoreSetup> core_;
+  std::unique_ptr<nrtrack_nr_core_work> work_;
 };
 
 // a wrapped to (-pi, pi].

@@ -3,31 +3,25 @@
 #include "nr_controller.hpp"
 
 #include "finite_difference_predictor.hpp"
-#include "forward_sensitivity.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 namespace nrtrack::nr {
-namespace {
-
-std::unique_ptr<Predictor> make_predictor(const NrSetup& s, const sdk::Vehicle& v) {
-  if (s.jacobian == JacobianMethod::kFiniteDifference)
-    return std::make_unique<FiniteDifferencePredictor>(v, s.horizon, s.predictor_rate, s.fd_step);
-  return make_forward_sensitivity(v, s.horizon, s.predictor_rate);
-}
-
-}  // namespace
-
 NrController::NrController(const sdk::Params& params, const sdk::Vehicle& vehicle)
     : NrController(config_from_params(params), vehicle) {}
 
 NrController::NrController(const NrConfig& config, const sdk::Vehicle& vehicle)
     : vehicle_(vehicle),
       setup_(resolve(config, vehicle)),
-      predictor_(make_predictor(setup_, vehicle)),
-      flow_(setup_.flow) {
-  prediction_.resize(vehicle.ny(), vehicle.nu());
+      core_(std::make_unique<CoreSetup>(vehicle.ny(), vehicle.nu(), setup_.flow)),
+      work_(make_core_work()) {
+  core_->predict_with(vehicle, setup_.horizon, setup_.predictor_rate);
+  if (setup_.jacobian == JacobianMethod::kFiniteDifference) {
+    finite_differences_ = std::make_unique<FiniteDifferencePredictor>(
+        vehicle, setup_.horizon, setup_.predictor_rate, setup_.fd_step);
+    core_->predict_with(*finite_differences_);
+  }
   u_.setZero(vehicle.nu());
   r_.setZero(vehicle.ny());
   rdot_.setZero(vehicle.ny());
@@ -47,6 +41,18 @@ void NrController::reset(double /*t*/, const double* x, const double* u0) {
     vehicle_.equilibrium(y.data(), x_rest.data(), u_.data());
   }
   ticks_ = damped_pinv_ = cbf_active_ = 0;
+}
+
+Prediction NrController::prediction() const {
+  const int ny = vehicle_.ny(), nu = vehicle_.nu();
+  Prediction p;
+  p.resize(ny, nu);
+  for (int i = 0; i < ny; ++i) {
+    p.y(i) = work_->y[i];
+    p.rate(i) = work_->rate[i];
+    for (int j = 0; j < nu; ++j) p.J(i, j) = work_->J[i + ny * j];
+  }
+  return p;
 }
 
 void NrController::input_limits(double* lo, double* hi) const {

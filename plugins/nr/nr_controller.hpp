@@ -1,15 +1,19 @@
 // nr_controller.hpp — the Newton-Raphson flow tracking controller (docs/nr.md; paper eq. (12)).
 //
-// Each tick (NrController::step, in nr_step.cpp): predict the outputs at t + T from the measured
-// state with the last command held, with their exact sensitivities; compare with the reference at
-// t + T; move the command along the Newton-Raphson flow, filtered by the integral CBF. The parts:
-//   prediction.hpp / forward_sensitivity.hpp / finite_difference_predictor.hpp   steps 1-2
-//   newton_flow.hpp (jacobian_inverse.hpp, integral_cbf.hpp)                      steps 3-6
-//   nr_config.hpp / nr_schema.hpp                                                 parameters
+// Each tick: predict the outputs at t + T from the measured state with the last command held,
+// with their exact sensitivities; compare with the reference at t + T; move the command along the
+// Newton-Raphson flow, filtered by the integral CBF. The algorithm is the C core,
+// core/nr_core.c (its `step` reads in order); this class is its C++ host:
+//   nr_step.cpp                    samples the reference and runs the core's step
+//   core_setup.hpp                 the core's setup from the resolved configuration
+//   finite_difference_predictor    the `jacobian: finite_difference` predictor (C++ only)
+//   nr_config.hpp / nr_schema.hpp  parameters
+//   forward_sensitivity.hpp, newton_flow.hpp, jacobian_inverse.hpp, integral_cbf.hpp
+//                                  the core's parts for C++ callers (tests, benchmarks)
 // The class is the C++ side of the `nr` plugin (nr_plugin.cpp) and links into tests as is.
 #pragma once
 
-#include "newton_flow.hpp"
+#include "core_setup.hpp"
 #include "nr_config.hpp"
 #include "prediction.hpp"
 
@@ -38,17 +42,17 @@ class NrController {
   int counters(nrtrack_counter* out, int max) const;
 
   // Inspection, for logs and tests: the last tick's prediction and flow terms.
-  const Prediction& prediction() const { return prediction_; }
-  const NewtonFlow& flow() const { return flow_; }
+  Prediction prediction() const;
+  const CoreWork& terms() const { return *work_; }
   const NrSetup& setup() const { return setup_; }
   const ChannelVector& held_input() const { return u_; }
 
  private:
   sdk::Vehicle vehicle_;
   NrSetup setup_;
-  std::unique_ptr<Predictor> predictor_;
-  NewtonFlow flow_;
-  Prediction prediction_;
+  std::unique_ptr<Predictor> finite_differences_;  // jacobian: finite_difference only
+  std::unique_ptr<CoreSetup> core_;
+  std::unique_ptr<CoreWork> work_;
   ChannelVector u_, r_, rdot_;
   double ticks_ = 0, damped_pinv_ = 0, cbf_active_ = 0;
 };

@@ -9,6 +9,8 @@
 //                                           (the blimp's "enhanced" term; zero if not asked for).
 #pragma once
 
+#include "core/nr_core_double.h"
+
 #include <nrtrack/abi.h>
 #include <nrtrack/sdk/integrator.hpp>
 
@@ -16,11 +18,10 @@
 
 namespace nrtrack::nr {
 
-// Largest state a vehicle may have; blimp 12, quadrotor 9. Raising it only costs memory.
-inline constexpr int kMaxStates = 32;
-// Input directions plus the rate direction travel in one jvp call of at most
-// NRTRACK_MAX_TANGENTS tangents, so nu <= 15; outputs share the bound.
-inline constexpr int kMaxChannels = NRTRACK_MAX_TANGENTS - 1;
+// The capacities of the C core as the plugin compiles it (core/nr_core_double.h): states, and
+// inputs and outputs.
+inline constexpr int kMaxStates = NR_CORE_MAX_NX;
+inline constexpr int kMaxChannels = NR_CORE_MAX_NU;
 
 // Dynamic size, fixed capacity: Eigen keeps the storage inline, so none of these allocate.
 using ChannelVector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxChannels, 1>;

@@ -55,13 +55,13 @@ TEST_F(BlimpFirstStep, PredictionSensitivityAndRateTerm) {
 }
 
 TEST_F(BlimpFirstStep, DirectionBarrierAndCommand) {
-  const NewtonFlow& flow = controller_->flow();
+  const CoreWork& terms = controller_->terms();
   const double phi[4] = {0.0905064, -1.1779744, 46.452897, 0.0};
   const double v[4] = {-0.0555064, 0.0, 0.0, 0.0};  // only the fx barrier acts
   const double u1[4] = {0.001155, -0.0388732, 0.0620456, 0.0};
   for (int i = 0; i < 4; ++i) {
-    EXPECT_NEAR(flow.direction()(i), phi[i], 1e-6 * std::max(1.0, std::abs(phi[i]))) << i;
-    EXPECT_NEAR(flow.cbf_correction()(i), v[i], 1e-7) << i;
+    EXPECT_NEAR(terms.phi[i], phi[i], 1e-6 * std::max(1.0, std::abs(phi[i]))) << i;
+    EXPECT_NEAR(terms.v[i], v[i], 1e-7) << i;
     EXPECT_NEAR(u_[i], u1[i], 1e-7) << i;
   }
   nrtrack_counter c[3];

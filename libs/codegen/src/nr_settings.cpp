@@ -65,7 +65,8 @@ NrSettings nr_settings(const config::ParamSet& p, const nrtrack_vehicle_model& m
 
   const nr::NewtonFlowSettings& flow = setup.flow;
   if (flow.alpha_matrix)
-    throw CodegenError("alpha_matrix: not generated yet; give the alpha vector", "alpha_matrix");
+    s.alpha_matrix.assign(flow.alpha_matrix->data(),
+                          flow.alpha_matrix->data() + flow.alpha_matrix->size());  // column-major
   s.alpha_on_inputs = flow.alpha_on == nr::AlphaOn::kInputs;
   s.alpha = to_vector(flow.alpha);
   if (setup.jacobian != nr::JacobianMethod::kExact)

@@ -43,6 +43,7 @@ struct NrSettings {
 
   // The flow.
   std::vector<double> alpha;  // ny (on outputs) or nu (on inputs)
+  std::vector<double> alpha_matrix;  // n x n column-major replacing alpha's product, or empty
   bool alpha_on_inputs = false;
 
   // The Jacobian inverse.
@@ -63,8 +64,7 @@ struct NrSettings {
   int tangents() const { return nu + (rate_term && rate_by_sensitivity ? 1 : 0); }
 };
 
-// Throws CodegenError (with the key) for values the plugin itself refuses, and for what the C
-// controller does not implement (alpha_matrix).
+// Throws CodegenError (with the key) for values the plugin itself refuses.
 NrSettings nr_settings(const config::ParamSet& params, const nrtrack_vehicle_model& vehicle,
                        std::vector<double> rest_state, std::vector<double> rest_input);
 

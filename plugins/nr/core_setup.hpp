@@ -1,0 +1,68 @@
+// core_setup.hpp — the C core's setup (core/nr_core.h) built from the plugin's C++ settings.
+//
+// The C struct points at arrays; this class owns them, so a setup and what it points to live and
+// die together (not copyable, not movable). It also adapts an sdk::Vehicle, or a C++ Predictor,
+// to the core's C callbacks: a C++ exception is caught at the boundary, kept, and rethrown by
+// rethrow() after the core has returned NR_CORE_MODEL_FAILED; it never crosses C frames.
+#pragma once
+
+#include "newton_flow.hpp"
+#include "prediction.hpp"
+
+#include <nrtrack/sdk/vehicle_model.hpp>
+
+#include <array>
+#include <exception>
+#include <memory>
+#include <optional>
+
+namespace nrtrack::nr {
+
+using CoreWork = nrtrack_nr_core_work;
+
+class CoreSetup {
+ public:
+  // The flow (steps 3-6) for ny outputs and nu inputs; no prediction yet.
+  CoreSetup(int ny, int nu, const NewtonFlowSettings& flow);
+  // Only the Jacobian inverse (step 4).
+  CoreSetup(int ny, int nu, const JacobianInverseSettings& inverse);
+  // Only the barrier (step 5).
+  explicit CoreSetup(const IntegralCbfSettings& cbf);
+  CoreSetup(const CoreSetup&) = delete;
+  CoreSetup& operator=(const CoreSetup&) = delete;
+
+  // Steps 1-2 with the exact predictor through this vehicle (outputs, sizes and model).
+  void predict_with(const sdk::Vehicle& vehicle, const Horizon& horizon, RateTerm rate);
+  // Steps 1-2 by this predictor instead (finite differences); it must outlive the setup.
+  void predict_with(Predictor& predictor);
+
+  const nrtrack_nr_core_setup& c() const { return c_; }
+
+  // After a core result of NR_CORE_MODEL_FAILED: throws what the vehicle or predictor threw.
+  [[noreturn]] void rethrow() const;
+
+ private:
+  static int call_f(void* self, const double* x, const double* u, double* xdot);
+  static int call_jvp(void* self, const double* x, const double* u, int k, const double* dx,
+                      const double* du, double* xdot, double* dxdot);
+  static int call_predictor(void* self, const double* x, const double* u, double* y, double* J,
+                            double* rate);
+
+  void set_inverse(const JacobianInverseSettings& inverse);
+  void set_barrier(const IntegralCbfSettings& cbf);
+
+  nrtrack_nr_core_setup c_{};
+  std::optional<sdk::Vehicle> vehicle_;
+  Predictor* predictor_ = nullptr;
+  Prediction prediction_;  // the predictor's result before it is copied into the core's arrays
+  std::array<int, kMaxChannels> output_state_{}, output_is_angle_{};
+  std::array<double, kMaxChannels * (kMaxChannels + 1)> input_seed_{};
+  ChannelVector alpha_, lower_, upper_, gamma_, switch_;
+  ChannelMatrix alpha_matrix_;
+  mutable std::exception_ptr error_;
+};
+
+// A workspace for the core, allocated once (about 30 KB at the plugin's capacities).
+inline std::unique_ptr<CoreWork> make_core_work() { return std::make_unique<CoreWork>(); }
+
+}  // namespace nrtrack::nr
