@@ -2,6 +2,7 @@
 #include "core_setup.hpp"
 
 #include <stdexcept>
+#include <string>
 
 namespace nrtrack::nr {
 
@@ -59,7 +60,6 @@ void CoreSetup::predict_with(const sdk::Vehicle& vehicle, const Horizon& horizon
     throw std::invalid_argument("the nr predictor handles at most " + std::to_string(kMaxStates) +
                                 " states and " + std::to_string(NRTRACK_MAX_TANGENTS) +
                                 " tangent directions");
-  vehicle_.emplace(vehicle);
   c_.nx = vehicle.nx();
   c_.nu = vehicle.nu();
   c_.ny = vehicle.ny();
@@ -67,15 +67,24 @@ void CoreSetup::predict_with(const sdk::Vehicle& vehicle, const Horizon& horizon
   c_.output_state = output_state_.data();
   for (int j = 0; j < c_.nu; ++j) input_seed_[j * c_.nu + j] = 1.0;  // identity, then zeros
   c_.input_seed = input_seed_.data();
-  c_.f = &CoreSetup::call_f;
-  c_.jvp = &CoreSetup::call_jvp;
-  c_.model = this;
+  const nrtrack_vehicle_model& model = vehicle.model();
+  c_.f = model.vt->f;
+  c_.jvp = model.vt->jvp;
+  c_.model = model.self;
   c_.rk4 = horizon.integrator == Integrator::kRk4 ? 1 : 0;
   c_.steps = horizon.steps;
   c_.step_s = horizon.step_s;
   c_.rate_term = rate == RateTerm::kSensitivity ? NR_CORE_RATE_SENSITIVITY
                  : rate == RateTerm::kEndState  ? NR_CORE_RATE_END_STATE
                                                 : NR_CORE_RATE_OFF;
+  // Compile-time sizes for the shipped shapes: measured 15-25 % faster on the blimp paper config
+  // than the generic core, whose block passes run over runtime lengths.
+  if (c_.nu == 4 && c_.ny == 4) {
+    if (c_.nx == 12 && nt == 4) step_ = &nrtrack_nr_core_12x4_step, predict_ = &nrtrack_nr_core_12x4_predict;
+    if (c_.nx == 12 && nt == 5) step_ = &nrtrack_nr_core_12x5_step, predict_ = &nrtrack_nr_core_12x5_predict;
+    if (c_.nx == 9 && nt == 4) step_ = &nrtrack_nr_core_9x4_step, predict_ = &nrtrack_nr_core_9x4_predict;
+    if (c_.nx == 9 && nt == 5) step_ = &nrtrack_nr_core_9x5_step, predict_ = &nrtrack_nr_core_9x5_predict;
+  }
 }
 
 void CoreSetup::predict_with(Predictor& predictor) {
@@ -85,35 +94,13 @@ void CoreSetup::predict_with(Predictor& predictor) {
   c_.predictor = this;
 }
 
-void CoreSetup::rethrow() const {
+void CoreSetup::model_failed(const CoreWork& work) const {
   if (error_) std::rethrow_exception(error_);
-  throw std::logic_error("nr: the core reported a model failure that no callback raised");
+  throw std::runtime_error("nr: the vehicle's model failed during the prediction (returned " +
+                           std::to_string(work.model_result) + "); the held input is kept");
 }
 
-// The callbacks: exceptions stop here (the core is C).
-int CoreSetup::call_f(void* self, const double* x, const double* u, double* xdot) {
-  auto* s = static_cast<CoreSetup*>(self);
-  try {
-    s->vehicle_->f(x, u, xdot);
-    return 0;
-  } catch (...) {
-    s->error_ = std::current_exception();
-    return 1;
-  }
-}
-
-int CoreSetup::call_jvp(void* self, const double* x, const double* u, int k, const double* dx,
-                        const double* du, double* xdot, double* dxdot) {
-  auto* s = static_cast<CoreSetup*>(self);
-  try {
-    s->vehicle_->jvp(x, u, k, dx, du, xdot, dxdot);
-    return 0;
-  } catch (...) {
-    s->error_ = std::current_exception();
-    return 1;
-  }
-}
-
+// The predictor's exceptions stop here (the core is C).
 int CoreSetup::call_predictor(void* self, const double* x, const double* u, double* y, double* J,
                               double* rate) {
   auto* s = static_cast<CoreSetup*>(self);

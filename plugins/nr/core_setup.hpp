@@ -1,9 +1,10 @@
 // core_setup.hpp — the C core's setup (core/nr_core.h) built from the plugin's C++ settings.
 //
 // The C struct points at arrays; this class owns them, so a setup and what it points to live and
-// die together (not copyable, not movable). It also adapts an sdk::Vehicle, or a C++ Predictor,
-// to the core's C callbacks: a C++ exception is caught at the boundary, kept, and rethrown by
-// rethrow() after the core has returned NR_CORE_MODEL_FAILED; it never crosses C frames.
+// die together (not copyable, not movable). The core calls the vehicle plugin's f and jvp
+// directly (the vtable's signatures are the core's). A C++ Predictor is adapted to the core's
+// callback: its exception is caught at the boundary, kept, and rethrown by model_failed() after
+// the core has returned NR_CORE_MODEL_FAILED; it never crosses C frames.
 #pragma once
 
 #include "newton_flow.hpp"
@@ -14,7 +15,6 @@
 #include <array>
 #include <exception>
 #include <memory>
-#include <optional>
 
 namespace nrtrack::nr {
 
@@ -38,13 +38,20 @@ class CoreSetup {
 
   const nrtrack_nr_core_setup& c() const { return c_; }
 
-  // After a core result of NR_CORE_MODEL_FAILED: throws what the vehicle or predictor threw.
-  [[noreturn]] void rethrow() const;
+  // The core's step and predict for this setup: a fixed-size variant when the vehicle has a
+  // shipped vehicle's shape (nr_core_double.h), else the generic one.
+  int step(CoreWork& w, const double* x, const double* r, const double* rdot, double* u) const {
+    return step_(&c_, &w, x, r, rdot, u);
+  }
+  int predict(CoreWork& w, const double* x, const double* u) const {
+    return predict_(&c_, &w, x, u);
+  }
+
+  // After a core result of NR_CORE_MODEL_FAILED: throws what the predictor threw, or names the
+  // vehicle call's result.
+  [[noreturn]] void model_failed(const CoreWork& work) const;
 
  private:
-  static int call_f(void* self, const double* x, const double* u, double* xdot);
-  static int call_jvp(void* self, const double* x, const double* u, int k, const double* dx,
-                      const double* du, double* xdot, double* dxdot);
   static int call_predictor(void* self, const double* x, const double* u, double* y, double* J,
                             double* rate);
 
@@ -52,7 +59,8 @@ class CoreSetup {
   void set_barrier(const IntegralCbfSettings& cbf);
 
   nrtrack_nr_core_setup c_{};
-  std::optional<sdk::Vehicle> vehicle_;
+  decltype(&nrtrack_nr_core_step) step_ = &nrtrack_nr_core_step;
+  decltype(&nrtrack_nr_core_predict) predict_ = &nrtrack_nr_core_predict;
   Predictor* predictor_ = nullptr;
   Prediction prediction_;  // the predictor's result before it is copied into the core's arrays
   std::array<int, kMaxChannels> output_state_{}, output_is_angle_{};

@@ -15,7 +15,7 @@ class ForwardSensitivity final : public Predictor {
   }
 
   void predict(const double* x, const double* u, Prediction& out) override {
-    if (nrtrack_nr_core_predict(&core_.c(), work_.get(), x, u) != NR_CORE_OK) core_.rethrow();
+    if (core_.predict(*work_, x, u) != NR_CORE_OK) core_.model_failed(*work_);
     const int ny = core_.c().ny, nu = core_.c().nu;
     for (int i = 0; i < ny; ++i) {
       out.y(i) = work_->y[i];

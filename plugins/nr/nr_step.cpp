@@ -17,7 +17,7 @@ void NrController::step(double t, const double* x, const sdk::Reference& ref, do
     throw std::runtime_error("nr: the reference could not be sampled at the lookahead time");
 
   // Predict, compare, solve, barrier, u += dt u': the held input moves only on success.
-  switch (nrtrack_nr_core_step(&core_->c(), work_.get(), x, r_.data(), rdot_.data(), u_.data())) {
+  switch (core_->step(*work_, x, r_.data(), rdot_.data(), u_.data())) {
     case NR_CORE_OK:
       break;
     case NR_CORE_BAD_STATE: {
@@ -29,7 +29,7 @@ void NrController::step(double t, const double* x, const sdk::Reference& ref, do
                                " = " + std::to_string(x[i]) + "); the held input is kept");
     }
     case NR_CORE_MODEL_FAILED:
-      core_->rethrow();
+      core_->model_failed(*work_);
     default:
       throw std::runtime_error("nr: the new command is not finite (has the prediction diverged?)");
   }

@@ -1,6 +1,28 @@
 /* nr_core.c - the Newton-Raphson flow step in C99; see nr_core.h, which must be included
  * first with the instantiation's macros defined. */
 
+/* A fixed-size variant (the nr plugin compiles one per shipped vehicle shape): NR_CORE_VARIANT(n)
+ * names its functions, which take the instantiation's setup and work types, and
+ * NR_CORE_FIXED_NX, _NU, _NY and _NT (tangents) make the sizes compile-time constants, so the
+ * compiler unrolls and vectorizes the passes over the block; the setup's sizes must equal them.
+ * NR_CORE_KEEP keeps the instantiation's macros defined for another inclusion. */
+#ifdef NR_CORE_VARIANT
+#define NRC_FN(n) NR_CORE_VARIANT(n)
+#else
+#define NRC_FN(n) NR_CORE_NAME(n)
+#endif
+#ifdef NR_CORE_FIXED_NX
+#define NRC_NX(s) NR_CORE_FIXED_NX
+#define NRC_NU(s) NR_CORE_FIXED_NU
+#define NRC_NY(s) NR_CORE_FIXED_NY
+#define NRC_NT(s) NR_CORE_FIXED_NT
+#else
+#define NRC_NX(s) ((s)->nx)
+#define NRC_NU(s) ((s)->nu)
+#define NRC_NY(s) ((s)->ny)
+#define NRC_NT(s) ((s)->nu + ((s)->rate_term == NR_CORE_RATE_SENSITIVITY ? 1 : 0))
+#endif
+
 #include <float.h>
 #include <math.h>
 
@@ -25,7 +47,7 @@
 #error "nr_core.c must not be compiled with -ffast-math or -ffinite-math-only: its NaN checks would be removed"
 #endif
 
-NR_CORE_API NRC_REAL NR_CORE_NAME(wrap_angle)(NRC_REAL a) {
+NR_CORE_API NRC_REAL NRC_FN(wrap_angle)(NRC_REAL a) {
   const NRC_REAL w = NRC_REMAINDER(a, NRC_K(6.283185307179586)); /* [-pi, pi] */
   return w <= -NRC_K(3.141592653589793) ? w + NRC_K(6.283185307179586) : w;
 }
@@ -36,44 +58,54 @@ NR_CORE_API NRC_REAL NR_CORE_NAME(wrap_angle)(NRC_REAL a) {
  * tangent's in one jvp call, so each integrator stage also advances the exact sensitivities
  * (the tangent equation is linear, so the integrator's step applied to it is exactly the
  * derivative of that step: no step-size error in J). */
-static int NR_CORE_NAME(derivative)(const NR_CORE_NAME(setup) * s, int nt, const NRC_REAL* z,
-                                    const NRC_REAL* u, NRC_REAL* dz) {
-  return s->jvp(s->model, z, u, nt, z + s->nx, s->input_seed, dz, dz + s->nx);
+static int NRC_FN(derivative)(const NR_CORE_NAME(setup) * s, NR_CORE_NAME(work) * w,
+                                    int nt, const NRC_REAL* z, const NRC_REAL* u, NRC_REAL* dz) {
+  w->model_result = s->jvp(s->model, z, u, nt, z + NRC_NX(s), s->input_seed, dz,
+                            dz + NRC_NX(s));
+  return w->model_result;
 }
 
-/* for (i = 0; i < n; ++i) S(i), four at a time: compilers do not unroll at -O2, and the
- * integrator's passes over the block are the step's busiest loops after the model (on the
- * Cortex-M4 this saves a quarter of their instructions). */
-#define NRC_BY_FOUR(i, n, S)                \
-  for (i = 0; i + 3 < (n); i += 4) {        \
-    S(i);                                   \
-    S(i + 1);                               \
-    S(i + 2);                               \
-    S(i + 3);                               \
-  }                                         \
+/* for (i = 0; i < n; ++i) S(i) over the prediction's block, the busiest loops after the model.
+ * A vectorizing target (SSE2, NEON) gets the plain loop, which its compiler vectorizes best;
+ * without a vector unit (the Cortex-M4) four at a time, since compilers do not unroll at -O2:
+ * a quarter fewer instructions there, and 10-15 % slower on the host if done there too. */
+#if defined(__SSE2__) || defined(__ARM_NEON) || defined(__ARM_NEON__)
+#define NRC_EACH(i, n, S) for (i = 0; i < (n); ++i) S(i)
+#else
+#define NRC_EACH(i, n, S)            \
+  for (i = 0; i + 3 < (n); i += 4) { \
+    S(i);                            \
+    S(i + 1);                        \
+    S(i + 2);                        \
+    S(i + 3);                        \
+  }                                  \
   for (; i < (n); ++i) S(i)
+#endif
 
-NR_CORE_API int NR_CORE_NAME(predict)(const NR_CORE_NAME(setup) * s, NR_CORE_NAME(work) * w,
+NR_CORE_API int NRC_FN(predict)(const NR_CORE_NAME(setup) * s, NR_CORE_NAME(work) * w,
                                       const NRC_REAL* x, const NRC_REAL* u) {
-  const int nx = s->nx, nu = s->nu, ny = s->ny;
-  const int nt = nu + (s->rate_term == NR_CORE_RATE_SENSITIVITY ? 1 : 0);
+  const int nx = NRC_NX(s), nu = NRC_NU(s), ny = NRC_NY(s), nt = NRC_NT(s);
   const int nz = nx * (1 + nt);
   const NRC_REAL h = s->step_s, half_h = NRC_K(0.5) * h, sixth_h = h / NRC_K(6.0);
-  NRC_REAL *z = w->z, *k = w->k, *stage = w->stage, *sum = w->sum;
+  NRC_REAL* restrict z = w->z;
+  NRC_REAL* restrict k = w->k;
+  NRC_REAL* restrict stage = w->stage;
+  NRC_REAL* restrict sum = w->sum;
   int i, j, n;
 
   /* Input directions start at zero (x does not depend on u), seeded du = e_j; the rate
    * direction starts as the state's motion now, f(x, u), with du = 0 (s->input_seed). */
   for (i = 0; i < nx; ++i) z[i] = x[i];
   for (i = nx; i < nz; ++i) z[i] = NRC_K(0.0);
-  if (s->rate_term == NR_CORE_RATE_SENSITIVITY && s->f(s->model, x, u, z + nx * (1 + nu)))
+  if (s->rate_term == NR_CORE_RATE_SENSITIVITY &&
+      (w->model_result = s->f(s->model, x, u, z + nx * (1 + nu))) != 0)
     return NR_CORE_MODEL_FAILED;
 
   for (n = 0; n < s->steps; ++n) {
-    if (NR_CORE_NAME(derivative)(s, nt, z, u, k)) return NR_CORE_MODEL_FAILED;
+    if (NRC_FN(derivative)(s, w, nt, z, u, k)) return NR_CORE_MODEL_FAILED;
     if (!s->rk4) {
 #define NRC_EULER(i) z[i] += h * k[i]
-      NRC_BY_FOUR(i, nz, NRC_EULER);
+      NRC_EACH(i, nz, NRC_EULER);
 #undef NRC_EULER
       continue;
     }
@@ -82,13 +114,13 @@ NR_CORE_API int NR_CORE_NAME(predict)(const NR_CORE_NAME(setup) * s, NR_CORE_NAM
 #define NRC_RK4_2(i) sum[i] += NRC_K(2.0) * k[i], stage[i] = z[i] + half_h * k[i]
 #define NRC_RK4_3(i) sum[i] += NRC_K(2.0) * k[i], stage[i] = z[i] + h * k[i]
 #define NRC_RK4_4(i) z[i] += sixth_h * (sum[i] + k[i])
-    NRC_BY_FOUR(i, nz, NRC_RK4_1);
-    if (NR_CORE_NAME(derivative)(s, nt, stage, u, k)) return NR_CORE_MODEL_FAILED;
-    NRC_BY_FOUR(i, nz, NRC_RK4_2);
-    if (NR_CORE_NAME(derivative)(s, nt, stage, u, k)) return NR_CORE_MODEL_FAILED;
-    NRC_BY_FOUR(i, nz, NRC_RK4_3);
-    if (NR_CORE_NAME(derivative)(s, nt, stage, u, k)) return NR_CORE_MODEL_FAILED;
-    NRC_BY_FOUR(i, nz, NRC_RK4_4);
+    NRC_EACH(i, nz, NRC_RK4_1);
+    if (NRC_FN(derivative)(s, w, nt, stage, u, k)) return NR_CORE_MODEL_FAILED;
+    NRC_EACH(i, nz, NRC_RK4_2);
+    if (NRC_FN(derivative)(s, w, nt, stage, u, k)) return NR_CORE_MODEL_FAILED;
+    NRC_EACH(i, nz, NRC_RK4_3);
+    if (NRC_FN(derivative)(s, w, nt, stage, u, k)) return NR_CORE_MODEL_FAILED;
+    NRC_EACH(i, nz, NRC_RK4_4);
 #undef NRC_RK4_1
 #undef NRC_RK4_2
 #undef NRC_RK4_3
@@ -97,7 +129,8 @@ NR_CORE_API int NR_CORE_NAME(predict)(const NR_CORE_NAME(setup) * s, NR_CORE_NAM
 
   /* With u held, moving x along its own motion only shifts time, so (dy/dx) f(x, u) is f at the
    * end state (docs/nr.md, rate_term_method). */
-  if (s->rate_term == NR_CORE_RATE_END_STATE && s->f(s->model, z, u, w->end_rate))
+  if (s->rate_term == NR_CORE_RATE_END_STATE &&
+      (w->model_result = s->f(s->model, z, u, w->end_rate)) != 0)
     return NR_CORE_MODEL_FAILED;
   for (i = 0; i < ny; ++i) {
     const int o = s->output_state[i];
@@ -113,7 +146,7 @@ NR_CORE_API int NR_CORE_NAME(predict)(const NR_CORE_NAME(setup) * s, NR_CORE_NAM
 /* ---- 4. The Newton-Raphson direction ---------------------------------------------------- */
 
 /* The largest column sum of |a| (n x n). */
-static NRC_REAL NR_CORE_NAME(one_norm)(const NRC_REAL* a, int n) {
+static NRC_REAL NRC_FN(one_norm)(const NRC_REAL* a, int n) {
   NRC_REAL best = NRC_K(0.0);
   int i, j;
   for (j = 0; j < n; ++j) {
@@ -127,7 +160,7 @@ static NRC_REAL NR_CORE_NAME(one_norm)(const NRC_REAL* a, int n) {
 /* LU with partial pivoting of a (n x n) in place, then inv = a^-1 from the factors (the row
  * swaps applied to the identity, two triangular solves per column). Returns 0 on a zero or
  * non-finite pivot. */
-static int NR_CORE_NAME(lu_inverse)(NRC_REAL* a, NRC_REAL* inv, int n) {
+static int NRC_FN(lu_inverse)(NRC_REAL* a, NRC_REAL* inv, int n) {
   int pivot[NR_CORE_MAX_NU];
   int c, r, k, j;
   for (c = 0; c < n; ++c) {
@@ -180,7 +213,7 @@ static int NR_CORE_NAME(lu_inverse)(NRC_REAL* a, NRC_REAL* inv, int n) {
  * no pivot search. Its error is of the order of cond(a) eps, like LU's; anything near singular
  * fails the condition test and goes to damped least squares. Returns 0 if det is 0 or not
  * finite. */
-static int NR_CORE_NAME(inverse4)(const NRC_REAL* a, NRC_REAL* inv) {
+static int NRC_FN(inverse4)(const NRC_REAL* a, NRC_REAL* inv) {
 #define NRC_M(r, c) a[(r) + 4 * (c)]
   const NRC_REAL s0 = NRC_M(0, 0) * NRC_M(1, 1) - NRC_M(1, 0) * NRC_M(0, 1);
   const NRC_REAL s1 = NRC_M(0, 0) * NRC_M(1, 2) - NRC_M(1, 0) * NRC_M(0, 2);
@@ -225,10 +258,10 @@ static int NR_CORE_NAME(inverse4)(const NRC_REAL* a, NRC_REAL* inv) {
  * Jacobi SVD: rotating the columns of W = a V until they are orthogonal gives W = U diag(sigma),
  * so u_i sigma_i is W's column i. It needs no workspace beyond W and V and is accurate for small
  * singular values, which is where the damping matters. a is overwritten with W. */
-static void NR_CORE_NAME(damped_least_squares)(const NR_CORE_NAME(setup) * s,
+static void NRC_FN(damped_least_squares)(const NR_CORE_NAME(setup) * s,
                                                NR_CORE_NAME(work) * ws, NRC_REAL* a,
                                                const NRC_REAL* b, NRC_REAL* phi) {
-  const int m = s->ny, n = s->nu;
+  const int m = NRC_NY(s), n = NRC_NU(s);
   NRC_REAL *v = ws->rotation, *sigma = ws->sigma;
   NRC_REAL sigma_max = NRC_K(0.0), lambda, cutoff;
   int i, j, p, q, sweep;
@@ -288,9 +321,9 @@ static void NR_CORE_NAME(damped_least_squares)(const NR_CORE_NAME(setup) * s,
  * formed to get the exact 1-norm condition number kappa_1 = |J|_1 |J^-1|_1 (what LAPACK's
  * rcond reports; 1/kappa_1 is within a factor n of sigma_min/sigma_max). Otherwise damped least
  * squares. */
-NR_CORE_API int NR_CORE_NAME(solve)(const NR_CORE_NAME(setup) * s, NR_CORE_NAME(work) * w,
+NR_CORE_API int NRC_FN(solve)(const NR_CORE_NAME(setup) * s, NR_CORE_NAME(work) * w,
                                     const NRC_REAL* J, const NRC_REAL* b, NRC_REAL* phi) {
-  const int m = s->ny, n = s->nu;
+  const int m = NRC_NY(s), n = NRC_NU(s);
   NRC_REAL* a = w->a;
   int i, j;
   for (i = 0; i < m * n; ++i) a[i] = J[i];
@@ -298,16 +331,16 @@ NR_CORE_API int NR_CORE_NAME(solve)(const NR_CORE_NAME(setup) * s, NR_CORE_NAME(
     for (i = 0; i < (m < n ? m : n); ++i) a[i + m * i] += s->regularization;
   w->rcond = NRC_K(0.0);
   if (m == n) {
-    const NRC_REAL norm1 = NR_CORE_NAME(one_norm)(a, n);
+    const NRC_REAL norm1 = NRC_FN(one_norm)(a, n);
     int inverted;
     if (n == 4) {
-      inverted = NR_CORE_NAME(inverse4)(a, w->inverse);
+      inverted = NRC_FN(inverse4)(a, w->inverse);
     } else {
       for (i = 0; i < n * n; ++i) w->lu[i] = a[i];
-      inverted = NR_CORE_NAME(lu_inverse)(w->lu, w->inverse, n);
+      inverted = NRC_FN(lu_inverse)(w->lu, w->inverse, n);
     }
     if (inverted) {
-      const NRC_REAL inverse_norm1 = NR_CORE_NAME(one_norm)(w->inverse, n);
+      const NRC_REAL inverse_norm1 = NRC_FN(one_norm)(w->inverse, n);
       const NRC_REAL rcond = (norm1 > NRC_K(0.0) && inverse_norm1 > NRC_K(0.0))
                                  ? NRC_K(1.0) / (norm1 * inverse_norm1)
                                  : NRC_K(0.0);
@@ -322,7 +355,7 @@ NR_CORE_API int NR_CORE_NAME(solve)(const NR_CORE_NAME(setup) * s, NR_CORE_NAME(
       }
     }
   }
-  NR_CORE_NAME(damped_least_squares)(s, w, a, b, phi);
+  NRC_FN(damped_least_squares)(s, w, a, b, phi);
   return 1;
 }
 
@@ -332,10 +365,10 @@ NR_CORE_API int NR_CORE_NAME(solve)(const NR_CORE_NAME(setup) * s, NR_CORE_NAME(
  * u' >= gamma (lo - u)); v is the smallest correction of phi that satisfies it. As in the
  * originals only the bound on u's side of the switch is watched, so a large phi of the other sign
  * can carry u past the far bound in one tick; both_bounds watches both. */
-NR_CORE_API int NR_CORE_NAME(barrier)(const NR_CORE_NAME(setup) * s, const NRC_REAL* u,
+NR_CORE_API int NRC_FN(barrier)(const NR_CORE_NAME(setup) * s, const NRC_REAL* u,
                                       const NRC_REAL* phi, NRC_REAL* v) {
   int i, active = 0;
-  for (i = 0; i < s->nu; ++i) {
+  for (i = 0; i < NRC_NU(s); ++i) {
     const NRC_REAL upper_room = s->cbf_gamma[i] * (s->cbf_upper[i] - u[i]) - phi[i]; /* < 0: too fast up */
     const NRC_REAL lower_room = s->cbf_gamma[i] * (s->cbf_lower[i] - u[i]) - phi[i]; /* > 0: too fast down */
     const NRC_REAL down = upper_room < NRC_K(0.0) ? upper_room : NRC_K(0.0);
@@ -352,7 +385,7 @@ NR_CORE_API int NR_CORE_NAME(barrier)(const NR_CORE_NAME(setup) * s, const NRC_R
 /* ---- 3-6. The flow ---------------------------------------------------------------------- */
 
 /* target = alpha . b, or alpha_matrix b (n values). */
-static void NR_CORE_NAME(gain)(const NR_CORE_NAME(setup) * s, int n, const NRC_REAL* b,
+static void NRC_FN(gain)(const NR_CORE_NAME(setup) * s, int n, const NRC_REAL* b,
                                NRC_REAL* out) {
   int i, j;
   for (i = 0; i < n; ++i) {
@@ -366,69 +399,83 @@ static void NR_CORE_NAME(gain)(const NR_CORE_NAME(setup) * s, int n, const NRC_R
   }
 }
 
-NR_CORE_API void NR_CORE_NAME(flow)(const NR_CORE_NAME(setup) * s, NR_CORE_NAME(work) * w,
+NR_CORE_API void NRC_FN(flow)(const NR_CORE_NAME(setup) * s, NR_CORE_NAME(work) * w,
                                     const NRC_REAL* r, const NRC_REAL* rdot, const NRC_REAL* u) {
-  const int ny = s->ny, nu = s->nu;
+  const int ny = NRC_NY(s), nu = NRC_NU(s);
   int i, j;
   /* 3. The error at t + T: r and y are continuous angles, and the shortest way round is what
    *    the vehicle should turn; the rate error is a rate, never wrapped. */
   for (i = 0; i < ny; ++i) {
     const NRC_REAL e = r[i] - w->y[i];
-    w->e[i] = s->output_is_angle && s->output_is_angle[i] ? NR_CORE_NAME(wrap_angle)(e) : e;
+    w->e[i] = s->output_is_angle && s->output_is_angle[i] ? NRC_FN(wrap_angle)(e) : e;
     w->edot[i] = s->rate_term != NR_CORE_RATE_OFF ? rdot[i] - w->rate[i] : NRC_K(0.0);
   }
   if (s->alpha_on_inputs) {
     for (i = 0; i < ny; ++i) w->target[i] = w->e[i] + w->edot[i];
   } else {
-    NR_CORE_NAME(gain)(s, ny, w->e, w->target);
+    NRC_FN(gain)(s, ny, w->e, w->target);
     for (i = 0; i < ny; ++i) w->target[i] += w->edot[i];
   }
 
   /* 4. phi = J^-1 target. */
-  w->damped = NR_CORE_NAME(solve)(s, w, w->J, w->target, w->phi);
+  w->damped = NRC_FN(solve)(s, w, w->J, w->target, w->phi);
 
   /* 5. The barrier. */
   w->cbf_active = 0;
   if (s->cbf)
-    w->cbf_active = NR_CORE_NAME(barrier)(s, u, w->phi, w->v);
+    w->cbf_active = NRC_FN(barrier)(s, u, w->phi, w->v);
   else
     for (j = 0; j < nu; ++j) w->v[j] = NRC_K(0.0);
 
   /* 6. u+ = u + dt u'. */
   for (j = 0; j < nu; ++j) w->next[j] = w->phi[j] + w->v[j];
   if (s->alpha_on_inputs)
-    NR_CORE_NAME(gain)(s, nu, w->next, w->udot);
+    NRC_FN(gain)(s, nu, w->next, w->udot);
   else
     for (j = 0; j < nu; ++j) w->udot[j] = w->next[j];
   for (j = 0; j < nu; ++j) w->next[j] = u[j] + s->period_s * w->udot[j];
 }
 
-NR_CORE_API int NR_CORE_NAME(step)(const NR_CORE_NAME(setup) * s, NR_CORE_NAME(work) * w,
+NR_CORE_API int NRC_FN(step)(const NR_CORE_NAME(setup) * s, NR_CORE_NAME(work) * w,
                                    const NRC_REAL* x, const NRC_REAL* r, const NRC_REAL* rdot,
                                    NRC_REAL* u) {
   int i, j;
   /* 0. A non-finite measurement would poison the prediction and the command; refuse it before
    *    anything changes. */
-  for (i = 0; i < s->nx; ++i)
+  for (i = 0; i < NRC_NX(s); ++i)
     if (!isfinite(x[i])) return NR_CORE_BAD_STATE;
   /* 1-2. */
-  if (s->predict ? s->predict(s->predictor, x, u, w->y, w->J, w->rate)
-                 : NR_CORE_NAME(predict)(s, w, x, u))
+  if (s->predict) {
+    if ((w->model_result = s->predict(s->predictor, x, u, w->y, w->J, w->rate)) != 0)
+      return NR_CORE_MODEL_FAILED;
+  } else if (NRC_FN(predict)(s, w, x, u) != NR_CORE_OK) {
     return NR_CORE_MODEL_FAILED;
+  }
   /* 3-6. */
-  NR_CORE_NAME(flow)(s, w, r, rdot, u);
-  for (j = 0; j < s->nu; ++j)
+  NRC_FN(flow)(s, w, r, rdot, u);
+  for (j = 0; j < NRC_NU(s); ++j)
     if (!isfinite(w->next[j])) return NR_CORE_NOT_FINITE; /* keep the last good command */
-  for (j = 0; j < s->nu; ++j) u[j] = w->next[j];
+  for (j = 0; j < NRC_NU(s); ++j) u[j] = w->next[j];
   return NR_CORE_OK;
 }
 
-#undef NRC_BY_FOUR
+#undef NRC_EACH
 #undef NRC_K
 #undef NRC_FABS
 #undef NRC_SQRT
 #undef NRC_REMAINDER
 #undef NRC_EPSILON
+#undef NRC_FN
+#undef NRC_NX
+#undef NRC_NU
+#undef NRC_NY
+#undef NRC_NT
+#undef NR_CORE_VARIANT
+#undef NR_CORE_FIXED_NX
+#undef NR_CORE_FIXED_NU
+#undef NR_CORE_FIXED_NY
+#undef NR_CORE_FIXED_NT
+#ifndef NR_CORE_KEEP
 #undef NRC_REAL
 #undef NRC_MAX_NZ
 #undef NR_CORE_FLOAT
@@ -437,3 +484,4 @@ NR_CORE_API int NR_CORE_NAME(step)(const NR_CORE_NAME(setup) * s, NR_CORE_NAME(w
 #undef NR_CORE_MAX_NX
 #undef NR_CORE_MAX_NU
 #undef NR_CORE_MAX_NT
+#endif

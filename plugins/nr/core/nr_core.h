@@ -56,8 +56,9 @@
 typedef struct NR_CORE_NAME(setup) {
   /* The vehicle: sizes (nx <= NR_CORE_MAX_NX, nu and ny <= NR_CORE_MAX_NU), the state index of
    * each output, which outputs are angles (NULL: none), and x' = f(x, u) with its Jacobian-vector
-   * products [f | A dx + B du] for k directions (the contract of nrtrack/abi.h). Both return 0
-   * on success. */
+   * products [f | A dx + B du] for k directions: the signatures and contract of the vehicle
+   * vtable in nrtrack/abi.h, so a plugin's functions are called directly. Both return 0 on
+   * success. */
   int nx, nu, ny;
   const int* output_state;
   const int* output_is_angle;
@@ -113,6 +114,7 @@ typedef struct NR_CORE_NAME(work) {
   NRC_REAL rcond;  /* 1/cond_1 of the square J when LU took it, else 0 */
   int damped;      /* 1: damped least squares gave phi */
   int cbf_active;  /* 1: the barrier corrected some input */
+  int model_result; /* after NR_CORE_MODEL_FAILED: what f, jvp or the predictor hook returned */
 } NR_CORE_NAME(work);
 
 /* One tick: from the measured state x (nx), the reference r at t + T and its rate rdot (ny

@@ -19,6 +19,19 @@
 extern "C" {
 #endif
 #include "nr_core.h"
+
+/* The fixed-size variants: the same setup and work, sizes nx x nt tangents, nu = ny = 4. */
+#define NRTRACK_NR_CORE_VARIANT(v)                                                              \
+  int nrtrack_nr_core_##v##_step(const nrtrack_nr_core_setup* s, nrtrack_nr_core_work* w,      \
+                                 const double* x, const double* r, const double* rdot,         \
+                                 double* u);                                                   \
+  int nrtrack_nr_core_##v##_predict(const nrtrack_nr_core_setup* s, nrtrack_nr_core_work* w,   \
+                                    const double* x, const double* u);
+NRTRACK_NR_CORE_VARIANT(12x4)
+NRTRACK_NR_CORE_VARIANT(12x5)
+NRTRACK_NR_CORE_VARIANT(9x4)
+NRTRACK_NR_CORE_VARIANT(9x5)
+#undef NRTRACK_NR_CORE_VARIANT
 #ifdef __cplusplus
 }
 #endif
