@@ -388,8 +388,8 @@ TEST(Contract, CodegenReplacesItsOwnFilesRemovesStaleOnesAndHonoursTheUmask) {
   std::set<std::string> names;
   for (const auto& [name, text] : folder_files(dir)) names.insert(name);
   const std::set<std::string> expected{".nrtrack-codegen", "CMakeLists.txt", "Makefile", "main.c",
-                                       "notes.txt", "q_counter.h", "q_model.c", "q_model.h",
-                                       "stack_usage.awk"};
+                                       "notes.txt", "nrtrack_sincos.h", "q_counter.h", "q_model.c",
+                                       "q_model.h", "stack_usage.awk"};
   EXPECT_EQ(names, expected);
   EXPECT_FALSE(fs::exists(dir + "/nrtrack"));  // the folder it made for abi.h too
 }

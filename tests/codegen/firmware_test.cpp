@@ -157,7 +157,10 @@ TEST(CodegenFirmware, SameInputGivesTheSameBytesWherever) {
 }
 
 // The stack a step needs, as gcc reports it (-fstack-usage along the deepest call path), not an
-// estimate: at least the prediction's work arrays, and for these vehicles well under 4 KB.
+// estimate: at least the prediction's work arrays, and for these vehicles under 4 KB in float.
+// The host double build allows 8 KB: there jvp's four-directions-at-a-time block (for the
+// vector unit) keeps the Jacobian's entries live across two loops, and they spill (5.7 KB
+// measured for the blimp).
 TEST(CodegenFirmware, StackIsMeasuredByMakeSize) {
   struct Case { const char* vehicle; const char* precision; double arrays; };
   // Euler: z and k, NX x (1 + NU) reals each; RK4 with the end-state rate term: z, k, stage,
@@ -170,7 +173,7 @@ TEST(CodegenFirmware, StackIsMeasuredByMakeSize) {
     ASSERT_EQ(r.code, 0) << r.text;
     const double stack = number_after(r.text, std::string("stack ") + c.vehicle + "_nr_step ");
     EXPECT_GE(stack, c.arrays) << r.text;
-    EXPECT_LE(stack, 4096) << r.text;
+    EXPECT_LE(stack, std::string(c.precision) == "--float" ? 4096 : 8192) << r.text;
     EXPECT_TRUE(contains(r.text, c.vehicle + std::string("_nr_step > ") + c.vehicle + "_jvp")) << r.text;
     EXPECT_TRUE(contains(r.text, "size/" + std::string(c.vehicle) + "_nr.o")) << r.text;
     if (std::getenv("NRTRACK_CODEGEN_REPORT"))

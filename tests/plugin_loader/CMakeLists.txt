@@ -34,7 +34,8 @@ foreach(case IN ITEMS 1 2)
   add_test(NAME sdk_vehicle_info_sizes_checked_${case}
            COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -fsyntax-only -DCASE=${case}
                    -I${PROJECT_SOURCE_DIR}/libs/abi/include -I${PROJECT_SOURCE_DIR}/libs/autodiff/include
-                   -I${PROJECT_SOURCE_DIR}/libs/sdk/include ${CMAKE_CURRENT_SOURCE_DIR}/info_mismatch.cpp)
+                   -I${PROJECT_SOURCE_DIR}/libs/sdk/include -I${PROJECT_BINARY_DIR}/libs/sdk_text/include
+                   ${CMAKE_CURRENT_SOURCE_DIR}/info_mismatch.cpp)
 endforeach()
 set_tests_properties(sdk_vehicle_info_sizes_checked_1 PROPERTIES
   PASS_REGULAR_EXPRESSION "state_names, state_units and state_limit need Model::nx entries each")

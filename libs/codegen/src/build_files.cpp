@@ -67,12 +67,18 @@ run-pil: @pil@
 	@at@$(RUN) ./@pil@
 @plugin_rules@)";
 
-// Position-independent, every symbol hidden but the entry point (NRTRACK_EXPORT in abi.h).
+// Position-independent, every symbol hidden but the entry point (NRTRACK_EXPORT in abi.h). The
+// plugin runs inside this machine's nrtrack, so it is optimised for this CPU, as
+// scripts/setup.sh builds nrtrack and its C++ plugins (PLUGIN_CFLAGS= for a portable one).
 const char* const kPluginRules = R"(
+# The plugin runs inside this machine's nrtrack: optimised for this CPU, like the C++ plugins
+# that scripts/setup.sh builds (make plugin PLUGIN_CFLAGS= for a portable one).
+PLUGIN_CFLAGS = -O3 -march=native
+
 plugin: @plugin_file@
 
 @plugin_file@: @p@nr_plugin.c nrtrack/abi.h $(LIBRARY) $(HEADERS)
-	$(CC) $(CFLAGS) -fPIC -shared -fvisibility=hidden -I. -o $@at@ @p@nr_plugin.c $(LIBRARY) -lm
+	$(CC) $(CFLAGS) $(PLUGIN_CFLAGS) -fPIC -shared -fvisibility=hidden -I. -o $@at@ @p@nr_plugin.c $(LIBRARY) -lm
 )";
 
 }  // namespace

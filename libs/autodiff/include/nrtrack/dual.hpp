@@ -16,10 +16,12 @@
 //    duals cost no memset (Dual(0.0) is zero);
 //  - every operation is forced inline: with N = 5..16 GCC otherwise stops inlining operator*=
 //    half-way through a model and passes 100-byte temporaries through memory;
-//  - sin and cos of a Dual come from one inline polynomial (nrtrack::dual_sincos) that the
+//  - sin and cos of a Dual come from one inline polynomial (nrtrack/sincos.h) that the
 //    compiler interleaves with the rest of the model, instead of a libm call per angle.
 //    Its value part agrees with std::sin/std::cos to 1-2 ulp; f<double> still calls libm.
 #pragma once
+
+#include <nrtrack/sincos.h>
 
 #include <cmath>
 #include <cstdint>
@@ -199,39 +201,8 @@ struct Lanes<N, false> {
 
 }  // namespace dual_detail
 
-// sin and cos of one angle, branch-free for |a| < 1e5 (libm beyond, and for NaN/inf): Cody-Waite
-// reduction by pi/2 in two parts (the first has 33 significant bits, so k * part exactly) and
-// fdlibm's minimax polynomials on [-pi/4, pi/4]. Absolute error about 2e-16.
-NRTRACK_DUAL_INLINE void dual_sincos(double a, double& s, double& c) {
-  if (!(std::fabs(a) < 1e5)) {
-    s = std::sin(a);
-    c = std::cos(a);
-    return;
-  }
-  constexpr double kTwoOverPi = 6.36619772367581382433e-01;
-  constexpr double kPiOver2Hi = 1.57079632673412561417e+00;  // 33 bits of pi/2
-  constexpr double kPiOver2Lo = 6.07710050650619224932e-11;  // pi/2 - kPiOver2Hi
-  constexpr double kRoundShift = 6755399441055744.0;          // 1.5 * 2^52: round to integer
-  const double k = (a * kTwoOverPi + kRoundShift) - kRoundShift;
-  const double r = (a - k * kPiOver2Hi) - k * kPiOver2Lo;
-  const double z = r * r;
-  // The two polynomials side by side in one 2-lane register, (sin, cos) coefficients per power.
-  typedef double Pair __attribute__((vector_size(16)));
-  Pair p = Pair{1.58969099521155010221e-10, -1.13596475577881948265e-11};
-  p = p * z + Pair{-2.50507602534068634195e-08, 2.08757232129817482790e-09};
-  p = p * z + Pair{2.75573137070700676789e-06, -2.75573143513906633035e-07};
-  p = p * z + Pair{-1.98412698298579493134e-04, 2.48015872894767294178e-05};
-  p = p * z + Pair{8.33333333332248946124e-03, -1.38888888888741095749e-03};
-  p = p * z + Pair{-1.66666666666666324348e-01, 4.16666666666666019037e-02};
-  const double sr = r + r * z * p[0];
-  const double cr = 1.0 - 0.5 * z + z * z * p[1];
-  // Quadrant q of a: sin a = (sr, cr, -sr, -cr)[q], cos a = (cr, -sr, -cr, sr)[q].
-  const int q = static_cast<int>(static_cast<std::int64_t>(k) & 3);
-  const double sa = (q & 1) ? cr : sr;
-  const double ca = (q & 1) ? sr : cr;
-  s = (q & 2) ? -sa : sa;
-  c = ((q + 1) & 2) ? -ca : ca;
-}
+// sin and cos of one angle, inline (nrtrack/sincos.h, the copy generated model code uses too).
+NRTRACK_DUAL_INLINE void dual_sincos(double a, double& s, double& c) { nrtrack_sincos(a, &s, &c); }
 
 template <int N>
 struct Dual {

@@ -16,6 +16,7 @@
 #include <nrtrack/sdk/codegen_c_text.hpp>
 #include <nrtrack/sdk/codegen_derivative.hpp>
 #include <nrtrack/sdk/codegen_trace.hpp>
+#include <nrtrack/sdk/sincos_text.hpp>
 
 #include <string>
 #include <vector>
@@ -102,16 +103,69 @@ inline void model_jacobian(CText& out, const ModelTrace& t, const std::vector<in
   out << body.str() << "}\n";
 }
 
-// One term "c * v[j]" of a product, with the coefficients 1 and -1 written as what they are.
+// One term "c * v[j]" of a product (v[j]<lane> with a lane suffix such as "[l]"), with the
+// coefficients 1 and -1 written as what they are.
 inline void term(CText& out, CExpressionWriter& w, const Graph& g, int id, const char* v, int j,
-                 bool first) {
+                 bool first, const char* lane = "") {
   const bool negative = g.is_constant(id, -1.0);
   out << (first ? "" : negative ? " - " : " + ") << (first && negative ? "-" : "");
   if (!g.is_constant(id, 1.0) && !negative) {
     w.ref(out, id);
     out << " * ";
   }
-  out << v << "[" << j << "]";
+  out << v << "[" << j << "]" << lane;
+}
+
+// The rows of dxdot = A dx + B du for direction `lane` of variables dx / du (e.g. "dt", "[l]"),
+// one statement per row; `target` names the row (e.g. "ot[%d][l]").
+inline bool product_rows(CText& out, CExpressionWriter& w, const ModelTrace& t,
+                         const std::vector<int>& J, const ModelNames& n, const char* indent,
+                         const std::string& row_open, const std::string& row_close,
+                         const char* dx, const char* du, const char* lane) {
+  const int nx = t.nx, nu = t.nu;
+  bool any_input = false;
+  for (int i = 0; i < nx; ++i) {
+    out << indent << row_open << i << row_close << " = ";
+    bool first = true;
+    for (int j = 0; j < nx + nu; ++j) {
+      const int id = J[static_cast<std::size_t>(j * nx + i)];
+      if (t.graph.is_constant(id, 0.0)) continue;
+      term(out, w, t.graph, id, j < nx ? dx : du, j < nx ? j : j - nx, first, lane);
+      first = false;
+      any_input = any_input || j >= nx;
+    }
+    if (first) out << n.precision.literal(0.0);
+    out << ";\n";
+  }
+  return any_input;
+}
+
+// The jvp's four-directions-at-a-time block for targets with a vector unit: the directions are
+// transposed side by side (lane l is direction c + l), so each product row is one vector
+// operation for all four, as the dual numbers of the C++ models do. Scalar targets (the
+// Cortex-M4) skip it: the transposes would only add instructions there.
+inline void jvp_vector_block(CText& body, CExpressionWriter& w, const ModelTrace& t,
+                             const std::vector<int>& J, const ModelNames& n) {
+  const std::string& r = n.real;
+  const std::string NX = n.macro + "NX", NU = n.macro + "NU";
+  body << "#if defined(__SSE2__) || defined(__ARM_NEON) || defined(__ARM_NEON__)\n";
+  body << "  for (c = 0; c + 4 <= k; c += 4) {\n";
+  body << "    " << r << " dt[" << NX << "][4], ut[" << NU << "][4], ot[" << NX << "][4];\n";
+  body << "    int j, l;\n";
+  body << "    for (j = 0; j < " << NX << "; ++j)\n";
+  body << "      for (l = 0; l < 4; ++l) dt[j][l] = dx[j + " << NX << " * (c + l)];\n";
+  body << "    for (j = 0; j < " << NU << "; ++j)\n";
+  body << "      for (l = 0; l < 4; ++l) ut[j][l] = du ? du[j + " << NU << " * (c + l)] : "
+       << n.precision.literal(0.0) << ";\n";
+  body << "    for (l = 0; l < 4; ++l) {\n";
+  CText rows;
+  const bool uses_inputs = product_rows(rows, w, t, J, n, "      ", "ot[", "][l]", "dt", "ut", "[l]");
+  body << rows.str() << "    }\n";
+  if (!uses_inputs) body << "    (void)ut;\n";
+  body << "    for (j = 0; j < " << NX << "; ++j)\n";
+  body << "      for (l = 0; l < 4; ++l) dxdot[j + " << NX << " * (c + l)] = ot[j][l];\n";
+  body << "  }\n";
+  body << "#else\n  c = 0;\n#endif\n";
 }
 
 inline void model_jvp(CText& out, const ModelTrace& t, const std::vector<int>& J,
@@ -126,7 +180,8 @@ inline void model_jvp(CText& out, const ModelTrace& t, const std::vector<int>& J
   body << "  if (xdot) {\n";
   assign_xdot(body, w, t, "    ");
   body << "  }\n";
-  body << "  for (c = 0; c < k; ++c) {\n";
+  jvp_vector_block(body, w, t, J, n);
+  body << "  for (; c < k; ++c) { /* one direction at a time */\n";
   body << "    const " << n.real << "* dxc = dx + " << n.macro << "NX * c;\n";
   body << "    " << n.real << "* o = dxdot + " << n.macro << "NX * c;\n";
   bool any_state_term = false;
@@ -230,18 +285,27 @@ inline std::string model_c_bundle(ModelTrace& t, const nrtrack_codegen_request& 
   n.precision.single = request.single_precision != 0;
 
   const std::vector<int> J = jacobian_nodes(t.graph, t.f, t.nx + t.nu);
+  CText functions;
+  detail::model_f(functions, t, n);
+  functions << "\n";
+  detail::model_jacobian(functions, t, J, n);
+  functions << "\n";
+  detail::model_jvp(functions, t, J, n);
+  const std::string code = functions.take();
+  // Double models that take the sine and cosine of one angle call nrtrack_sincos, whose one
+  // copy (nrtrack/sincos.h) travels with them.
+  const bool sincos = code.find("nrtrack_sincos(") != std::string::npos;
+
   CText out;
   out << kBundleFileMarker << n.prefix << "model.h\n";
   detail::model_header(out, t, J, n);
   out << kBundleFileMarker << n.prefix << "model.c\n"
       << "/* " << n.prefix << "model.c: generated by `nrtrack codegen`; see " << n.prefix
       << "model.h. Do not edit. */\n"
-      << "#include \"" << n.prefix << "model.h\"\n\n#include <math.h>\n\n";
-  detail::model_f(out, t, n);
-  out << "\n";
-  detail::model_jacobian(out, t, J, n);
-  out << "\n";
-  detail::model_jvp(out, t, J, n);
+      << "#include \"" << n.prefix << "model.h\"\n\n#include <math.h>\n"
+      << (sincos ? "\n#include \"nrtrack_sincos.h\"\n" : "") << "\n"
+      << code;
+  if (sincos) out << kBundleFileMarker << "nrtrack_sincos.h\n" << kSincosHeaderText;
   return out.take();
 }
 

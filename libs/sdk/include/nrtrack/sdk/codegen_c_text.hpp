@@ -115,7 +115,20 @@ class CExpressionWriter {
   CExpressionWriter(const Graph& g, int nx, const CPrecision& precision, std::string real_type)
       : g_(g), nx_(nx), p_(precision), real_(std::move(real_type)),
         needed_(static_cast<std::size_t>(g.size()), false),
-        name_(static_cast<std::size_t>(g.size()), -1) {}
+        name_(static_cast<std::size_t>(g.size()), -1),
+        partner_(static_cast<std::size_t>(g.size()), -1) {
+    // In double, sin a and cos a come from one nrtrack_sincos(a) call (nrtrack/sincos.h):
+    // each sine is paired with the cosine of the same argument, if the graph has one.
+    if (p_.single) return;
+    std::vector<int> sine_of(static_cast<std::size_t>(g.size()), -1);
+    for (int id = 0; id < g.size(); ++id)
+      if (g[id].op == Op::kSin) sine_of[g[id].a] = id;
+    for (int id = 0; id < g.size(); ++id)
+      if (g[id].op == Op::kCos && sine_of[g[id].a] >= 0) {
+        partner_[id] = sine_of[g[id].a];
+        partner_[sine_of[g[id].a]] = id;
+      }
+  }
 
   // Marks `id` and everything it depends on as needed by the code about to be written.
   void need(int id) {
@@ -138,6 +151,17 @@ class CExpressionWriter {
       const Node& n = g_[id];
       if (!needed_[id] || name_[id] >= 0 || n.op == Op::kConstant || n.op == Op::kVariable)
         continue;
+      const int other = partner_[id];
+      if (other >= 0 && needed_[other]) {  // both: one call (the argument is written already)
+        const int sine = n.op == Op::kSin ? id : other, cosine = n.op == Op::kSin ? other : id;
+        name_[sine] = temporaries_++;
+        name_[cosine] = temporaries_++;
+        out << indent << real_ << " t" << name_[sine] << ", t" << name_[cosine] << ";\n";
+        out << indent << "nrtrack_sincos(";
+        ref(out, n.a);
+        out << ", &t" << name_[sine] << ", &t" << name_[cosine] << ");\n";
+        continue;
+      }
       out << indent << "const " << real_ << " t" << temporaries_ << " = ";
       expression(out, n);
       out << ";\n";
@@ -210,6 +234,7 @@ class CExpressionWriter {
   std::string real_;
   std::vector<bool> needed_;
   std::vector<int> name_;
+  std::vector<int> partner_;  // the cosine of a sine's argument and vice versa, or -1
   int temporaries_ = 0;
   bool uses_x_ = false, uses_u_ = false;
 };

@@ -1,0 +1,47 @@
+/* nrtrack/sincos.h - sin and cos of one angle together, in double, branch-free for |a| < 1e5
+ * (libm beyond, and for NaN and infinities): Cody-Waite reduction by pi/2 in two parts (the
+ * first has 33 significant bits, so k times it is exact) and fdlibm's minimax polynomials on
+ * [-pi/4, pi/4]. Absolute error about 2e-16; the values agree with libm's to 1-2 ulp.
+ *
+ * C99 and C++. This is the one copy: the dual numbers' sin and cos (nrtrack/dual.hpp) use it,
+ * and `nrtrack codegen` copies it next to generated double-precision model code, which calls it
+ * where a model takes the sine and cosine of the same angle. Inline, the compiler interleaves
+ * it with the model's arithmetic; a libm call cannot be. */
+#ifndef NRTRACK_SINCOS_H
+#define NRTRACK_SINCOS_H
+
+#include <math.h>
+
+static inline void nrtrack_sincos(double a, double* s, double* c) {
+  const double two_over_pi = 6.36619772367581382433e-01;
+  const double pi_over_2_hi = 1.57079632673412561417e+00; /* 33 bits of pi/2 */
+  const double pi_over_2_lo = 6.07710050650619224932e-11; /* pi/2 - pi_over_2_hi */
+  const double round_shift = 6755399441055744.0;          /* 1.5 * 2^52: round to integer */
+  double k, r, z, ps, pc, sr, cr, sa, ca;
+  int q;
+  if (!(fabs(a) < 1e5)) {
+    *s = sin(a);
+    *c = cos(a);
+    return;
+  }
+  k = (a * two_over_pi + round_shift) - round_shift;
+  r = (a - k * pi_over_2_hi) - k * pi_over_2_lo;
+  z = r * r;
+  /* The sine and cosine polynomials side by side, one coefficient of each per power. */
+  ps = 1.58969099521155010221e-10, pc = -1.13596475577881948265e-11;
+  ps = ps * z + -2.50507602534068634195e-08, pc = pc * z + 2.08757232129817482790e-09;
+  ps = ps * z + 2.75573137070700676789e-06, pc = pc * z + -2.75573143513906633035e-07;
+  ps = ps * z + -1.98412698298579493134e-04, pc = pc * z + 2.48015872894767294178e-05;
+  ps = ps * z + 8.33333333332248946124e-03, pc = pc * z + -1.38888888888741095749e-03;
+  ps = ps * z + -1.66666666666666324348e-01, pc = pc * z + 4.16666666666666019037e-02;
+  sr = r + r * z * ps;
+  cr = 1.0 - 0.5 * z + z * z * pc;
+  /* Quadrant q of a: sin a = (sr, cr, -sr, -cr)[q], cos a = (cr, -sr, -cr, sr)[q]. */
+  q = (int)((long long)k & 3);
+  sa = (q & 1) ? cr : sr;
+  ca = (q & 1) ? sr : cr;
+  *s = (q & 2) ? -sa : sa;
+  *c = ((q + 1) & 2) ? -ca : ca;
+}
+
+#endif /* NRTRACK_SINCOS_H */
