@@ -43,13 +43,11 @@ void check(bool single) {
   const nrtrack_codegen_request request{"ops_", single ? 1 : 0};
   const auto files = nrtrack::codegen::split_bundle(
       nrtrack::codegen::model_c_bundle(trace, request), "ops_model.c");
-  // In double, the sine and cosine of one angle come from nrtrack_sincos, whose header travels
-  // with the model; in float from sinf and cosf.
-  ASSERT_EQ(files.size(), single ? 2u : 3u);
-  if (!single) {
-    EXPECT_EQ(files[2].name, "nrtrack_sincos.h");
-    EXPECT_EQ(files[2].text, nrtrack::codegen::kSincosHeaderText);
-  }
+  // The sine and cosine of one angle come from nrtrack_sincos(f), whose header travels with
+  // the model.
+  ASSERT_EQ(files.size(), 3u);
+  EXPECT_EQ(files[2].name, "nrtrack_sincos.h");
+  EXPECT_EQ(files[2].text, nrtrack::codegen::kSincosHeaderText);
   for (const auto& f : files) write_text(dir + "/" + f.name, f.text);
   ASSERT_EQ(compile_objects(dir, {"ops_model.c"}, single), "");
 

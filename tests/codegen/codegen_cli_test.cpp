@@ -113,7 +113,8 @@ TEST(CodegenCli, ModelOnlyBuildsWithTheGeneratedCMakeLists) {
     EXPECT_TRUE(fs::exists(dir + "/" + f)) << f;
   EXPECT_FALSE(fs::exists(dir + "/q_nr.c"));
   EXPECT_TRUE(contains(read_text(dir + "/q_model.h"), "typedef float q_real;"));
-  EXPECT_TRUE(contains(read_text(dir + "/q_model.c"), "sinf("));
+  EXPECT_TRUE(contains(read_text(dir + "/q_model.c"), "nrtrack_sincosf("));  // float, both at once
+  EXPECT_TRUE(fs::exists(dir + "/nrtrack_sincos.h"));
 
   const auto built = run("cmake -S " + dir + " -B " + dir + "/build -DCMAKE_C_FLAGS='-Wall -Wextra -Werror' >/dev/null && cmake --build " + dir + "/build");
   ASSERT_EQ(built.code, 0) << built.text;

@@ -44,4 +44,31 @@ static inline void nrtrack_sincos(double a, double* s, double* c) {
   *c = ((q + 1) & 2) ? -ca : ca;
 }
 
+/* For |a| < 8192 (sinf and cosf beyond, and for NaN and infinities): Cody-Waite reduction by
+ * pi/2 in three parts (the first two with few significant bits, so k times them is exact for
+ * these k) and Cephes' minimax polynomials on [-pi/4, pi/4], all in float: nothing is computed in
+ * double, which a single-precision FPU would emulate. The quadrant is rounded by conversion, not
+ * by adding 1.5 * 2^23, so it survives -ffast-math. Within 2 ulp of sinf and cosf (tested). */
+static inline void nrtrack_sincosf(float a, float* s, float* c) {
+  float k, r, z, sr, cr, sa, ca;
+  int q;
+  if (!(fabsf(a) < 8192.0f)) {
+    *s = sinf(a);
+    *c = cosf(a);
+    return;
+  }
+  q = (int)(a * 0.636619772f + (a >= 0.0f ? 0.5f : -0.5f)); /* nearest multiple of pi/2 */
+  k = (float)q;
+  r = ((a - k * 1.5703125f) - k * 4.837512969970703125e-4f) - k * 7.549789948768648e-8f;
+  z = r * r;
+  sr = r + r * z * (-1.6666654611e-1f + z * (8.3321608736e-3f + z * -1.9515295891e-4f));
+  cr = 1.0f - 0.5f * z +
+       z * z * (4.166664568298827e-2f + z * (-1.388731625493765e-3f + z * 2.443315711809948e-5f));
+  q &= 3; /* two's complement: -1 & 3 is 3, the quadrant of a negative k too */
+  sa = (q & 1) ? cr : sr;
+  ca = (q & 1) ? sr : cr;
+  *s = (q & 2) ? -sa : sa;
+  *c = ((q + 1) & 2) ? -ca : ca;
+}
+
 #endif /* NRTRACK_SINCOS_H */

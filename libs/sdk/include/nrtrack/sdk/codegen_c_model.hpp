@@ -294,7 +294,7 @@ inline std::string model_c_bundle(ModelTrace& t, const nrtrack_codegen_request& 
   const std::string code = functions.take();
   // Double models that take the sine and cosine of one angle call nrtrack_sincos, whose one
   // copy (nrtrack/sincos.h) travels with them.
-  const bool sincos = code.find("nrtrack_sincos(") != std::string::npos;
+  const bool sincos = code.find("nrtrack_sincos") != std::string::npos;
 
   CText out;
   out << kBundleFileMarker << n.prefix << "model.h\n";

@@ -119,7 +119,6 @@ class CExpressionWriter {
         partner_(static_cast<std::size_t>(g.size()), -1) {
     // In double, sin a and cos a come from one nrtrack_sincos(a) call (nrtrack/sincos.h):
     // each sine is paired with the cosine of the same argument, if the graph has one.
-    if (p_.single) return;
     std::vector<int> sine_of(static_cast<std::size_t>(g.size()), -1);
     for (int id = 0; id < g.size(); ++id)
       if (g[id].op == Op::kSin) sine_of[g[id].a] = id;
@@ -157,7 +156,7 @@ class CExpressionWriter {
         name_[sine] = temporaries_++;
         name_[cosine] = temporaries_++;
         out << indent << real_ << " t" << name_[sine] << ", t" << name_[cosine] << ";\n";
-        out << indent << "nrtrack_sincos(";
+        out << indent << (p_.single ? "nrtrack_sincosf(" : "nrtrack_sincos(");
         ref(out, n.a);
         out << ", &t" << name_[sine] << ", &t" << name_[cosine] << ");\n";
         continue;
