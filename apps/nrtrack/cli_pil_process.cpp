@@ -108,7 +108,7 @@ void PilProcess::send(std::string_view text) {
     if (n < 0) {
       const std::string why = errno == EPIPE || errno == ECONNRESET ? "it stopped reading its input"
                                                                     : system_error("cannot write to it");
-      throw PilProcessError{why + " (" + fate(1.0) + ")"};
+      throw PilProcessError{why + " after line " + std::to_string(lines_) + " (" + fate(1.0) + ")"};
     }
     text.remove_prefix(static_cast<size_t>(n));
   }

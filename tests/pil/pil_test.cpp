@@ -151,7 +151,11 @@ TEST(ProcessorInTheLoop, AProcessThatDiesFailsTheRun) {
   const auto r = nrtrack("simulate " + kQuadFlight + " --pil '" + fake_pil() + " 100 9 die'");
   EXPECT_EQ(r.code, 1) << r.text;
   EXPECT_NE(r.text.find("error: controller failed at t = 0.05"), std::string::npos) << r.text;
-  EXPECT_NE(r.text.find("pil process: its output ended after line 7 (it exited with status 3)"), std::string::npos) << r.text;
+  // Whichever nrtrack meets first, the ended output or the closed input (a busy machine decides),
+  // the message says where and how the process ended.
+  EXPECT_TRUE(r.text.find("pil process: its output ended after line 7 (it exited with status 3)") != std::string::npos ||
+              r.text.find("pil process: it stopped reading its input after line 7 (it exited with status 3)") != std::string::npos)
+      << r.text;
 }
 
 TEST(ProcessorInTheLoop, AProcessThatStopsReadingFailsTheRunWithoutASignal) {

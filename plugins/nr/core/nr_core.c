@@ -103,7 +103,7 @@ NR_CORE_API int NRC_FN(predict)(const NR_CORE_NAME(setup) * s, NR_CORE_NAME(work
 
   for (n = 0; n < s->steps; ++n) {
     if (NRC_FN(derivative)(s, w, nt, z, u, k)) return NR_CORE_MODEL_FAILED;
-    if (!s->rk4) {
+    if (!NR_CORE_RK4 || !s->rk4) {
 #define NRC_EULER(i) z[i] += h * k[i]
       NRC_EACH(i, nz, NRC_EULER);
 #undef NRC_EULER
@@ -478,6 +478,8 @@ NR_CORE_API int NRC_FN(step)(const NR_CORE_NAME(setup) * s, NR_CORE_NAME(work) *
 #ifndef NR_CORE_KEEP
 #undef NRC_REAL
 #undef NRC_MAX_NZ
+#undef NRC_RK4_NZ
+#undef NR_CORE_RK4
 #undef NR_CORE_FLOAT
 #undef NR_CORE_NAME
 #undef NR_CORE_API

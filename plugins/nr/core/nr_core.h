@@ -23,6 +23,8 @@
  *   NR_CORE_MAX_NX    capacity for states (the vehicle's nx must not exceed it)
  *   NR_CORE_MAX_NU    capacity for inputs and for outputs
  *   NR_CORE_MAX_NT    capacity for tangent directions: nu, plus one for RATE_SENSITIVITY
+ * and optionally NR_CORE_RK4 0 for an instantiation whose setup never asks for RK4 (Euler only):
+ * RK4's two block arrays then stay out of the workspace (half the prediction's memory).
  * nr_core.c #undefs them at its end. No dynamic memory, no global state, only <math.h>.
  * This header includes nothing, so it may sit inside extern "C" { }. */
 
@@ -38,6 +40,10 @@
 #endif
 /* The prediction's block: the state and its tangents. */
 #define NRC_MAX_NZ (NR_CORE_MAX_NX * (1 + NR_CORE_MAX_NT))
+#ifndef NR_CORE_RK4
+#define NR_CORE_RK4 1
+#endif
+#define NRC_RK4_NZ (NR_CORE_RK4 ? NRC_MAX_NZ : 1)
 
 /* Results of the core's functions (the same in every instantiation). */
 #ifndef NR_CORE_OK
@@ -73,7 +79,7 @@ typedef struct NR_CORE_NAME(setup) {
   void* predictor;
 
   /* The prediction: `steps` steps of step_s seconds with the input held. */
-  int rk4; /* 1: classical RK4; 0: explicit Euler */
+  int rk4; /* 1: classical RK4 (needs NR_CORE_RK4); 0: explicit Euler */
   int steps;
   NRC_REAL step_s;
   int rate_term; /* NR_CORE_RATE_... */
@@ -99,7 +105,7 @@ typedef struct NR_CORE_NAME(setup) {
 /* One step's workspace and, after it, its terms (for logs and tests). The caller owns it: on
  * the stack of a generated step, inside the plugin's controller object. */
 typedef struct NR_CORE_NAME(work) {
-  NRC_REAL z[NRC_MAX_NZ], k[NRC_MAX_NZ], stage[NRC_MAX_NZ], sum[NRC_MAX_NZ];
+  NRC_REAL z[NRC_MAX_NZ], k[NRC_MAX_NZ], stage[NRC_RK4_NZ], sum[NRC_RK4_NZ];
   NRC_REAL end_rate[NR_CORE_MAX_NX];          /* f at the end state (RATE_END_STATE) */
   /* The prediction. */
   NRC_REAL y[NR_CORE_MAX_NU], J[NR_CORE_MAX_NU * NR_CORE_MAX_NU], rate[NR_CORE_MAX_NU];
