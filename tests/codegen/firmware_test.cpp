@@ -76,6 +76,20 @@ int main(void) {
   EXPECT_TRUE(contains(read_text(dir + "/quadrotor_nr.h"), "#define QUADROTOR_NR_BAD_STATE 2"));
 }
 
+// One copy of the algorithm: the generated controller's nr_core.h/.c are the files the nr plugin
+// is compiled from, byte for byte, and <prefix>nr.c only instantiates them.
+TEST(CodegenFirmware, TheAlgorithmIsThePluginsOwnCore) {
+  const std::string dir = generate("fw_core", "--vehicle blimp --controller nr --float");
+  for (const char* name : {"nr_core.h", "nr_core.c"})
+    EXPECT_EQ(read_text(dir + "/" + name),
+              read_text(std::string(NRTRACK_SOURCE_DIR) + "/plugins/nr/core/" + name))
+        << name;
+  const std::string nr = read_text(dir + "/blimp_nr.c");
+  EXPECT_TRUE(contains(nr, "#include \"nr_core.c\""));
+  for (const char* algorithm : {"lu_inverse", "damped_least_squares", "stage[", "remainder"})
+    EXPECT_FALSE(contains(nr, algorithm)) << algorithm << " is the core's, not blimp_nr.c's";
+}
+
 TEST(CodegenFirmware, FloatModeHasNoDoubleConstants) {
   const std::string dir = generate("fw_float", "--vehicle blimp --controller nr --float");
   const std::string h = read_text(dir + "/blimp_nr.h");
