@@ -14,7 +14,7 @@ install(TARGETS nrtrack_sdk EXPORT nrtrackTargets)
 install(DIRECTORY abi/include/ autodiff/include/ sdk/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 
 # The text of nrtrack/sincos.h for the model code generator (codegen_c_model.hpp), which copies it
-# next to generated double-precision models: written at configure time, only when it changes.
+# next to generated models: written at configure time, only when it changes.
 set(_sincos_header ${CMAKE_CURRENT_SOURCE_DIR}/autodiff/include/nrtrack/sincos.h)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_sincos_header})
 file(READ ${_sincos_header} _sincos_text)

@@ -48,7 +48,7 @@ std::vector<std::string> library_sources(const codegen::GeneratedFiles& files,
   std::vector<std::string> sources;
   for (const auto& f : files)
     if (f.name.ends_with(".c") && f.name.starts_with(names.prefix) &&
-        f.name != names.prefix + "nr_plugin.c")
+        f.name != names.prefix + "nr_plugin.c" && f.name != "nr_core.c")  // <P>nr.c includes it
       sources.push_back(f.name);
   return sources;
 }

@@ -25,7 +25,8 @@ target_include_directories(nrtrack_nr_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(nrtrack_nr_core PUBLIC nrtrack_nr_config nrtrack_sdk)
 target_compile_features(nrtrack_nr_core PUBLIC cxx_std_20)
 # GCC 12 reports false "may be used uninitialized" inside avx512fintrin.h for Eigen's AVX-512
-# reductions and SVD under -march=native; the code is Eigen's, not ours.
+# reductions under -march=native (the C++ faces and the finite-difference predictor use Eigen's
+# fixed-capacity types); the code is Eigen's, not ours.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   target_compile_options(nrtrack_nr_core PRIVATE -Wno-maybe-uninitialized)
   target_compile_options(nrtrack_nr_config PRIVATE -Wno-maybe-uninitialized)

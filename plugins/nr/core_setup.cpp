@@ -2,6 +2,7 @@
 #include "core_setup.hpp"
 
 #include <stdexcept>
+#include <utility>
 #include <string>
 
 namespace nrtrack::nr {
@@ -56,10 +57,13 @@ void CoreSetup::set_barrier(const IntegralCbfSettings& cbf) {
 
 void CoreSetup::predict_with(const sdk::Vehicle& vehicle, const Horizon& horizon, RateTerm rate) {
   const int nt = vehicle.nu() + (rate == RateTerm::kSensitivity ? 1 : 0);
-  if (vehicle.nx() > kMaxStates || nt > NRTRACK_MAX_TANGENTS)
+  if (vehicle.nx() > kMaxStates || vehicle.nu() > kMaxChannels || vehicle.ny() > kMaxChannels ||
+      nt > NR_CORE_MAX_NT)
     throw std::invalid_argument("the nr predictor handles at most " + std::to_string(kMaxStates) +
-                                " states and " + std::to_string(NRTRACK_MAX_TANGENTS) +
+                                " states, " + std::to_string(kMaxChannels) +
+                                " inputs and outputs and " + std::to_string(NR_CORE_MAX_NT) +
                                 " tangent directions");
+  vehicle_.emplace(vehicle);
   c_.nx = vehicle.nx();
   c_.nu = vehicle.nu();
   c_.ny = vehicle.ny();
@@ -79,6 +83,8 @@ void CoreSetup::predict_with(const sdk::Vehicle& vehicle, const Horizon& horizon
                                                 : NR_CORE_RATE_OFF;
   // Compile-time sizes for the shipped shapes: measured 15-25 % faster on the blimp paper config
   // than the generic core, whose block passes run over runtime lengths.
+  step_ = &nrtrack_nr_core_step;
+  predict_ = &nrtrack_nr_core_predict;
   if (c_.nu == 4 && c_.ny == 4) {
     if (c_.nx == 12 && nt == 4) step_ = &nrtrack_nr_core_12x4_step, predict_ = &nrtrack_nr_core_12x4_predict;
     if (c_.nx == 12 && nt == 5) step_ = &nrtrack_nr_core_12x5_step, predict_ = &nrtrack_nr_core_12x5_predict;
@@ -88,6 +94,7 @@ void CoreSetup::predict_with(const sdk::Vehicle& vehicle, const Horizon& horizon
 }
 
 void CoreSetup::predict_with(Predictor& predictor) {
+  if (!vehicle_) throw std::logic_error("nr: a predictor replaces the vehicle's, not its sizes: predict_with(vehicle, ...) first");
   predictor_ = &predictor;
   prediction_.resize(c_.ny, c_.nu);
   c_.predict = &CoreSetup::call_predictor;
@@ -95,9 +102,9 @@ void CoreSetup::predict_with(Predictor& predictor) {
 }
 
 void CoreSetup::model_failed(const CoreWork& work) const {
-  if (error_) std::rethrow_exception(error_);
-  throw std::runtime_error("nr: the vehicle's model failed during the prediction (returned " +
-                           std::to_string(work.model_result) + "); the held input is kept");
+  if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
+  if (work.model_directions > 0) vehicle_->fail_jvp(work.model_directions, work.model_result);
+  vehicle_->fail("f", work.model_result);
 }
 
 // The predictor's exceptions stop here (the core is C).

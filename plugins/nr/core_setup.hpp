@@ -2,7 +2,7 @@
 //
 // The C struct points at arrays; this class owns them, so a setup and what it points to live and
 // die together (not copyable, not movable). The core calls the vehicle plugin's f and jvp
-// directly (the vtable's signatures are the core's). A C++ Predictor is adapted to the core's
+// directly (the vtable's signatures are the core's) and records a failure's result. A C++ Predictor is adapted to the core's
 // callback: its exception is caught at the boundary, kept, and rethrown by model_failed() after
 // the core has returned NR_CORE_MODEL_FAILED; it never crosses C frames.
 #pragma once
@@ -15,6 +15,7 @@
 #include <array>
 #include <exception>
 #include <memory>
+#include <optional>
 
 namespace nrtrack::nr {
 
@@ -33,7 +34,8 @@ class CoreSetup {
 
   // Steps 1-2 with the exact predictor through this vehicle (outputs, sizes and model).
   void predict_with(const sdk::Vehicle& vehicle, const Horizon& horizon, RateTerm rate);
-  // Steps 1-2 by this predictor instead (finite differences); it must outlive the setup.
+  // Steps 1-2 by this predictor instead (finite differences), after predict_with(vehicle, ...)
+  // gave the sizes; it must outlive the setup.
   void predict_with(Predictor& predictor);
 
   const nrtrack_nr_core_setup& c() const { return c_; }
@@ -47,8 +49,8 @@ class CoreSetup {
     return predict_(&c_, &w, x, u);
   }
 
-  // After a core result of NR_CORE_MODEL_FAILED: throws what the predictor threw, or names the
-  // vehicle call's result.
+  // After a core result of NR_CORE_MODEL_FAILED: throws what the predictor threw, or the
+  // vehicle's PluginError naming the failed call (as sdk::Vehicle's checked calls do).
   [[noreturn]] void model_failed(const CoreWork& work) const;
 
  private:
@@ -61,6 +63,7 @@ class CoreSetup {
   nrtrack_nr_core_setup c_{};
   decltype(&nrtrack_nr_core_step) step_ = &nrtrack_nr_core_step;
   decltype(&nrtrack_nr_core_predict) predict_ = &nrtrack_nr_core_predict;
+  std::optional<sdk::Vehicle> vehicle_;  // for the messages of a failed call
   Predictor* predictor_ = nullptr;
   Prediction prediction_;  // the predictor's result before it is copied into the core's arrays
   std::array<int, kMaxChannels> output_state_{}, output_is_angle_{};

@@ -17,7 +17,7 @@
 
 namespace nrtrack::nr {
 
-// Requires nx <= kMaxStates and nu + (rate == kSensitivity) <= NRTRACK_MAX_TANGENTS.
+// Requires nx <= kMaxStates, nu and ny <= kMaxChannels (throws std::invalid_argument).
 std::unique_ptr<Predictor> make_forward_sensitivity(const sdk::Vehicle& vehicle,
                                                     const Horizon& horizon, RateTerm rate);
 

@@ -1,7 +1,8 @@
 // jacobian_inverse.hpp — phi = J^-1 b for the Newton-Raphson direction, robust near singularity:
 // the C core's solve (core/nr_core.c) for C++ callers.
 //
-// Well-conditioned square J (the normal case): the LU inverse, formed to get the exact 1-norm
+// Well-conditioned square J (the normal case): the inverse (4 x 4 by cofactors, else LU with
+// partial pivoting), formed to get the exact 1-norm
 // condition number kappa_1 = |J|_1 |J^-1|_1; 1/kappa_1 is within a factor n of
 // sigma_min/sigma_max, and it is what LAPACK's rcond reports.
 // Near-singular J (1/kappa_1 < singular_threshold, or a zero pivot) or a non-square J: damped
@@ -31,7 +32,7 @@ class JacobianInverse {
   // phi = J^-1 b. Returns true when the damped least-squares path was taken.
   bool apply(const ChannelMatrix& J, const ChannelVector& b, ChannelVector& phi);
 
-  // 1/kappa_1 of the last square J handled by LU (0 if singular or not square).
+  // 1/kappa_1 of the last square J that was inverted (0 if singular or not square).
   double last_reciprocal_condition() const { return work_->rcond; }
 
  private:

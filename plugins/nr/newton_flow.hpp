@@ -45,7 +45,8 @@ class NewtonFlow {
   ~NewtonFlow();
 
   // One update of u (nu values, in place) from prediction p and the reference r, rdot (ny each;
-  // rdot is read only with the rate term). Must not allocate.
+  // rdot is read only with the rate term). Allocates only on the first update and when the
+  // sizes change (the core's setup for them).
   FlowEvents advance(const Prediction& p, const double* r, const double* rdot, double* u);
 
   // The terms of the last update, for tests.

@@ -33,8 +33,9 @@ class NrController {
   // The held input becomes initial_input if configured, else u0, else the vehicle's
   // equilibrium input at the outputs of x. Counters restart.
   void reset(double t, const double* x, const double* u0);
-  // One control tick; writes the new command (nu). Allocation-free; throws only if the
-  // reference cannot be sampled or the command is not finite.
+  // One control tick; writes the new command (nu). Allocation-free; throws (keeping the held
+  // input) if the reference cannot be sampled, the state is not finite, the vehicle's model or
+  // the predictor fails, or the command is not finite.
   void step(double t, const double* x, const sdk::Reference& ref, double* u);
   // The CBF bounds, or +-infinity without the CBF.
   void input_limits(double* lo, double* hi) const;

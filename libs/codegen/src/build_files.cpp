@@ -29,7 +29,7 @@ LDFLAGS = @ldflags@
 RUN = @run@
 LIBRARY = @library@
 STARTUP = @startup@
-HEADERS = $(wildcard *.h)
+HEADERS = $(wildcard *.h) $(wildcard nr_core.c)  # what the sources include
 
 @example@: main.c $(LIBRARY) $(STARTUP) $(HEADERS)
 	$(CC) $(ARCH) $(CFLAGS) -o $@at@ main.c $(LIBRARY) $(STARTUP) $(LDFLAGS) -lm

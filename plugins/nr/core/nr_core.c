@@ -32,12 +32,14 @@
 #define NRC_SQRT sqrtf
 #define NRC_REMAINDER remainderf
 #define NRC_EPSILON FLT_EPSILON
+#define NRC_PINV_CUTOFF (NRC_K(4.0) * FLT_EPSILON) /* singular values below this, relative, are noise */
 #else
 #define NRC_K(v) v
 #define NRC_FABS fabs
 #define NRC_SQRT sqrt
 #define NRC_REMAINDER remainder
 #define NRC_EPSILON DBL_EPSILON
+#define NRC_PINV_CUTOFF 1e-15 /* numpy's pinv cut-off, relative to sigma_max */
 #endif
 
 /* The step's NaN checks are its only defence against a diverging prediction or a corrupt
@@ -62,6 +64,7 @@ static int NRC_FN(derivative)(const NR_CORE_NAME(setup) * s, NR_CORE_NAME(work) 
                                     int nt, const NRC_REAL* z, const NRC_REAL* u, NRC_REAL* dz) {
   w->model_result = s->jvp(s->model, z, u, nt, z + NRC_NX(s), s->input_seed, dz,
                             dz + NRC_NX(s));
+  w->model_directions = nt;
   return w->model_result;
 }
 
@@ -97,6 +100,7 @@ NR_CORE_API int NRC_FN(predict)(const NR_CORE_NAME(setup) * s, NR_CORE_NAME(work
    * direction starts as the state's motion now, f(x, u), with du = 0 (s->input_seed). */
   for (i = 0; i < nx; ++i) z[i] = x[i];
   for (i = nx; i < nz; ++i) z[i] = NRC_K(0.0);
+  w->model_directions = 0;
   if (s->rate_term == NR_CORE_RATE_SENSITIVITY &&
       (w->model_result = s->f(s->model, x, u, z + nx * (1 + nu))) != 0)
     return NR_CORE_MODEL_FAILED;
@@ -129,6 +133,7 @@ NR_CORE_API int NRC_FN(predict)(const NR_CORE_NAME(setup) * s, NR_CORE_NAME(work
 
   /* With u held, moving x along its own motion only shifts time, so (dy/dx) f(x, u) is f at the
    * end state (docs/nr.md, rate_term_method). */
+  w->model_directions = 0;
   if (s->rate_term == NR_CORE_RATE_END_STATE &&
       (w->model_result = s->f(s->model, z, u, w->end_rate)) != 0)
     return NR_CORE_MODEL_FAILED;
@@ -306,7 +311,7 @@ static void NRC_FN(damped_least_squares)(const NR_CORE_NAME(setup) * s,
   for (j = 0; j < n; ++j) phi[j] = NRC_K(0.0);
   if (!(sigma_max > NRC_K(0.0))) return; /* J = 0 (or NaN): no direction at all */
   lambda = s->pinv_damping * sigma_max;
-  cutoff = NRC_K(1e-15) * sigma_max; /* numpy's pinv cut-off: pinv_damping 0 is the pseudo-inverse */
+  cutoff = NRC_PINV_CUTOFF * sigma_max; /* pinv_damping 0 is the pseudo-inverse */
   for (j = 0; j < n; ++j) {
     NRC_REAL along = NRC_K(0.0), gain;
     if (sigma[j] <= cutoff) continue;
@@ -446,6 +451,7 @@ NR_CORE_API int NRC_FN(step)(const NR_CORE_NAME(setup) * s, NR_CORE_NAME(work) *
     if (!isfinite(x[i])) return NR_CORE_BAD_STATE;
   /* 1-2. */
   if (s->predict) {
+    w->model_directions = -1;
     if ((w->model_result = s->predict(s->predictor, x, u, w->y, w->J, w->rate)) != 0)
       return NR_CORE_MODEL_FAILED;
   } else if (NRC_FN(predict)(s, w, x, u) != NR_CORE_OK) {
@@ -465,6 +471,7 @@ NR_CORE_API int NRC_FN(step)(const NR_CORE_NAME(setup) * s, NR_CORE_NAME(work) *
 #undef NRC_SQRT
 #undef NRC_REMAINDER
 #undef NRC_EPSILON
+#undef NRC_PINV_CUTOFF
 #undef NRC_FN
 #undef NRC_NX
 #undef NRC_NU

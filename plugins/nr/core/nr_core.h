@@ -10,8 +10,8 @@
  *        (Euler or RK4 over the lookahead), with J = dy/du exact through the integrator and,
  *        with the rate term, (dy/dx) f(x, u);
  *   3.   the error e = r(t+T) - y (angles the shortest way round) and edot = rdot - rate;
- *   4.   the Newton-Raphson direction phi = J^-1 (alpha e + edot) (LU, or damped least squares
- *        when J is near singular or not square);
+ *   4.   the Newton-Raphson direction phi = J^-1 (alpha e + edot) (the inverse: cofactors for
+ *        4 x 4, else LU; damped least squares when J is near singular or not square);
  *   5.   the integral CBF correction v that keeps each input within its bounds;
  *   6.   u+ = u + dt u', u' = phi + v (alpha on outputs) or alpha (phi + v) (alpha on inputs).
  *
@@ -45,7 +45,10 @@
 #endif
 #define NRC_RK4_NZ (NR_CORE_RK4 ? NRC_MAX_NZ : 1)
 
-/* Results of the core's functions (the same in every instantiation). */
+/* The core's version: a generated <prefix>nr.c checks it, since its setup initializer must match
+ * this file's struct. Results and rate-term methods, the same in every instantiation, stay
+ * defined after nr_core.c (the generated interface uses them). */
+#define NR_CORE_VERSION 1
 #ifndef NR_CORE_OK
 #define NR_CORE_OK 0
 #define NR_CORE_NOT_FINITE 1   /* the new command was not finite; the held input is kept */
@@ -120,7 +123,8 @@ typedef struct NR_CORE_NAME(work) {
   NRC_REAL rcond;  /* 1/cond_1 of the square J when LU took it, else 0 */
   int damped;      /* 1: damped least squares gave phi */
   int cbf_active;  /* 1: the barrier corrected some input */
-  int model_result; /* after NR_CORE_MODEL_FAILED: what f, jvp or the predictor hook returned */
+  int model_result;     /* after NR_CORE_MODEL_FAILED: what f, jvp or the predictor hook returned */
+  int model_directions; /* ... and which call: jvp's k, 0 for f, -1 for the predictor hook */
 } NR_CORE_NAME(work);
 
 /* One tick: from the measured state x (nx), the reference r at t + T and its rate rdot (ny

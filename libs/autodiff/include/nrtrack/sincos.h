@@ -1,22 +1,25 @@
-/* nrtrack/sincos.h - sin and cos of one angle together, in double, branch-free for |a| < 1e5
- * (libm beyond, and for NaN and infinities): Cody-Waite reduction by pi/2 in two parts (the
- * first has 33 significant bits, so k times it is exact) and fdlibm's minimax polynomials on
- * [-pi/4, pi/4]. Absolute error about 2e-16; the values agree with libm's to 1-2 ulp.
+/* nrtrack/sincos.h - sin and cos of one angle together, in double and in float.
  *
- * C99 and C++. This is the one copy: the dual numbers' sin and cos (nrtrack/dual.hpp) use it,
- * and `nrtrack codegen` copies it next to generated double-precision model code, which calls it
- * where a model takes the sine and cosine of the same angle. Inline, the compiler interleaves
- * it with the model's arithmetic; a libm call cannot be. */
+ * C99 and C++. This is the one copy: the dual numbers' sin and cos (nrtrack/dual.hpp) use the
+ * double version, and `nrtrack codegen` copies this file next to generated model code, double
+ * or float, which calls it where a model takes the sine and cosine of the same angle. Inline,
+ * the compiler interleaves it with the model's arithmetic, which a libm call prevents; branch-
+ * free, a step costs the same at every attitude (newlib's sinf takes 34 instructions near 0 and
+ * 94 at 0.7 rad on a Cortex-M4). Both round the quadrant by conversion, so -ffast-math cannot
+ * fold the reduction away. */
 #ifndef NRTRACK_SINCOS_H
 #define NRTRACK_SINCOS_H
 
 #include <math.h>
 
+/* Branch-free for |a| < 1e5 (libm beyond, and for NaN and infinities): Cody-Waite reduction by
+ * pi/2 in two parts (the first has 33 significant bits, so k times it is exact) and fdlibm's
+ * minimax polynomials on [-pi/4, pi/4]. Absolute error about 2e-16: 1-2 ulp from libm's. */
 static inline void nrtrack_sincos(double a, double* s, double* c) {
   const double two_over_pi = 6.36619772367581382433e-01;
   const double pi_over_2_hi = 1.57079632673412561417e+00; /* 33 bits of pi/2 */
   const double pi_over_2_lo = 6.07710050650619224932e-11; /* pi/2 - pi_over_2_hi */
-  const double round_shift = 6755399441055744.0;          /* 1.5 * 2^52: round to integer */
+  long long n;
   double k, r, z, ps, pc, sr, cr, sa, ca;
   int q;
   if (!(fabs(a) < 1e5)) {
@@ -24,7 +27,10 @@ static inline void nrtrack_sincos(double a, double* s, double* c) {
     *c = cos(a);
     return;
   }
-  k = (a * two_over_pi + round_shift) - round_shift;
+  /* The nearest multiple of pi/2, rounded by conversion (adding and subtracting 1.5 * 2^52
+   * would be folded away under -ffast-math). */
+  n = (long long)(a * two_over_pi + (a >= 0.0 ? 0.5 : -0.5));
+  k = (double)n;
   r = (a - k * pi_over_2_hi) - k * pi_over_2_lo;
   z = r * r;
   /* The sine and cosine polynomials side by side, one coefficient of each per power. */
@@ -37,7 +43,7 @@ static inline void nrtrack_sincos(double a, double* s, double* c) {
   sr = r + r * z * ps;
   cr = 1.0 - 0.5 * z + z * z * pc;
   /* Quadrant q of a: sin a = (sr, cr, -sr, -cr)[q], cos a = (cr, -sr, -cr, sr)[q]. */
-  q = (int)((long long)k & 3);
+  q = (int)(n & 3); /* two's complement: -1 & 3 is 3, the quadrant of a negative n too */
   sa = (q & 1) ? cr : sr;
   ca = (q & 1) ? sr : cr;
   *s = (q & 2) ? -sa : sa;
@@ -47,8 +53,7 @@ static inline void nrtrack_sincos(double a, double* s, double* c) {
 /* For |a| < 8192 (sinf and cosf beyond, and for NaN and infinities): Cody-Waite reduction by
  * pi/2 in three parts (the first two with few significant bits, so k times them is exact for
  * these k) and Cephes' minimax polynomials on [-pi/4, pi/4], all in float: nothing is computed in
- * double, which a single-precision FPU would emulate. The quadrant is rounded by conversion, not
- * by adding 1.5 * 2^23, so it survives -ffast-math. Within 2 ulp of sinf and cosf (tested). */
+ * double, which a single-precision FPU would emulate. Within 2 ulp of sinf and cosf (tested). */
 static inline void nrtrack_sincosf(float a, float* s, float* c) {
   float k, r, z, sr, cr, sa, ca;
   int q;

@@ -1,12 +1,14 @@
 // nrtrack/sdk/codegen_c_model.hpp — a traced model printed as C99: <prefix>model.h and .c.
 //
 // Given the trace of f (codegen_trace.hpp), this differentiates it (codegen_derivative.hpp) and
-// writes three straight-line functions, each computing only what it returns:
+// writes three straight-line functions, each computing only what it returns (jvp also has a
+// four-directions-at-a-time block for targets with a vector unit):
 //   <prefix>f(x, u, xdot)                 the vector field
 //   <prefix>jacobian(x, u, xdot, A, B)    f and its dense Jacobians, column-major
 //   <prefix>jvp(x, u, k, dx, du, xdot, dxdot)  k products A dx + B du over A's and B's non-zeros
-// No malloc, no globals, no loops except jvp's loop over the k directions and the zero-fill
-// of A and B. Sizes are macros, the scalar a typedef, math from <math.h> in the chosen precision.
+// No malloc, no globals, no loops except jvp's over the k directions (with its transposes) and
+// the zero-fill of A and B. Sizes are macros, the scalar a typedef, math from <math.h> in the
+// chosen precision and sine-cosine pairs from nrtrack/sincos.h.
 //
 // Both files travel through one text stream (the ABI's emit_c callback) as a bundle: each file
 // starts with a line `//@nrtrack-file <name>` that the host strips when it writes the files.
@@ -292,8 +294,8 @@ inline std::string model_c_bundle(ModelTrace& t, const nrtrack_codegen_request& 
   functions << "\n";
   detail::model_jvp(functions, t, J, n);
   const std::string code = functions.take();
-  // Double models that take the sine and cosine of one angle call nrtrack_sincos, whose one
-  // copy (nrtrack/sincos.h) travels with them.
+  // Models that take the sine and cosine of one angle call nrtrack_sincos (nrtrack_sincosf in
+  // float), whose one copy (nrtrack/sincos.h) travels with them.
   const bool sincos = code.find("nrtrack_sincos") != std::string::npos;
 
   CText out;

@@ -109,7 +109,8 @@ inline void check_prefix(const std::string& prefix) {
 }
 
 // Prints a chosen set of graph nodes as straight-line C: one `const real tK = ...;` per
-// operation, in dependency order, with constants as literals and variables as x[i] / u[j].
+// operation (a sine and cosine of one argument: `real tK, tL;` and one nrtrack_sincos call), in
+// dependency order, with constants as literals and variables as x[i] / u[j].
 class CExpressionWriter {
  public:
   CExpressionWriter(const Graph& g, int nx, const CPrecision& precision, std::string real_type)
@@ -117,8 +118,8 @@ class CExpressionWriter {
         needed_(static_cast<std::size_t>(g.size()), false),
         name_(static_cast<std::size_t>(g.size()), -1),
         partner_(static_cast<std::size_t>(g.size()), -1) {
-    // In double, sin a and cos a come from one nrtrack_sincos(a) call (nrtrack/sincos.h):
-    // each sine is paired with the cosine of the same argument, if the graph has one.
+    // sin a and cos a come from one nrtrack_sincos(a) call (nrtrack_sincosf in float;
+    // nrtrack/sincos.h): each sine is paired with the cosine of the same argument, if any.
     std::vector<int> sine_of(static_cast<std::size_t>(g.size()), -1);
     for (int id = 0; id < g.size(); ++id)
       if (g[id].op == Op::kSin) sine_of[g[id].a] = id;

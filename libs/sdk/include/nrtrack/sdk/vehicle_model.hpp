@@ -94,13 +94,10 @@ class Vehicle {
   nrtrack_vehicle_model m_;  // an owner (plugins::Vehicle) sets and clears `self`
   std::string name_;
 
- private:
-  using FExtFn = int (*)(void*, const double*, const double*, const double*, double*);
-  FExtFn f_ext_fn() const {
-    return NRTRACK_HAS_FIELD(m_.vt->struct_size, nrtrack_vehicle_vtable, f_ext) ? m_.vt->f_ext
-                                                                               : nullptr;
-  }
-  std::string who() const { return name_.empty() ? "the vehicle" : "vehicle '" + name_ + "'"; }
+ public:
+  // What a failed call throws (PluginError naming the vehicle and the call), for callers that
+  // call the vtable directly, such as the nr core. Out of line in effect (cold, only on failure),
+  // so the checked calls stay small.
   // Out of line in effect (cold, only on failure), so the checked calls stay small.
   [[noreturn]] void fail(const char* function, int rc, const char* reason = nullptr) const {
     std::string msg = who() + ": " + function + " failed (returned " + std::to_string(rc) + ")";
@@ -112,6 +109,13 @@ class Vehicle {
                       " tangent directions failed (returned " + std::to_string(rc) +
                       "; 1 <= k <= " + std::to_string(NRTRACK_MAX_TANGENTS) + ")");
   }
+ private:
+  using FExtFn = int (*)(void*, const double*, const double*, const double*, double*);
+  FExtFn f_ext_fn() const {
+    return NRTRACK_HAS_FIELD(m_.vt->struct_size, nrtrack_vehicle_vtable, f_ext) ? m_.vt->f_ext
+                                                                               : nullptr;
+  }
+  std::string who() const { return name_.empty() ? "the vehicle" : "vehicle '" + name_ + "'"; }
   [[noreturn]] void missing(const char* function, const char* what) const {
     throw PluginError(who() + " " + what + ": its plugin provides no " + function);
   }
