@@ -51,19 +51,22 @@ TEST(Sincos, FloatWithinTwoUlpOfSinfAndCosf) {
   EXPECT_LT(worst_error, 1e-7);
 }
 
+// Beyond its range (`beyond`), and for NaN and infinities, a version gives libm's values.
+template <class Real>
+void expect_libm_outside_the_range(void (*sincos)(Real, Real*, Real*), Real beyond) {
+  Real s, c;
+  sincos(beyond, &s, &c);
+  EXPECT_EQ(s, std::sin(beyond));
+  EXPECT_EQ(c, std::cos(beyond));
+  for (const Real a : {std::numeric_limits<Real>::quiet_NaN(), std::numeric_limits<Real>::infinity()}) {
+    sincos(a, &s, &c);
+    EXPECT_TRUE(std::isnan(s) && std::isnan(c)) << a;
+  }
+}
+
 TEST(Sincos, OutsideTheRangesAndNonFiniteGoToLibm) {
-  double s, c;
-  nrtrack_sincos(3e5, &s, &c);
-  EXPECT_EQ(s, std::sin(3e5));
-  EXPECT_EQ(c, std::cos(3e5));
-  nrtrack_sincos(std::numeric_limits<double>::quiet_NaN(), &s, &c);
-  EXPECT_TRUE(std::isnan(s) && std::isnan(c));
-  float sf, cf;
-  nrtrack_sincosf(1e4f, &sf, &cf);
-  EXPECT_EQ(sf, std::sin(1e4f));
-  EXPECT_EQ(cf, std::cos(1e4f));
-  nrtrack_sincosf(std::numeric_limits<float>::infinity(), &sf, &cf);
-  EXPECT_TRUE(std::isnan(sf) && std::isnan(cf));
+  expect_libm_outside_the_range(&nrtrack_sincos, 3e5);
+  expect_libm_outside_the_range(&nrtrack_sincosf, 1e4f);
 }
 
 }  // namespace
