@@ -12,6 +12,7 @@
 #include <nrtrack/sim/simulator.hpp>
 
 #include <nlohmann/json.hpp>
+#include <spdlog/spdlog.h>
 
 #include <algorithm>
 #include <cmath>
@@ -172,7 +173,8 @@ void check_work(const sim::Options& s, double trajectory_s, double period_s, int
   }
 }
 
-// FNV-1a of a file's bytes: enough to tell that a rerun's trajectory file is not the one flown.
+// FNV-1a of a file's bytes: enough to tell that a rerun's file is not the one flown (it guards
+// against edits, not against someone forging a collision).
 std::string file_fingerprint(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   uint64_t h = 1469598103934665603ull;
@@ -204,7 +206,47 @@ void write_energy(JsonWriter& j, const runlog::RunLog& log, const ComputeEntry* 
   j.field("power_w", *entry->power_w).end_object();
 }
 
+// The files a run reads, by the metadata key of their fingerprint; only those that are files on
+// disk (a plugin's shipped defaults and built-in trajectories are part of the plugin).
+std::vector<std::pair<std::string, std::string>> files_read(const SimulateOptions& o,
+                                                             const VehicleSetup& model,
+                                                             const VehicleSetup* plant,
+                                                             const ControllerSetup* controller,
+                                                             const Platform* platform) {
+  const auto& keys = file_fingerprint_keys();
+  const std::string paths[] = {o.trajectory, controller ? controller->config_path : "", model.config_path,
+                               plant ? plant->config_path : "", platform ? platform->path : ""};
+  std::vector<std::pair<std::string, std::string>> files;
+  for (size_t i = 0; i < keys.size(); ++i) {
+    std::error_code ec;
+    if (!paths[i].empty() && std::filesystem::is_regular_file(paths[i], ec)) files.emplace_back(keys[i], paths[i]);
+  }
+  return files;
+}
+
+// A rerun flies the files the log recorded, or says which changed (both fingerprints).
+void check_unchanged(const RerunCheck& rerun, const std::vector<std::pair<std::string, std::string>>& files,
+                     const std::map<std::string, std::string>& now) {
+  for (const auto& [key, path] : files) {
+    const auto logged = rerun.fingerprints.find(key);
+    if (logged == rerun.fingerprints.end() || logged->second == now.at(key)) continue;
+    if (rerun.force) {
+      spdlog::warn("{}: {} changed since the run was logged (logged {}, now {}); rerunning with it as it is "
+                   "now (--force)", rerun.log, path, logged->second, now.at(key));
+      continue;
+    }
+    throw Failure(rerun.log + ": " + path + " changed since the run was logged (logged " + logged->second +
+                  ", now " + now.at(key) + "); --force reruns with the file as it is now");
+  }
+}
+
 }  // namespace
+
+const std::vector<std::string>& file_fingerprint_keys() {
+  static const std::vector<std::string> keys{"trajectory_file_hash", "controller_config_hash",
+                                             "vehicle_config_hash", "plant_config_hash", "platform_file_hash"};
+  return keys;
+}
 
 const std::vector<std::string>& simulate_option_keys() {
   static const std::vector<std::string> keys = [] {
@@ -363,7 +405,8 @@ void copy_simulate_option(SimulateOptions& to, const SimulateOptions& from, cons
 }
 
 RunOutput simulate_run(const SimulateOptions& o, const plugins::Registry& registry,
-                       const Platform* platform, const std::function<void(double, double)>& progress) {
+                       const Platform* platform, const std::function<void(double, double)>& progress,
+                       const RerunCheck* rerun) {
   auto model = make_vehicle(registry, o.vehicle, o.vehicle_sets);
   std::optional<VehicleSetup> plant_setup;
   if (!o.plant.empty() || !o.plant_sets.empty())
@@ -420,6 +463,10 @@ RunOutput simulate_run(const SimulateOptions& o, const plugins::Registry& regist
     std::snprintf(buf, sizeof buf, "%s / %.6g Hz, blocking", pil->hello().unit.c_str(), *o.mcu_hz);
     compute_model = buf;
   }
+  const auto files = files_read(o, model, plant_setup ? &*plant_setup : nullptr, setup ? &*setup : nullptr, platform);
+  std::map<std::string, std::string> fingerprints;
+  for (const auto& [key, path] : files) fingerprints[key] = file_fingerprint(path);
+  if (rerun) check_unchanged(*rerun, files, fingerprints);
   sopt.progress = progress;
   sim::Result res;
   try {
@@ -472,9 +519,7 @@ RunOutput simulate_run(const SimulateOptions& o, const plugins::Registry& regist
     if (pil && key == "controller") continue;  // the process is the controller
     if (!values.empty()) log.metadata["option." + key] = Json(values).dump(-1, ' ', false, Json::error_handler_t::replace);
   }
-  std::error_code ec;
-  if (std::filesystem::is_regular_file(o.trajectory, ec))
-    log.metadata["trajectory_file_hash"] = file_fingerprint(o.trajectory);
+  for (const auto& [key, fingerprint] : fingerprints) log.metadata[key] = fingerprint;
 
   out.tracking = metrics::tracking(log, out.track_begin_s, out.track_end_s);
   // A diverged run's figures over its partial log are no result.

@@ -1,7 +1,11 @@
 // cli_terminal_text.cpp — see terminal_text.hpp.
 #include "terminal_text.hpp"
 
+#include <cerrno>
 #include <cstdio>
+#include <iostream>
+#include <streambuf>
+#include <unistd.h>
 
 namespace nrtrack::cli {
 
@@ -31,7 +35,7 @@ size_t utf8_length(std::string_view s, size_t i) {
 
 }  // namespace
 
-std::string terminal_safe(std::string_view text, size_t max_bytes) {
+std::string terminal_safe(std::string_view text, size_t max_bytes, bool keep_newlines) {
   std::string out;
   out.reserve(text.size());
   for (size_t i = 0; i < text.size();) {
@@ -41,16 +45,19 @@ std::string terminal_safe(std::string_view text, size_t max_bytes) {
     }
     const unsigned char c = static_cast<unsigned char>(text[i]);
     const size_t n = utf8_length(text, i);
-    const bool control = c < 0x20 ? c != '\t' : c == 0x7F;
-    // C1 controls (U+0080-U+009F) act as escapes on some terminals too.
+    char buf[8];
+    if (n == 0 || (c < 0x20 && c != '\t' && !(keep_newlines && c == '\n'))) {
+      std::snprintf(buf, sizeof buf, "\\x%02X", c);
+      out += buf;
+      ++i;
+      continue;
+    }
+    // DEL and the C1 controls (U+0080-U+009F) act as escapes on some terminals too.
     const bool c1 = n == 2 && c == 0xC2 && static_cast<unsigned char>(text[i + 1]) < 0xA0;
-    if (n == 0 || control || c1) {
-      for (size_t k = 0; k < (c1 ? 2 : 1); ++k) {
-        char buf[8];
-        std::snprintf(buf, sizeof buf, "\\x%02X", static_cast<unsigned char>(text[i + k]));
-        out += buf;
-      }
-      i += c1 ? 2 : 1;
+    if (c == 0x7F || c1) {
+      std::snprintf(buf, sizeof buf, "\\u%04X", c1 ? static_cast<unsigned char>(text[i + 1]) : c);
+      out += buf;
+      i += n;
       continue;
     }
     out.append(text.substr(i, n));
@@ -58,6 +65,79 @@ std::string terminal_safe(std::string_view text, size_t max_bytes) {
   }
   return out;
 }
+
+namespace {
+
+// How many bytes at the end of `s` start a UTF-8 sequence that the next write may complete.
+size_t incomplete_tail(std::string_view s) {
+  for (size_t back = 1; back <= 3 && back <= s.size(); ++back) {
+    const unsigned char c = static_cast<unsigned char>(s[s.size() - back]);
+    if ((c & 0xC0) == 0x80) continue;  // a continuation byte: look further back
+    const size_t need = c >= 0xF0 && c <= 0xF4 ? 4 : c >= 0xE0 ? 3 : c >= 0xC2 && c < 0xE0 ? 2 : 1;
+    return need > back ? back : 0;
+  }
+  return 0;
+}
+
+bool write_all(int fd, const std::string& bytes) {
+  for (size_t done = 0; done < bytes.size();) {
+    const ssize_t w = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (w < 0 && errno == EINTR) continue;
+    if (w <= 0) return false;
+    done += static_cast<size_t>(w);
+  }
+  return true;
+}
+
+// The guarded stream: stdio hands it its buffer; a UTF-8 sequence cut by the buffer's end waits
+// for the rest, so it is judged whole.
+struct Guard {
+  std::string pending;
+};
+
+ssize_t guarded_write(void* cookie, const char* data, size_t size) {
+  auto& g = *static_cast<Guard*>(cookie);
+  g.pending.append(data, size);
+  const size_t keep = incomplete_tail(g.pending);
+  const std::string safe =
+      terminal_safe(std::string_view(g.pending).substr(0, g.pending.size() - keep), std::string::npos, true);
+  g.pending.erase(0, g.pending.size() - keep);
+  return write_all(STDOUT_FILENO, safe) ? static_cast<ssize_t>(size) : -1;
+}
+
+int guarded_close(void* cookie) {
+  auto& g = *static_cast<Guard*>(cookie);
+  const bool ok = write_all(STDOUT_FILENO, terminal_safe(g.pending, std::string::npos, true));
+  g.pending.clear();
+  return ok ? 0 : EOF;
+}
+
+// std::cout through the same FILE (libstdc++'s own sync buffer keeps the stdout of program start).
+class StdioBuf : public std::streambuf {
+ protected:
+  int overflow(int c) override { return c == EOF ? 0 : std::fputc(c, stdout); }
+  std::streamsize xsputn(const char* s, std::streamsize n) override {
+    return static_cast<std::streamsize>(std::fwrite(s, 1, static_cast<size_t>(n), stdout));
+  }
+  int sync() override { return std::fflush(stdout); }
+};
+
+}  // namespace
+
+void guard_stdout() {
+  static Guard guard;
+  static StdioBuf buf;
+  cookie_io_functions_t io{};
+  io.write = guarded_write;
+  io.close = guarded_close;
+  FILE* f = ::fopencookie(&guard, "w", io);
+  if (!f) return;  // out of memory at start: stdout stays as it was
+  std::setvbuf(f, nullptr, ::isatty(STDOUT_FILENO) ? _IOLBF : _IOFBF, BUFSIZ);
+  stdout = f;
+  std::cout.rdbuf(&buf);
+}
+
+bool flush_stdout() { return std::fflush(stdout) == 0 && !std::ferror(stdout); }
 
 std::string valid_utf8(std::string_view text) {
   std::string out;

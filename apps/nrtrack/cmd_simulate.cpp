@@ -19,6 +19,7 @@
 #include <cstdio>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <unistd.h>
 
 namespace nrtrack::cli {
@@ -27,6 +28,7 @@ namespace {
 struct CommandOptions {
   SimulateOptions run;
   std::string rerun;  // a log whose recorded options are the starting point
+  bool force = false;  // rerun even when a file the log recorded changed
   std::map<std::string, CLI::Option*> run_options;  // by suite-file key, to see which were given
   bool list = false;
   std::string log, plot;
@@ -86,8 +88,9 @@ void run_suite(CommandOptions& o, const Globals& g) {
 }
 
 // --rerun LOG: the options the log recorded (option.<key> metadata), then what the command
-// line gives on top.
-void apply_rerun(CommandOptions& o) {
+// line gives on top. A log is data: it never names a process to start (a PIL run reruns with
+// --pil given again here), and the files it recorded are checked against their fingerprints.
+RerunCheck apply_rerun(CommandOptions& o) {
   runlog::RunLog log;
   try {
     log = runlog::read_csv(o.rerun);
@@ -96,6 +99,7 @@ void apply_rerun(CommandOptions& o) {
   }
   SimulateOptions recorded;
   bool any = false;
+  std::string recorded_pil;
   for (const auto& [key, value] : log.metadata) {
     if (!key.starts_with("option.")) continue;
     any = true;
@@ -106,8 +110,13 @@ void apply_rerun(CommandOptions& o) {
       throw Failure(o.rerun + ": metadata '" + key + "' is not a list of option values");
     }
     const std::string name = key.substr(7);
+    if (list.size() == 0) throw Failure(o.rerun + ": metadata '" + key + "' is an empty list");
     if (name == "platform") {
       if (o.platform.empty()) o.platform = list[0].as<std::string>();
+      continue;
+    }
+    if (name == "pil") {
+      recorded_pil = list[0].as<std::string>();
       continue;
     }
     set_simulate_option(recorded, name, list.size() == 1 && name != "set" && name != "vehicle-set" &&
@@ -116,17 +125,31 @@ void apply_rerun(CommandOptions& o) {
   }
   if (!any) throw Failure(o.rerun + ": the log records no run options (written by an older nrtrack, "
                           "or not by simulate)");
+  const bool pil_given = o.run_options.at("pil")->count() > 0;
+  const bool controller_given = o.run_options.at("controller")->count() > 0;
+  if (!recorded_pil.empty() && !pil_given && !controller_given)
+    throw Failure(o.rerun + ": the run was flown with --pil '" + recorded_pil + "'; a log never starts a "
+                  "process: give the command yourself (--rerun LOG --pil COMMAND) or fly a plugin "
+                  "(--controller NAME)");
+  if (controller_given) recorded.mcu_hz.reset(), recorded.pil_timeout.reset();  // they belong to the process
   for (const auto& key : given_keys(o)) copy_simulate_option(recorded, o.run, key);
   o.run = recorded;
+  RerunCheck check{o.rerun, {}, o.force};
+  for (const auto& key : file_fingerprint_keys())
+    if (auto it = log.metadata.find(key); it != log.metadata.end()) check.fingerprints[key] = it->second;
+  return check;
 }
 
 void run(CommandOptions& o, const Globals& g) {
   if (o.list) return list_trajectories(g);
   if (o.run_options.at("pil")->count() > 0 && o.run_options.at("controller")->count() > 0)
     throw Failure("--pil and --controller both name the controller; give one of them");
+  std::optional<RerunCheck> rerun;
   if (!o.rerun.empty()) {
     if (!o.suite.suite.empty() || !o.suite.merge.empty()) throw Failure("--rerun repeats one run; not with --suite/--merge");
-    apply_rerun(o);
+    rerun = apply_rerun(o);
+  } else if (o.force) {
+    throw Failure("--force goes with --rerun (it reruns a log whose files changed)");
   }
   if (!o.suite.suite.empty() || !o.suite.merge.empty()) return run_suite(o, g);
   if (o.suite.jobs || !o.suite.shard.empty() || !o.suite.out.empty() || !o.suite.report.empty())
@@ -145,7 +168,8 @@ void run(CommandOptions& o, const Globals& g) {
     progress = [](double t, double t_end) {
       std::fprintf(stderr, "\r  simulating %5.1f / %.1f s", t, t_end);
     };
-  RunOutput out = simulate_run(o.run, *registry, platform ? &*platform : nullptr, progress);
+  RunOutput out = simulate_run(o.run, *registry, platform ? &*platform : nullptr, progress,
+                               rerun ? &*rerun : nullptr);
   if (show_progress) std::fprintf(stderr, "\r%40s\r", "");
 
   if (!o.log.empty()) {
@@ -194,6 +218,9 @@ const Registration reg{"simulate", 10, [](CLI::App& parent, Globals& g) {
   cmd->add_option("--rerun", o->rerun,
                   "Repeat the run a log recorded (its options; any given here apply on top)")
       ->type_name("LOG.csv");
+  cmd->add_flag("--force", o->force,
+                "With --rerun: fly even when a file the log recorded (trajectory, configs, platform) "
+                "has changed since (its fingerprint differs); without it such a rerun is refused");
 
   auto& su = o->suite;
   cmd->add_option("--suite", su.suite,

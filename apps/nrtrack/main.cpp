@@ -7,6 +7,8 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <cstdio>
 #include <exception>
 
@@ -65,7 +67,9 @@ class TerminalSafeSink : public spdlog::sinks::sink {
 
 }  // namespace nrtrack::cli
 
-int main(int argc, char** argv) {
+namespace {
+
+int run_app(int argc, char** argv) {
   using namespace nrtrack::cli;
   // Logs go to stderr so stdout stays clean for tables and JSON.
   // Every message passes terminal_safe: names, cells and arguments from outside can hold ESC,
@@ -125,4 +129,18 @@ int main(int argc, char** argv) {
     return kRunFailed;
   }
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace nrtrack::cli;
+  guard_stdout();
+  const int code = run_app(argc, argv);
+  // A table or JSON that did not reach its destination is an output failure, not a success.
+  if (!flush_stdout()) {
+    spdlog::error("cannot write to standard output: {}", std::strerror(errno));
+    return code ? code : kOutputFailed;
+  }
+  return code;
 }

@@ -81,11 +81,23 @@ struct RunOutput {
   std::vector<std::pair<std::string, double>> events;  // the controller's counters at the end
 };
 
+// What a rerun checks before it flies: the fingerprint a log recorded for each file the run read
+// (metadata key -> "fnv1a64:..."), so an edited trajectory or config is never rerun silently.
+struct RerunCheck {
+  std::string log;  // the log's path, for messages
+  std::map<std::string, std::string> fingerprints;
+  bool force = false;  // --force: fly with the files as they are now
+};
+// The metadata keys of those fingerprints, in the order runs record them.
+const std::vector<std::string>& file_fingerprint_keys();
+
 // Flies one run. `platform` (may be null) sets the compute model unless --latency is given;
-// `progress` (may be empty) is called with the simulated and final time. Throws Failure.
+// `progress` (may be empty) is called with the simulated and final time; `rerun` (may be null)
+// refuses, before the work, a file that changed since the log recorded it. Throws Failure.
 RunOutput simulate_run(const SimulateOptions& options, const plugins::Registry& registry,
                        const Platform* platform,
-                       const std::function<void(double, double)>& progress = {});
+                       const std::function<void(double, double)>& progress = {},
+                       const RerunCheck* rerun = nullptr);
 
 // The table `simulate` prints for one run.
 void print_run_table(const RunOutput& run);

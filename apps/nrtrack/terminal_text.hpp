@@ -7,9 +7,18 @@
 
 namespace nrtrack::cli {
 
-// Control characters other than tab become \xNN, bytes that are not valid UTF-8 become \xNN,
-// and text beyond `max_bytes` is cut with "...". Valid UTF-8 passes unchanged.
-std::string terminal_safe(std::string_view text, size_t max_bytes = 2000);
+// C0 control characters other than tab (and newline with `keep_newlines`) become \xNN, as do
+// bytes that are not valid UTF-8; DEL and the C1 controls (U+0080-U+009F, e.g. the one-byte CSI
+// U+009B) become \u00NN, the spelling that keeps a JSON string valid. Text beyond `max_bytes`
+// is cut with "...". Valid UTF-8 otherwise passes unchanged.
+std::string terminal_safe(std::string_view text, size_t max_bytes = 2000, bool keep_newlines = false);
+
+// Routes stdout (printf, puts, std::cout) through terminal_safe with newlines kept, so no byte
+// from a file or a plugin reaches the terminal raw, whichever print forgot to escape it (JSON
+// stays valid: its own escapes are plain ASCII). Call once, first thing in main.
+void guard_stdout();
+// Flushes stdout; false when writing it failed (a full disk, a closed pipe).
+bool flush_stdout();
 
 // Invalid UTF-8 sequences replaced by U+FFFD (for JSON, which must be valid UTF-8).
 std::string valid_utf8(std::string_view text);

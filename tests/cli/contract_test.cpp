@@ -257,6 +257,65 @@ TEST(Contract, ALogRecordsItsOptionsAndRerunRepeatsItByteForByte) {
   EXPECT_NE(slurp(b).find("# option.seed: [\"10\"]"), std::string::npos);
 }
 
+// Inserts metadata line `line` ("# key: value") after a log's first line.
+std::string with_metadata(const std::string& log, const std::string& line) {
+  const auto eol = log.find('\n') + 1;
+  return log.substr(0, eol) + line + "\n" + log.substr(eol);
+}
+
+TEST(Contract, ALogIsDataAndNeverStartsAProcess) {
+  // #21.1: a log that names a PIL command is refused unless the user gives the command here.
+  const std::string a = scratch_path("contract_rerun_pil.csv"), b = scratch_path("contract_rerun_pil_b.csv");
+  const std::string marker = scratch_path("contract_rerun_pil_ran");
+  fs::remove(marker);
+  fs::remove(b);
+  ASSERT_EQ(nrtrack("simulate --vehicle quadrotor --duration 1 --latency 0 --log " + a).code, 0);
+  write_text(a, with_metadata(slurp(a), "# option.pil: [\"touch " + marker + "\"]"));
+  const auto r = nrtrack("simulate --rerun " + a + " --log " + b);
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_EQ(error_lines(r.err), 1u) << r.err;
+  EXPECT_NE(r.err.find("a log never starts a process: give the command yourself (--rerun LOG --pil COMMAND)"),
+            std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(marker)) << "the log's command ran";
+  EXPECT_FALSE(fs::exists(b));
+  // Flying a plugin instead drops the process.
+  const auto c = nrtrack("simulate --rerun " + a + " --controller nr --log " + b);
+  EXPECT_EQ(c.code, 0) << c.err;
+  EXPECT_FALSE(fs::exists(marker));
+}
+
+TEST(Contract, ARerunRefusesFilesThatChangedSinceTheLogUnlessForced) {
+  // #21.1: the trajectory file and the configs a run read are fingerprinted in its log.
+  const std::string traj = scratch_path("contract_rerun_traj.csv"), cfg = scratch_path("contract_rerun_cfg.yaml");
+  const std::string a = scratch_path("contract_rerun_files.csv"), b = scratch_path("contract_rerun_files_b.csv");
+  write_text(traj, "t,x,y,z,yaw\n0,0,0,-1,0\n3,1,0,-1,0\n");
+  write_text(cfg, slurp(std::string(NRTRACK_CONFIG_DIR) + "/controllers/nr-quadrotor.yaml"));
+  ASSERT_EQ(nrtrack("simulate --vehicle quadrotor -t " + traj + " --config " + cfg + " --latency 0 --log " + a).code, 0);
+  const std::string log = slurp(a);
+  for (const char* key : {"# trajectory_file_hash: fnv1a64:", "# controller_config_hash: fnv1a64:"})
+    EXPECT_NE(log.find(key), std::string::npos) << key;
+  ASSERT_EQ(nrtrack("simulate --rerun " + a + " --log " + b).code, 0);
+  EXPECT_EQ(slurp(b), log);
+  for (const std::string& edited : {traj, cfg}) {
+    const std::string before = slurp(edited);
+    write_text(edited, edited == traj ? "t,x,y,z,yaw\n0,0,0,-1,0\n3,2,0,-1,0\n" : before + "# edited\n");
+    fs::remove(b);
+    const auto r = nrtrack("simulate --rerun " + a + " --log " + b);
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_EQ(error_lines(r.err), 1u) << r.err;
+    EXPECT_NE(r.err.find(edited + " changed since the run was logged (logged fnv1a64:"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(", now fnv1a64:"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(b));
+    const auto forced = nrtrack("simulate --rerun " + a + " --force --log " + b);
+    EXPECT_EQ(forced.code, 0) << forced.err;
+    EXPECT_NE(forced.err.find("--force"), std::string::npos) << forced.err;  // the warning says so
+    write_text(edited, before);
+  }
+  const auto f = nrtrack("simulate --vehicle quadrotor --force --duration 1");
+  EXPECT_EQ(f.code, 2);
+  EXPECT_NE(f.err.find("--force goes with --rerun"), std::string::npos) << f.err;
+}
+
 }  // namespace
 
 namespace {

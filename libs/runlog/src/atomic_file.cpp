@@ -3,7 +3,9 @@
 
 #include <nrtrack/runlog/run_log.hpp>
 
+#include <atomic>
 #include <cerrno>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -32,6 +34,57 @@ mode_t current_umask() {
   return mask;
 }
 
+// Temporaries in flight, for the signal handler: an interrupted write (Ctrl-C, SIGTERM, SIGHUP)
+// removes them before the process dies, so no `*.tmp-XXXXXX` is left behind. Fixed slots, since a
+// handler may only touch memory that never moves; unlink() is async-signal-safe.
+constexpr int kSlots = 64;
+constexpr size_t kPathMax = 4096;
+struct Slot {
+  std::atomic<int> state{0};  // 0 free, 1 being written, 2 holds a temporary's path
+  char path[kPathMax];
+};
+Slot g_slots[kSlots];
+std::atomic<bool> g_handlers_installed{false};
+
+void remove_temporaries_and_die(int sig) {
+  for (auto& s : g_slots)
+    if (s.state.load(std::memory_order_acquire) == 2) ::unlink(s.path);
+  std::signal(sig, SIG_DFL);
+  std::raise(sig);
+}
+
+void install_handlers() {
+  if (g_handlers_installed.exchange(true)) return;
+  for (int sig : {SIGINT, SIGTERM, SIGHUP}) {
+    struct sigaction old {};
+    ::sigaction(sig, nullptr, &old);
+    if (old.sa_handler != SIG_DFL) continue;  // the program handles (or ignores) it itself
+    struct sigaction sa {};
+    sa.sa_handler = remove_temporaries_and_die;
+    sigemptyset(&sa.sa_mask);
+    ::sigaction(sig, &sa, nullptr);
+  }
+}
+
+// The slot holding `path`, or -1 when all are taken (the temporary is then only removed on
+// normal exits, as before).
+int track(const std::string& path) {
+  if (path.size() >= kPathMax) return -1;
+  install_handlers();
+  for (int i = 0; i < kSlots; ++i) {
+    int expected = 0;
+    if (!g_slots[i].state.compare_exchange_strong(expected, 1)) continue;
+    std::memcpy(g_slots[i].path, path.c_str(), path.size() + 1);
+    g_slots[i].state.store(2, std::memory_order_release);
+    return i;
+  }
+  return -1;
+}
+
+void untrack(int slot) {
+  if (slot >= 0) g_slots[slot].state.store(0, std::memory_order_release);
+}
+
 }  // namespace
 
 AtomicFile::AtomicFile(std::string path, std::string kind)
@@ -57,6 +110,7 @@ AtomicFile::AtomicFile(std::string path, std::string kind)
                    std::strerror(e));
   }
   temp_path_.assign(name.data());
+  slot_ = track(temp_path_);
   // mkstemp creates the file 0600; what a user asked for gets what open(O_CREAT, 0666) would
   // give. The temporary is ours alone, so changing it before the rename races nothing.
   ::fchmod(fd, 0666 & ~current_umask());
@@ -81,6 +135,8 @@ void AtomicFile::discard() noexcept {
     ::unlink(temp_path_.c_str());
     temp_path_.clear();
   }
+  untrack(slot_);
+  slot_ = -1;
 }
 
 void AtomicFile::fail(const std::string& what, int error_number) {
@@ -113,6 +169,8 @@ void AtomicFile::commit() {
   }
   if (std::rename(temp_path_.c_str(), path_.c_str()) != 0) fail("rename failed", errno);
   temp_path_.clear();
+  untrack(slot_);
+  slot_ = -1;
   committed_ = true;
 }
 

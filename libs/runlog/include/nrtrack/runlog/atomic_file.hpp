@@ -4,7 +4,9 @@
 // system and is atomic); commit() flushes, syncs, closes and renames. Any failure, or destruction
 // without commit(), removes the temporary file, so a crash or a full disk never leaves a
 // half-written log under the real name. A path that exists and is not a regular file (/dev/null,
-// /dev/stdout, a FIFO) is written directly: renaming over it would replace the device.
+// /dev/stdout, a FIFO) is written directly: renaming over it would replace the device. SIGINT,
+// SIGTERM and SIGHUP remove the temporaries in flight before the process dies (unless the program
+// installed its own handler for that signal).
 #pragma once
 
 #include <cstdio>
@@ -35,6 +37,7 @@ class AtomicFile {
   std::string temp_path_;
   std::FILE* file_ = nullptr;
   bool committed_ = false;
+  int slot_ = -1;  // where the signal handler finds the temporary's path
 };
 
 }  // namespace nrtrack::runlog
