@@ -119,12 +119,24 @@ Merged merge_shard_parts(const std::vector<std::string>& paths) {
   return m;
 }
 
-void check_output_path(const std::string& path, const std::string& option,
+namespace {
+
+// One file, however spelled: an existing file by its inode, a new one by its absolute path with
+// the folders' symlinks resolved.
+bool same_file(const std::string& a, const std::string& b) {
+  std::error_code ec;
+  if (fs::equivalent(a, b, ec)) return true;
+  std::error_code ea, eb;
+  const fs::path ca = fs::weakly_canonical(fs::absolute(a, ea), ea);
+  const fs::path cb = fs::weakly_canonical(fs::absolute(b, eb), eb);
+  return !ea && !eb && ca == cb;
+}
+
+void check_output_path(const std::string& option, const std::string& path,
                        const std::vector<std::string>& inputs) {
-  if (path.empty()) return;
   std::error_code ec;
   for (const auto& in : inputs)
-    if (!in.empty() && fs::equivalent(path, in, ec))
+    if (!in.empty() && fs::exists(in, ec) && same_file(path, in))
       throw Failure(option + " " + path + ": is one of the inputs; refusing to overwrite it");
   if (fs::is_directory(path, ec)) throw Failure(option + " " + path + ": is a folder", kOutputFailed);
   const fs::path dir = fs::path(path).has_parent_path() ? fs::path(path).parent_path() : fs::path(".");
@@ -133,16 +145,20 @@ void check_output_path(const std::string& path, const std::string& option,
                   kOutputFailed);
 }
 
-void check_distinct_outputs(const std::vector<std::pair<std::string, std::string>>& outputs) {
-  for (size_t i = 0; i < outputs.size(); ++i)
+}  // namespace
+
+void check_outputs(const std::vector<std::pair<std::string, std::string>>& outputs,
+                   const std::vector<std::string>& inputs) {
+  for (size_t i = 0; i < outputs.size(); ++i) {
+    const auto& [a, pa] = outputs[i];
+    if (pa.empty()) continue;
+    check_output_path(a, pa, inputs);
     for (size_t j = i + 1; j < outputs.size(); ++j) {
-      const auto& [a, pa] = outputs[i];
       const auto& [b, pb] = outputs[j];
-      if (pa.empty() || pb.empty()) continue;
-      std::error_code ec;
-      if (pa == pb || fs::weakly_canonical(pa, ec) == fs::weakly_canonical(pb, ec))
+      if (!pb.empty() && same_file(pa, pb))
         throw Failure(a + " and " + b + " name the same file " + pa + "; give each its own");
     }
+  }
 }
 
 }  // namespace nrtrack::cli

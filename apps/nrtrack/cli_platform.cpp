@@ -47,7 +47,8 @@ ComputeEntry read_entry(const YamlFile& f, const YAML::Node& node,
     } else {
       // fixed_ms, mean_ms, std_ms: a bare number is ms, as the key says; "0.84 ms" or "840us" too.
       const double ms = parse_quantity(f.text(v, k), TimeUnit::kMilliseconds, f.where(v) + ": key '" + k + "'");
-      if (ms < 0) f.fail(v, k, "must be >= 0 ms");
+      // A controller step of an hour is no platform; beyond it the emulated clock loses meaning.
+      if (!(ms >= 0 && ms <= 3.6e6)) f.fail(v, k, "must be a compute time from 0 to 1 h (3.6e6 ms)");
       const double s = ms * 1e-3;
       if (k == "fixed_ms") l.fixed_s = s;
       else if (k == "mean_ms") l.mean_s = s;

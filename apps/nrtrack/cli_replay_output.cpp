@@ -63,14 +63,17 @@ void print_paper(const flightlog::Report& r) {
   }
   if (p.rule == "blimp") {
     std::printf("\n  the paper's analysis (docs/replay.md#blimp-rmse-rule, Tables I and II)\n");
-    std::printf("    RMSE               %10.5f     (x, y, z, psi combined over every row)\n", *p.rmse_blimp);
+    if (p.rmse_blimp)
+      std::printf("    RMSE               %10s     (x, y, z, psi combined over every row)\n",
+                  figure_text(*p.rmse_blimp).c_str());
+    else std::printf("    RMSE                 n/a   (%s)\n", p.why_not.c_str());
   } else {
     std::printf("\n  the paper's analysis (docs/replay.md#quadrotor-rmse-rule, the rule behind Tables III and IV)\n");
     std::printf("    lookahead pairing  %.1f s, yaw weight %.2f, yaw %s where yaw_ref = 0\n", p.quad_rule.lookahead_s,
                 p.quad_rule.yaw_weight, p.quad_rule.zero_yaw_where_ref_zero ? "zeroed" : "kept");
     for (const auto* q : {&p.quad_clipped, &p.quad_with_transients}) {
       const char* label = q == &p.quad_clipped ? "clipped transients " : "with transients    ";
-      if (*q && (*q)->defined) std::printf("    RMSE %s%10.5f     (%zu pairs)\n", label, (*q)->rmse, (*q)->pairs);
+      if (*q && (*q)->defined) std::printf("    RMSE %s%10s     (%zu pairs)\n", label, figure_text((*q)->rmse).c_str(), (*q)->pairs);
       else std::printf("    RMSE %s  n/a   (%s)\n", label, *q ? (*q)->why.c_str() : "not computed");
     }
   }
@@ -176,7 +179,9 @@ std::string report_json(const flightlog::FlightLog& log, const flightlog::Report
   if (p.rule.empty()) {
     j.key("rule").null().field("reason", p.why_not);
   } else if (p.rule == "blimp") {
-    j.field("rule", "docs/replay.md#blimp-rmse-rule").field("rmse_blimp", *p.rmse_blimp);
+    j.field("rule", "docs/replay.md#blimp-rmse-rule");
+    if (p.rmse_blimp) j.field("rmse_blimp", *p.rmse_blimp);
+    else j.key("rmse_blimp").null().field("reason", p.why_not);
   } else {
     j.field("rule", "docs/replay.md#quadrotor-rmse-rule")
         .field("lookahead_s", p.quad_rule.lookahead_s)

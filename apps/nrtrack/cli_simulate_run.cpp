@@ -439,6 +439,16 @@ RunOutput simulate_run(const SimulateOptions& o, const plugins::Registry& regist
 
   auto sopt = sim_options(o, plant.nx(), plant.nu());
   check_work(sopt, traj->duration(), controller.period(), plant.nx(), plant.nu());
+  // A run without one whole control period has no command acting on the vehicle: its figures
+  // would be zeros from nothing.
+  if (const double t_end = sopt.duration_s > 0 ? sopt.duration_s : traj->duration(); t_end < controller.period()) {
+    char buf[320];
+    std::snprintf(buf, sizeof buf, "the run (%.6g s%s) is shorter than one control period of '%s' (%.6g s): no "
+                  "command would act; fly at least one period or raise the controller's rate",
+                  t_end, sopt.duration_s > 0 ? ", --duration" : ", the trajectory's length",
+                  controller.name().c_str(), controller.period());
+    throw Failure(buf);
+  }
   const ComputeEntry* entry = nullptr;
   if (platform) {
     if (!o.latency.empty() || o.mcu_hz)

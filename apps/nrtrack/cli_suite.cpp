@@ -127,6 +127,10 @@ Suite load_suite(const std::string& spec, const SimulateOptions& cli,
     for (const auto& [name, cfg] : configs)
       if (std::find(controllers.begin(), controllers.end(), name) == controllers.end())
         f.fail(r["configs"], "configs", "names controller '" + name + "', which this entry does not run");
+    const double runs_here = static_cast<double>(trajectories.size()) * speeds.size() * controllers.size();
+    if (static_cast<double>(s.entries.size()) + runs_here > kMaxRunsPerJob)
+      throw Failure(f.where(r) + ": the suite would fly more than " + std::to_string(kMaxRunsPerJob) +
+                    " runs (controllers x trajectories x speeds of its entries): split it into several suites");
     for (const auto& t : trajectories)
       for (double sp : speeds)
         for (const auto& c : controllers) {
@@ -276,8 +280,7 @@ void run_suite_command(const SuiteCommand& c, const plugins::Registry* registry)
   for (const auto& e : suite.entries)
     if (e.kind == SuiteEntry::Kind::kFlight) inputs.push_back(e.log_path);
     else if (!e.options.config.empty()) inputs.push_back(e.options.config);
-  check_output_path(c.out, "--out", inputs);
-  check_output_path(c.report, "--report", inputs);
+  check_outputs({{"--out", c.out}, {"--report", c.report}}, inputs);
 
   std::optional<Platform> platform;
   const std::string platform_spec = !c.platform.empty() ? c.platform : suite.platform;

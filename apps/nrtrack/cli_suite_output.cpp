@@ -1,6 +1,7 @@
 // cli_suite_output.cpp — the paper's tables and the report of a suite result (suite_output.hpp).
 #include "suite_output.hpp"
 
+#include "metrics_json.hpp"
 #include "subcommand.hpp"
 
 #include <algorithm>
@@ -151,7 +152,7 @@ plot::ReportTable figure_table(const Json& result, const std::string& caption, b
       std::string why = "-";
       const double v = e ? (flights ? flight_value(*e, key, why) : run_value(*e, key, why)) : kNaN;
       values.push_back(v);
-      cells.push_back(std::isnan(v) ? why : fmt("%.5f", v));
+      cells.push_back(std::isnan(v) ? why : figure_text(v));
     }
     if (!any_value(values)) continue;  // nothing of this kind for the row (e.g. no flight log)
     add_row(t, std::move(cells), values, first_best, rows_with_values);

@@ -66,6 +66,16 @@ std::string terminal_safe(std::string_view text, size_t max_bytes, bool keep_new
   return out;
 }
 
+std::optional<std::string> first_control_character(std::string_view text) {
+  for (size_t i = 0; i < text.size(); ++i) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    const bool c1 = c == 0xC2 && i + 1 < text.size() && static_cast<unsigned char>(text[i + 1]) < 0xA0 &&
+                    static_cast<unsigned char>(text[i + 1]) >= 0x80;
+    if ((c < 0x20 && c != '\t') || c == 0x7F || c1) return terminal_safe(text.substr(i, c1 ? 2 : 1));
+  }
+  return std::nullopt;
+}
+
 namespace {
 
 // How many bytes at the end of `s` start a UTF-8 sequence that the next write may complete.

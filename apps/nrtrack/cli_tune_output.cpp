@@ -2,6 +2,7 @@
 #include "tune.hpp"
 #include "tune_output.hpp"
 
+#include "metrics_json.hpp"
 #include "resolve.hpp"
 
 #include <nrtrack/plot/tune_plot.hpp>
@@ -100,7 +101,7 @@ void print_table(const Json& r) {
     std::printf("  %8.4g  %-24s %8.4g  %-9s", p["scale"].get<double>(), numbers(p["alpha"]).c_str(),
                 p["lookahead_s"].get<double>(), p["status"].get<std::string>().c_str());
     if (p["status"] == "stable") {
-      for (const char* f : kFigures) std::printf(" %10.5f", p[f].get<double>());
+      for (const char* f : kFigures) std::printf(" %10s", figure_text(p[f].get<double>()).c_str());
     } else {
       std::string why = p["reason"].is_string() ? p["reason"].get<std::string>() : "";
       if (why.size() > 90) why = why.substr(0, 87) + "...";

@@ -1,10 +1,15 @@
 // cli_yaml_file.cpp — see yaml_file.hpp.
 #include "yaml_file.hpp"
 
+#include "terminal_text.hpp"
+
 #include <nrtrack/config/param_set.hpp>
+#include <nrtrack/runlog/file_text.hpp>
+#include <nrtrack/runlog/run_log.hpp>
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -25,7 +30,12 @@ void YamlFile::fail(const YAML::Node& node, const std::string& key,
 
 std::string YamlFile::text(const YAML::Node& node, const std::string& key) const {
   if (!node.IsScalar()) fail(node, key, "expected a single value");
-  return node.Scalar();
+  std::string s = node.Scalar();
+  if (s.ends_with('\n')) s.pop_back();  // a block scalar's final line break
+  // Names, labels and notes are printed in tables: one line of text, no terminal controls.
+  if (const auto bad = first_control_character(s))
+    fail(node, key, "control character " + *bad + " in the text (expected one line of plain text)");
+  return s;
 }
 
 std::string YamlFile::key(const YAML::Node& key_node) const {
@@ -52,7 +62,7 @@ bool YamlFile::flag(const YAML::Node& node, const std::string& key) const {
 std::vector<std::string> YamlFile::list(const YAML::Node& node, const std::string& key) const {
   std::vector<std::string> out;
   if (node.IsScalar()) {
-    out.push_back(node.Scalar());
+    out.push_back(text(node, key));
   } else if (node.IsSequence()) {
     for (const auto& item : node) out.push_back(text(item, key));
   } else {
@@ -77,13 +87,15 @@ void YamlFile::only_keys(const YAML::Node& node, const std::vector<std::string>&
 YamlFile load_yaml_map(const std::string& path) {
   std::error_code ec;
   if (fs::is_directory(path, ec)) throw Failure(path + ": is a folder, not a YAML file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Failure(path + ": cannot open");
-  std::stringstream text;
-  text << in.rdbuf();
+  std::string text;
+  try {
+    text = runlog::read_file_text(path, runlog::kMaxSettingsBytes);
+  } catch (const runlog::LogError& e) {
+    throw Failure(e.what());
+  }
   YamlFile f{path, {}};
   try {
-    f.root = YAML::Load(text.str());
+    f.root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw Failure(path + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
   }

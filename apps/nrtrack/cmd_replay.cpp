@@ -95,9 +95,7 @@ void run(const Options& o, const Globals& g) {
   check_options(o);
   // Outputs before any work: writable, never the log or a config, never each other.
   const std::vector<std::string> inputs{o.log, o.mapping, o.config, o.vehicle};
-  check_output_path(o.plot, "--plot", inputs);
-  check_output_path(o.commands_csv, "--commands-csv", inputs);
-  check_distinct_outputs({{"--plot", o.plot}, {"--commands-csv", o.commands_csv}});
+  check_outputs({{"--plot", o.plot}, {"--commands-csv", o.commands_csv}}, inputs);
   const flightlog::FlightLog log = read(o);
   for (const auto& w : log.warnings) spdlog::debug("{}: {}", log.path, w);
   flightlog::Report report;

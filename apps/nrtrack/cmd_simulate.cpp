@@ -156,9 +156,7 @@ void run(CommandOptions& o, const Globals& g) {
     throw Failure("--jobs, --shard, --out and --report go with --suite");
   // Outputs before any work: writable, never an input, never each other.
   const std::vector<std::string> inputs{o.run.trajectory, o.run.config, o.run.vehicle, o.run.plant, o.platform};
-  check_output_path(o.log, "--log", inputs);
-  check_output_path(o.plot, "--plot", inputs);
-  check_distinct_outputs({{"--log", o.log}, {"--plot", o.plot}});
+  check_outputs({{"--log", o.log}, {"--plot", o.plot}}, inputs);
   auto registry = open_registry(g);
   std::optional<Platform> platform;
   if (!o.platform.empty() && o.platform != "none") platform = load_platform(o.platform);

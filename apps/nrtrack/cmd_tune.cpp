@@ -11,6 +11,7 @@
 #include <spdlog/spdlog.h>
 
 #include <charconv>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <unistd.h>
@@ -45,7 +46,6 @@ struct Command {
 };
 
 // Bounded work: a sweep (or one shard of it) that would take days is refused before it starts.
-constexpr size_t kMaxRuns = 100000;
 
 // `axis` is "" for --from/--to/--points, "t-" for the map's lookahead axis (--t-from, ...).
 std::vector<double> grid(double from, double to, int n, bool linear, const std::string& what,
@@ -135,6 +135,29 @@ std::vector<Point> make_grid(const Command& c, const Base& b) {
         pts.push_back({s, alpha_at(s), {}, T});
   }
   return pts;
+}
+
+// Bounded work, counted before anything is built: a sweep's points (this shard's) or an
+// optimisation's evaluation budget, times trajectories and seeds.
+void check_runs(const Command& c, const Job& job, const Shard& shard) {
+  const double per_point = static_cast<double>(job.trajectories.size()) * static_cast<double>(job.seeds.size());
+  if (c.optimize) {
+    const double runs = c.max_evals * per_point;
+    if (runs > kMaxRunsPerJob)
+      throw Failure("tune " + c.kind + " --optimize: up to " + std::to_string(static_cast<size_t>(runs)) +
+                    " runs (--max-evals x trajectories x --seeds, more than " + std::to_string(kMaxRunsPerJob) +
+                    "): a smaller --max-evals or fewer --seeds or trajectories");
+    return;
+  }
+  const double a_n = c.points.value_or(9);
+  const double points = c.kind == "map" ? a_n * c.t_points.value_or(5) : a_n;
+  // Entries I-1, I-1+N, ... of the grid.
+  const double mine = std::floor((points - static_cast<double>(shard.index)) / static_cast<double>(shard.count)) + 1;
+  const double runs = std::max(0.0, mine) * per_point;
+  if (runs > kMaxRunsPerJob)
+    throw Failure("tune " + c.kind + ": " + std::to_string(static_cast<size_t>(runs)) + " runs (points x "
+                  "trajectories x seeds, more than " + std::to_string(kMaxRunsPerJob) + "): fewer --points, "
+                  "or spread the grid over machines with --shard I/N");
 }
 
 Job make_job(const Command& c, const Platform* platform) {
@@ -347,15 +370,12 @@ void write_config(const Command& c, const Json& optimized, const plugins::Regist
 void run(Command& c, const Globals& g) {
   const bool progress = !c.outputs.json && !g.quiet && isatty(STDERR_FILENO);
   if (!c.merge.empty()) {
-    check_output_path(c.outputs.csv, "--csv", c.merge);
-    check_output_path(c.outputs.plot, "--plot", c.merge);
+    check_outputs({{"--csv", c.outputs.csv}, {"--plot", c.outputs.plot}}, c.merge);
     const Merged m = merge_shard_parts(c.merge);
     return print_outputs(m.header, m.results, Json(), c.outputs);
   }
-  check_output_path(c.out, "--out", {c.run.config});
-  check_output_path(c.write, "--write", {c.run.config});
-  check_output_path(c.outputs.csv, "--csv", {c.run.config});
-  check_output_path(c.outputs.plot, "--plot", {c.run.config});
+  check_outputs({{"--out", c.out}, {"--write", c.write}, {"--csv", c.outputs.csv}, {"--plot", c.outputs.plot}},
+                {c.run.config, c.run.vehicle, c.run.trajectory});
   if (!c.shard.empty() && c.out.empty()) throw Failure("--shard needs --out FILE.json");
   if (c.optimize && (!c.shard.empty() || !c.out.empty()))
     throw Failure("--optimize is one search; --shard/--out are for sweeps");
@@ -381,6 +401,7 @@ void run(Command& c, const Globals& g) {
   if (!c.platform.empty() && c.platform != "none") platform = load_platform(c.platform);
   const Base base = read_base(c, *registry);
   const Job job = make_job(c, platform ? &*platform : nullptr);
+  check_runs(c, job, shard);
 
   if (c.optimize) {
     const auto pts = std::vector<Point>{{1.0, base.alpha, {}, base.lookahead_s}};
@@ -398,11 +419,6 @@ void run(Command& c, const Globals& g) {
       mine.push_back(i);
       todo.push_back(pts[i]);
     }
-  const double runs = static_cast<double>(todo.size()) * job.trajectories.size() * job.seeds.size();
-  if (runs > kMaxRuns)
-    throw Failure("tune " + c.kind + ": " + std::to_string(static_cast<size_t>(runs)) + " runs (points x "
-                  "trajectories x seeds, more than " + std::to_string(kMaxRuns) + "): fewer --points, "
-                  "or spread the grid over machines with --shard I/N");
   const Json h = header(c, base, pts);
   auto results = evaluate(job, todo, *registry, c.jobs, progress);
   if (!c.out.empty()) {

@@ -47,6 +47,18 @@ std::string parse_error_text(const CLI::App& app, const CLI::ParseError& e, int 
   return path + ": a command is required (" + known + "; see --help)";
 }
 
+// An option given an empty value (--log "", --config "") names nothing; taking it as "not given"
+// would quietly drop what the user asked for. Checked for every option of the commands used.
+void refuse_empty_values(const CLI::App& app) {
+  for (const CLI::Option* opt : app.get_options()) {
+    if (opt->count() == 0 || opt->get_expected_min() == 0) continue;  // not given, or a flag
+    for (const auto& value : opt->results())
+      if (value.empty())
+        throw Failure(opt->get_name() + ": an empty value names nothing; give a value or leave the option out");
+  }
+  for (const CLI::App* sub : app.get_subcommands()) refuse_empty_values(*sub);
+}
+
 // Forwards each message to `inner` with its text made terminal-safe.
 class TerminalSafeSink : public spdlog::sinks::sink {
  public:
@@ -100,6 +112,7 @@ int run_app(int argc, char** argv) {
   for (auto& c : commands) c.setup(app, globals);
 
   app.parse_complete_callback([&] {
+    refuse_empty_values(app);
     if (globals.quiet) spdlog::set_level(spdlog::level::err);
     else if (globals.verbose >= 2) spdlog::set_level(spdlog::level::trace);
     else if (globals.verbose == 1) spdlog::set_level(spdlog::level::debug);

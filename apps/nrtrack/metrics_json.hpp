@@ -12,6 +12,14 @@
 
 namespace nrtrack::cli {
 
+// A figure for a table: five decimals, or scientific where that would print dozens of digits (a
+// log's garbage cell of 1e300 m gives an honest 1e298-sized RMSE, not a line of 300 digits).
+inline std::string figure_text(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, std::fabs(v) < 1e7 ? "%.5f" : "%.5e", v);
+  return buf;
+}
+
 // The fields of metrics::Tracking, into the object currently open.
 // NaN figures (computed from nothing) come out as null, with the reason.
 inline void write_tracking_fields(JsonWriter& j, const metrics::Tracking& m) {
@@ -34,7 +42,7 @@ inline void print_tracking_figures(const metrics::Tracking& m, const std::string
   auto figure = [](const char* label, double v, const char* unit, const std::string& why,
                    const std::string& note) {
     if (std::isnan(v)) std::printf("    %-18s n/a (%s)\n", label, why.c_str());
-    else std::printf("    %-18s %10.5f %-3s%s\n", label, v, unit, note.c_str());
+    else std::printf("    %-18s %10s %-3s%s\n", label, figure_text(v).c_str(), unit, note.c_str());
   };
   figure("position RMSE", m.rmse_position_m, "m", m.why_not, "");
   figure("position RMSE", m.rmse_position_clipped_m, "m",

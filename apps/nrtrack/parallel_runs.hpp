@@ -24,6 +24,10 @@ void run_parallel(size_t count, int jobs, const std::function<void(size_t)>& tas
                   const std::function<void(size_t, size_t)>& progress = {});
 
 // --shard I/N: entries I-1, I-1+N, ... of a list (I from 1 to N).
+// Bounded work: the most runs one command (a suite, a sweep, an optimisation) flies on one machine,
+// counted before any is built; beyond it the work is hours long and is spread with --shard.
+constexpr size_t kMaxRunsPerJob = 100000;
+
 struct Shard {
   size_t index = 1, count = 1;
   bool covers(size_t entry) const { return entry % count == index - 1; }
@@ -44,11 +48,11 @@ struct Merged {
 };
 Merged merge_shard_parts(const std::vector<std::string>& paths);
 
-// Checks an output path before any work: its folder must be writable (else exit 3) and it must
-// not be one of `inputs` (exit 2: nrtrack never overwrites an input).
-void check_output_path(const std::string& path, const std::string& option,
-                       const std::vector<std::string>& inputs);
-// Refuses two outputs (option, path) that name the same file (one would overwrite the other).
-void check_distinct_outputs(const std::vector<std::pair<std::string, std::string>>& outputs);
+// Checks a command's outputs (option, path; an empty path is not given) before any work: each
+// one's folder writable (else exit 3), none of them one of `inputs` (exit 2: nrtrack never
+// overwrites an input), no two the same file (one would overwrite the other). Files are compared
+// by identity, not spelling: "x.csv", "./x.csv", its absolute path, a symlink or a hard link.
+void check_outputs(const std::vector<std::pair<std::string, std::string>>& outputs,
+                   const std::vector<std::string>& inputs);
 
 }  // namespace nrtrack::cli

@@ -2,6 +2,7 @@
 // BEL, ...) and invalid UTF-8 never reach the terminal, and a runaway line is cut.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -12,6 +13,10 @@ namespace nrtrack::cli {
 // U+009B) become \u00NN, the spelling that keeps a JSON string valid. Text beyond `max_bytes`
 // is cut with "...". Valid UTF-8 otherwise passes unchanged.
 std::string terminal_safe(std::string_view text, size_t max_bytes = 2000, bool keep_newlines = false);
+
+// The first control character of `text` (C0 but tab, DEL, C1) spelled as terminal_safe spells it,
+// or nothing: for names that must be one line of plain text.
+std::optional<std::string> first_control_character(std::string_view text);
 
 // Routes stdout (printf, puts, std::cout) through terminal_safe with newlines kept, so no byte
 // from a file or a plugin reaches the terminal raw, whichever print forgot to escape it (JSON

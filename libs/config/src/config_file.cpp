@@ -1,6 +1,9 @@
 // config_file.cpp — read a flat YAML map, remembering the line of every key.
 #include <nrtrack/config/param_set.hpp>
 
+#include <nrtrack/runlog/file_text.hpp>
+#include <nrtrack/runlog/run_log.hpp>
+
 #include <yaml-cpp/yaml.h>
 
 #include <fstream>
@@ -17,11 +20,13 @@ std::string at(const std::string& file, const YAML::Mark& mark) {
 }  // namespace
 
 ConfigFile ConfigFile::load(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError(path + ": cannot open config file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse(text.str(), path);
+  std::string text;
+  try {
+    text = runlog::read_file_text(path, runlog::kMaxSettingsBytes);
+  } catch (const runlog::LogError& e) {
+    throw ConfigError(e.what());
+  }
+  return parse(text, path);
 }
 
 ConfigFile ConfigFile::parse(const std::string& text, const std::string& name) {

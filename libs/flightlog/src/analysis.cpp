@@ -92,7 +92,8 @@ PaperBlock paper_block(const FlightLog& flight) {
     p.why_not = "the log has no data rows";
   } else if (flight.vehicle == "blimp") {
     p.rule = "blimp";
-    p.rmse_blimp = metrics::paper_blimp_rmse(flight.log);
+    if (const double rmse = metrics::paper_blimp_rmse(flight.log); std::isfinite(rmse)) p.rmse_blimp = rmse;
+    else p.why_not = "no row with a finite state and reference";
   } else if (flight.vehicle == "quadrotor") {
     p.rule = "quadrotor";
     p.quad_rule.lookahead_s = flight.reference_lead_s;

@@ -177,9 +177,9 @@ class MappingParser {
 ColumnMapping load_column_mapping(const std::string& path) {
   std::string text;
   try {
-    text = runlog::read_file_text(path);
-  } catch (const LogError&) {
-    throw LogError("cannot read column mapping '" + path + "'");
+    text = runlog::read_file_text(path, runlog::kMaxSettingsBytes);
+  } catch (const LogError& e) {
+    throw LogError("cannot read column mapping '" + path + "' (" + e.what() + ")");
   }
   return parse_column_mapping(path, text);
 }

@@ -1,5 +1,6 @@
 // paper.cpp — the paper's blimp and quadrotor analyses (see paper.hpp for the rules).
 #include <nrtrack/metrics/paper.hpp>
+#include <nrtrack/metrics/root_mean_square.hpp>
 
 #include <cmath>
 #include <limits>
@@ -34,17 +35,18 @@ void check_outputs(const runlog::RunLog& log) {
 double paper_blimp_rmse(const runlog::RunLog& log) {
   check_outputs(log);
   const size_t nx = log.state_names.size(), rows = log.rows();
-  if (rows == 0) return std::numeric_limits<double>::quiet_NaN();  // no rows, no figure
-  double sum = 0;
+  RootMeanSquare rms;
   for (size_t r = 0; r < rows; ++r) {
     const double* x = &log.x[r * nx];
     const double* ref = &log.ref[r * 4];
-    for (int k = 0; k < 4; ++k) {
-      const double e = x[log.output_state[k]] - ref[k];
-      sum += e * e;
-    }
+    double e[4];
+    for (int k = 0; k < 4; ++k) e[k] = x[log.output_state[k]] - ref[k];
+    // A row with a NaN or infinite cell is left out, as the metrics block leaves it out.
+    if (!std::isfinite(e[0]) || !std::isfinite(e[1]) || !std::isfinite(e[2]) || !std::isfinite(e[3])) continue;
+    for (double v : e) rms.add(v);
+    rms.next_sample();
   }
-  return std::sqrt(sum / static_cast<double>(rows));
+  return rms.value();  // NaN (no figure) without a finite row
 }
 
 std::vector<size_t> lookahead_pairs(const std::vector<double>& t, size_t begin, size_t end,
@@ -100,7 +102,8 @@ QuadRmse paper_quad_rmse(const runlog::RunLog& log, const QuadRule& rule) {
   const std::vector<size_t> pair = lookahead_pairs(log.t, begin, end, rule.lookahead_s);
   const int ix = log.output_state[0], iy = log.output_state[1], iz = log.output_state[2],
             iyaw = log.output_state[3];
-  double sum = 0;
+  RootMeanSquare rms;
+  size_t non_finite = 0;
   for (size_t k = 0; k < pair.size(); ++k) {
     const size_t i = begin + k, j = pair[k];
     if (j >= end) continue;
@@ -109,14 +112,20 @@ QuadRmse paper_quad_rmse(const runlog::RunLog& log, const QuadRule& rule) {
     const double yaw = rule.zero_yaw_where_ref_zero && ref[3] == 0.0 ? 0.0 : x[iyaw];
     const double ex = x[ix] - ref[0], ey = x[iy] - ref[1], ez = x[iz] - ref[2];
     const double eyaw = rule.yaw_weight * yaw - rule.yaw_weight * ref[3];
-    sum += ex * ex + ey * ey + ez * ez + eyaw * eyaw;
+    if (!std::isfinite(ex) || !std::isfinite(ey) || !std::isfinite(ez) || !std::isfinite(eyaw)) {
+      ++non_finite;  // left out, as the metrics block leaves such a row out
+      continue;
+    }
+    for (double e : {ex, ey, ez, eyaw}) rms.add(e);
+    rms.next_sample();
     ++out.pairs;
   }
   if (out.pairs == 0) {
-    out.why = "no state lies " + std::to_string(rule.lookahead_s) + " s after any reference";
+    out.why = non_finite ? "no pair with a finite state and reference"
+                         : "no state lies " + std::to_string(rule.lookahead_s) + " s after any reference";
     return out;
   }
-  out.rmse = std::sqrt(sum / static_cast<double>(out.pairs));
+  out.rmse = rms.value();
   out.defined = true;
   return out;
 }

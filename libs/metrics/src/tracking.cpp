@@ -1,5 +1,6 @@
 // tracking.cpp — tracking errors of a RunLog against its reference columns.
 #include <nrtrack/metrics/metrics.hpp>
+#include <nrtrack/metrics/root_mean_square.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -47,7 +48,8 @@ Tracking tracking(const runlog::RunLog& log, double clip_begin, double clip_end)
   const size_t ix = log.output_state[0], iy = log.output_state[1], iz = log.output_state[2],
                iyaw = log.output_state[3];
 
-  double sum_pos2 = 0, sum_yaw2 = 0, sum_combined = 0, sum_clipped2 = 0, max_pos = 0;
+  RootMeanSquare pos, yaw, combined, clipped;
+  double max_pos = 0;
   size_t used = 0, clipped_rows = 0, saturated_rows = 0, non_finite = 0;
   const size_t rows = log.rows();
   for (size_t r = 0; r < rows; ++r) {
@@ -62,15 +64,21 @@ Tracking tracking(const runlog::RunLog& log, double clip_begin, double clip_end)
       continue;
     }
     ++used;
-    const double eyaw = wrap_angle(eyaw_raw);
-    const double pos2 = ex * ex + ey * ey + ez * ez;
-    sum_pos2 += pos2;
-    sum_yaw2 += eyaw * eyaw;
+    const bool in_window = log.t[r] >= clip_begin && log.t[r] <= clip_end;
+    for (double e : {ex, ey, ez}) {
+      pos.add(e);
+      combined.add(e);
+      if (in_window) clipped.add(e);
+    }
+    pos.next_sample();
+    yaw.add(wrap_angle(eyaw_raw));
+    yaw.next_sample();
     // The paper's blimp figure keeps the raw yaw difference: both yaws are unwrapped.
-    sum_combined += pos2 + eyaw_raw * eyaw_raw;
-    max_pos = std::max(max_pos, std::sqrt(pos2));
-    if (log.t[r] >= clip_begin && log.t[r] <= clip_end) {
-      sum_clipped2 += pos2;
+    combined.add(eyaw_raw);
+    combined.next_sample();
+    max_pos = std::max(max_pos, std::hypot(ex, ey, ez));
+    if (in_window) {
+      clipped.next_sample();
       ++clipped_rows;
     }
     if (row_saturated(log, r)) ++saturated_rows;
@@ -89,14 +97,13 @@ Tracking tracking(const runlog::RunLog& log, double clip_begin, double clip_end)
     out.clipped_why_not = out.why_not;
     return out;
   }
-  const double n = static_cast<double>(used);
-  out.rmse_position_m = std::sqrt(sum_pos2 / n);
-  out.rmse_yaw_rad = std::sqrt(sum_yaw2 / n);
-  out.rmse_combined = std::sqrt(sum_combined / n);
+  out.rmse_position_m = pos.value();
+  out.rmse_yaw_rad = yaw.value();
+  out.rmse_combined = combined.value();
   out.max_position_error_m = max_pos;
-  out.saturation_fraction = static_cast<double>(saturated_rows) / n;
+  out.saturation_fraction = static_cast<double>(saturated_rows) / static_cast<double>(used);
   if (clipped_rows) {
-    out.rmse_position_clipped_m = std::sqrt(sum_clipped2 / static_cast<double>(clipped_rows));
+    out.rmse_position_clipped_m = clipped.value();
   } else {
     out.rmse_position_clipped_m = nan;
     char buf[120];

@@ -288,7 +288,9 @@ class ControlComputer {
     if (!ok) return false;
     const double compute_s = clock_.duration(1e-9 * static_cast<double>(wall_ns));
     last_compute_s_ = compute_s;
-    solve_ns = clock_.emulated() ? static_cast<int64_t>(std::llround(compute_s * 1e9)) : wall_ns;
+    // Saturated, not wrapped: a time past int64's 292 years of ns stays the longest there is.
+    constexpr double kMaxNs = 9.2e18;
+    solve_ns = clock_.emulated() ? static_cast<int64_t>(std::llround(std::min(compute_s * 1e9, kMaxNs))) : wall_ns;
     busy_until_ = t + compute_s;
     double t_apply = t + compute_s;
     if (decoupled_)  // published at the first tick after the step finished

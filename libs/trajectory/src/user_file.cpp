@@ -1,6 +1,9 @@
 // user_file.cpp — load_file(): picks the reader by extension; the rules and messages both share.
 #include "user_file.hpp"
 
+#include <nrtrack/runlog/file_text.hpp>
+#include <nrtrack/runlog/run_log.hpp>
+
 #include <algorithm>
 #include <cctype>
 #include <charconv>
@@ -68,16 +71,20 @@ std::unique_ptr<Trajectory> parse_file(const std::string& path, const std::strin
   return is_yaml_file(path) ? read_yaml_waypoints(path, text) : read_csv_samples(path, text);
 }
 
+// Tens of thousands of waypoints; beyond that a CSV of samples is the format.
+constexpr size_t kMaxWaypointFileBytes = size_t{16} << 20;
+
 std::unique_ptr<Trajectory> load_file(const std::string& path) {
   is_yaml_file(path);  // a wrong extension is reported before the file is opened
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) fail(path, 0, "is a directory, not a trajectory file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail(path, 0, "cannot open trajectory file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) fail(path, 0, "cannot read trajectory file");
-  return parse_file(path, text.str());
+  std::string text;
+  try {
+    text = runlog::read_file_text(path, is_yaml_file(path) ? kMaxWaypointFileBytes : runlog::kMaxDataBytes);
+  } catch (const runlog::LogError& e) {
+    throw TrajectoryError(e.what());
+  }
+  return parse_file(path, text);
 }
 
 }  // namespace nrtrack::trajectory

@@ -82,6 +82,12 @@ std::unique_ptr<Trajectory> read_yaml_waypoints(const std::string& path, const s
     } else if (key == "name") {
       if (!v.IsScalar() || v.Scalar().empty()) fail(path, key_line, "name must be a non-empty string");
       name = v.Scalar();
+      // The name is printed in tables and plots: one line of plain text.
+      for (size_t i = 0; i < name.size(); ++i) {
+        const unsigned char c = static_cast<unsigned char>(name[i]), next = i + 1 < name.size() ? name[i + 1] : 0;
+        if (c < 0x20 || c == 0x7F || (c == 0xC2 && next >= 0x80 && next < 0xA0))  // C0, DEL, C1
+          fail(path, key_line, "name must be one line of plain text (no control characters)");
+      }
     } else {
       fail(path, key_line, "unknown key '" + key + "' (expected waypoints, interpolation, name)");
     }

@@ -25,8 +25,8 @@ struct MeanStd {
 // Over values[skip_first..]; non-finite values are left out (and not counted).
 MeanStd mean_std(const std::vector<double>& values, size_t skip_first = 0);
 
-// sqrt(mean over all rows of ex^2 + ey^2 + ez^2 + (yaw - yaw_ref)^2), raw yaw difference.
-// NaN (no figure) for an empty log. Throws runlog::LogError on an inconsistent log.
+// sqrt(mean over all rows of ex^2 + ey^2 + ez^2 + (yaw - yaw_ref)^2), raw yaw difference; rows
+// with a non-finite cell left out. NaN (no figure) without a finite row. Throws runlog::LogError on an inconsistent log.
 double paper_blimp_rmse(const runlog::RunLog& log);
 
 struct QuadRule {
