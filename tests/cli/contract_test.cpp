@@ -55,6 +55,30 @@ TEST(Contract, EveryBadInputExitsWithItsCodeAndOneCleanErrorLine) {
   write_text(empty, "");
   write_text(cfg, "plugin: nr\nrate_hz: 25\n");
   fs::create_directories(dir);
+  // #21.2-#21.6: names with terminal controls, another spelling of {out}, oversized inputs.
+  const std::string esc_name = scratch_path("contract_esc_name.yaml"), csi_suite = scratch_path("contract_csi_suite.yaml");
+  const std::string nl_suite = scratch_path("contract_nl_suite.yaml"), label_suite = scratch_path("contract_label_suite.yaml");
+  write_text(esc_name, "name: \"red\\e[31mtext\"\nwaypoints:\n  - {t: 0, x: 0, y: 0, z: -1, yaw: 0}\n"
+                       "  - {t: 5, x: 1, y: 0, z: -1, yaw: 0}\n");
+  const std::string runs = "runs:\n  - {controllers: [nr], trajectories: [helix]}\n";
+  write_text(csi_suite, "name: \"a\\x9b31mb\"\ndefaults: {vehicle: quadrotor}\n" + runs);
+  write_text(nl_suite, "name: \"two\\nlines\"\ndefaults: {vehicle: quadrotor}\n" + runs);
+  write_text(label_suite, "name: labels\nnotes: [\"fine\", \"\\e]0;title\\a\"]\ndefaults: {vehicle: quadrotor}\n" + runs);
+  const std::string huge_suite = scratch_path("contract_huge_suite.yaml");
+  {
+    std::string t = "name: huge\ndefaults: {vehicle: quadrotor}\nruns:\n  - controllers: [nr]\n    speeds: [";
+    for (int i = 1; i <= 1000; ++i) t += (i > 1 ? "," : "") + std::to_string(i);
+    t += "]\n    trajectories: [";
+    for (int i = 0; i < 1001; ++i) t += std::string(i ? "," : "") + "helix";
+    write_text(huge_suite, t + "]\n");
+  }
+  const std::string big_cfg = scratch_path("contract_big_config.yaml");
+  write_text(big_cfg, "plugin: nr\nalpha: [" + std::string(2u << 20, '1') + "]\n");
+  const std::string platform_huge = scratch_path("contract_platform_huge.yaml");
+  write_text(platform_huge, "name: huge\ncompute:\n  - {model: lognormal, mean_ms: 1, std_ms: 1e300}\n");
+  const std::string linked = scratch_path("contract_linked_dir");
+  fs::remove(linked);
+  fs::create_directory_symlink(fs::path(scratch_path("")).parent_path(), linked);
   const std::string foreign = scratch_path("contract_foreign");
   fs::create_directories(foreign);
   write_text(foreign + "/main.c", "int main(void) { return 0; }\n");
@@ -163,13 +187,48 @@ TEST(Contract, EveryBadInputExitsWithItsCodeAndOneCleanErrorLine) {
       {"simulate --vehicle-set bogus=1 --log {out}", 2, "--vehicle-set: key 'bogus'"},
       // hostile bytes are escaped
       {"simulate -t \"$(printf 'bad\\033]0;title\\007.csv')\"", 2, "bad\\x1B]0;title\\x07.csv"},
+      // #21.2: names read from files are one line of plain text (they are printed in tables)
+      {"simulate --vehicle quadrotor -t {esc_name} --log {out}", 2, "{esc_name}:1: name must be one line of plain text"},
+      {"simulate --suite {csi_suite} --out {out}", 2, "{csi_suite}:1: key 'name': control character \\u009B"},
+      {"simulate --suite {nl_suite} --out {out}", 2, "{nl_suite}:1: key 'name': control character \\x0A"},
+      {"simulate --suite {label_suite} --out {out}", 2, "key 'notes': control character \\x1B"},
+      // #21.3: one file, one output, by identity, not spelling
+      {"simulate --vehicle quadrotor --duration 1 --log {out} --plot {out_dotted}", 2, "name the same file"},
+      {"simulate --vehicle quadrotor --duration 1 --log {out} --plot {out_linked}", 2, "name the same file"},
+      {"tune alpha --points 2 --csv {out} --plot {out_dotted}", 2, "--csv and --plot name the same file"},
+      {"replay {log} --plot {out} --commands-csv {out_linked} --controller nr", 2, "name the same file"},
+      // #21.5: bounded work, counted before the work; every reader bounded
+      {"tune map --points 10000 --t-points 10000 --csv {out}", 2, "100000000 runs (points x trajectories x seeds"},
+      {"tune alpha --optimize --max-evals 100000 --seeds 1000 -t circle_horz -t helix --write {out}", 2,
+       "up to 200000000 runs (--max-evals x trajectories x --seeds"},
+      {"simulate --suite {huge_suite} --out {out}", 2, "the suite would fly more than 100000 runs"},
+      {"simulate --config {big_cfg} --log {out}", 2, "holds more than 1 MiB"},
+      {"simulate --config /dev/zero --log {out}", 2, "/dev/zero': it holds more than 1 MiB"},
+      {"simulate --platform /dev/zero --log {out}", 2, "/dev/zero': it holds more than 1 MiB"},
+      // #21.6: no number from nothing
+      {"simulate --duration 10ms --log {out}", 2, "is shorter than one control period of 'nr' (0.025 s)"},
+      {"simulate --set rate_hz=0.001 --log {out}", 2, "shorter than one control period of 'nr' (1000 s)"},
+      {"simulate --platform {platform_huge} --log {out}", 2, "key 'std_ms': must be a compute time from 0 to 1 h"},
+      // #21.8: an empty value names nothing, whichever option it is given to
+      {"simulate --log \"\"", 2, "--log: an empty value names nothing"},
+      {"simulate --plot \"\"", 2, "--plot: an empty value names nothing"},
+      {"simulate --config \"\" --log {out}", 2, "--config: an empty value names nothing"},
+      {"tune alpha --csv \"\"", 2, "--csv: an empty value names nothing"},
+      {"codegen --prefix \"\" --out {out}", 2, "--prefix: an empty value names nothing"},
+      {"replay \"\"", 2, "log: an empty value names nothing"},
   };
   for (const auto& c : cases) {
     const std::string out = scratch_path("contract_out.csv");
     fs::remove(out);
     const std::string before = slurp(in), log_before = slurp(log);
-    const Placeholders values{{"{out}", out}, {"{in}", in}, {"{log}", log}, {"{empty}", empty},
-                              {"{dir}", dir}, {"{cfg}", cfg}, {"{foreign}", foreign}};
+    const std::string out_dotted = fs::path(out).parent_path().string() + "/./" + fs::path(out).filename().string();
+    const std::string out_linked = linked + "/" + fs::path(out).filename().string();
+    const Placeholders values{{"{out_dotted}", out_dotted}, {"{out_linked}", out_linked}, {"{out}", out},
+                              {"{in}", in}, {"{log}", log}, {"{empty}", empty}, {"{dir}", dir}, {"{cfg}", cfg},
+                              {"{foreign}", foreign}, {"{esc_name}", esc_name}, {"{csi_suite}", csi_suite},
+                              {"{nl_suite}", nl_suite}, {"{label_suite}", label_suite},
+                              {"{huge_suite}", huge_suite}, {"{big_cfg}", big_cfg},
+                              {"{platform_huge}", platform_huge}};
     const std::string args = expand(c.args, values);
     const auto r = nrtrack(args);
     EXPECT_EQ(r.code, c.code) << args << "\n" << r.err;
@@ -214,6 +273,33 @@ TEST(Contract, FiguresFromNothingAreNullNotZero) {
   EXPECT_NE(s.out.find("\"clipped_reason\":\"no row in the tracked window"), std::string::npos) << s.out;
   const auto table = nrtrack("simulate --vehicle quadrotor --duration 2");
   EXPECT_NE(table.out.find("n/a (no row in the tracked window"), std::string::npos) << table.out;
+}
+
+TEST(Contract, NoTerminalControlReachesStdoutWhicheverPrintForgets) {
+  // #21.2: the run is named after its file; the table escapes ESC and the one-byte CSI U+009B,
+  // and JSON keeps a valid escape for each.
+  const std::string traj = scratch_path("contract_\x1b[31m_\xc2\x9b" "2J.csv");
+  write_text(traj, "t,x,y,z,yaw\n0,0,0,-1,0\n5,1,0,-1,0\n");
+  const auto table = nrtrack("simulate --vehicle quadrotor -t '" + traj + "'");
+  ASSERT_EQ(table.code, 0) << table.err;
+  EXPECT_EQ(table.out.find('\x1b'), std::string::npos);
+  EXPECT_EQ(table.out.find("\xc2\x9b"), std::string::npos);
+  EXPECT_NE(table.out.find("contract_\\x1B[31m_\\u009B2J"), std::string::npos) << table.out;
+  const auto json = nrtrack("simulate --vehicle quadrotor -t '" + traj + "' --json");
+  ASSERT_EQ(json.code, 0) << json.err;
+  EXPECT_FALSE(has_control_bytes(json.out.substr(0, json.out.size() - 1)));
+  EXPECT_EQ(json.out.find("\xc2\x9b"), std::string::npos);
+  EXPECT_NE(json.out.find("\"trajectory\":\"contract_\\u001b[31m_\\u009B2J\""), std::string::npos) << json.out;
+}
+
+TEST(Contract, AStdoutThatCannotBeWrittenIsAnOutputFailure) {
+  const std::string err = scratch_path("contract_full.err");
+  const std::string cmd = std::string(NRTRACK_BINARY_DIR) + "/bin/nrtrack simulate --vehicle quadrotor "
+                          "--duration 1 --json >/dev/full 2>" + err;
+  const int status = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 3);
+  EXPECT_NE(slurp(err).find("error: cannot write to standard output"), std::string::npos) << slurp(err);
 }
 
 TEST(Contract, JsonIsValidUtf8WhateverTheNames) {

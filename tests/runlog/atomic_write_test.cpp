@@ -1,12 +1,17 @@
-// atomic_write_test.cpp — a failed write_csv leaves nothing behind and an older log untouched.
+// atomic_write_test.cpp — a failed or interrupted write leaves nothing behind and an older log untouched.
 #include "sample_log.hpp"
+
+#include <nrtrack/runlog/atomic_file.hpp>
 
 #include <gtest/gtest.h>
 
 #include <csignal>
 #include <fstream>
 #include <sstream>
+
 #include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 namespace nrtrack::runlog {
 namespace {
@@ -91,6 +96,27 @@ TEST(AtomicWrite, SuccessReplacesTheOldLog) {
   write_csv(sample_log(7), path);
   EXPECT_EQ(read_csv(path).rows(), 7u);
   EXPECT_EQ(entries(dir.path), 1u);
+}
+
+TEST(AtomicWrite, AnInterruptedWriteLeavesNoTemporary) {
+  // #21.3: SIGINT, SIGTERM or SIGHUP while a file is half written: the process dies of that
+  // signal as before, and the temporary is gone with it.
+  for (int sig : {SIGINT, SIGTERM, SIGHUP}) {
+    TempDir dir;
+    const std::string path = dir.file("run.csv");
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+      AtomicFile file(path);
+      file.write("t,x\n0,1\n");
+      ::raise(sig);
+      ::_exit(0);  // not reached: the signal ends the process
+    }
+    int status = 0;
+    ASSERT_EQ(::waitpid(child, &status, 0), child);
+    EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == sig) << "signal " << sig;
+    EXPECT_EQ(entries(dir.path), 0u) << "signal " << sig << ": a temporary was left";
+  }
 }
 
 }  // namespace
