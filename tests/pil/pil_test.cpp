@@ -224,4 +224,14 @@ TEST(ProcessorInTheLoop, CortexM4UnderQemuTracksLikeTheNrPlugin) {
                 rmse(m4), rmse(cpp), counts["median"].get<double>(), counts["max"].get<double>());
 }
 
+TEST(ProcessorInTheLoop, AProcessWhosePeriodOutlastsTheRunIsRefused) {
+  // #21.6: a hello with PERIOD_S 1e9 left a run without one command: every RMSE was 0.
+  const std::string path = fresh_folder("pil_long_period") + "/slow_pil.sh";
+  write_text(path, "#!/bin/sh\necho 'NRTRACK-PIL 1 slow 9 4 4 1e9 0 0 cycles'\nwhile read -r c rest; do echo 'R 0'; done\n");
+  run("chmod +x " + path);
+  const auto r = nrtrack("simulate " + kQuadFlight + " --pil " + path);
+  EXPECT_EQ(r.code, 2) << r.text;
+  expect_one_error_line(r, "is shorter than one control period");
+}
+
 }  // namespace
