@@ -135,16 +135,18 @@ class StdioBuf : public std::streambuf {
 }  // namespace
 
 void guard_stdout() {
-  static Guard guard;
-  static StdioBuf buf;
+  // Never destroyed: stdio flushes stdout, and the standard library std::cout, after every
+  // static destructor has run.
+  static Guard* const guard = new Guard;
+  static StdioBuf* const buf = new StdioBuf;
   cookie_io_functions_t io{};
   io.write = guarded_write;
   io.close = guarded_close;
-  FILE* f = ::fopencookie(&guard, "w", io);
+  FILE* f = ::fopencookie(guard, "w", io);
   if (!f) return;  // out of memory at start: stdout stays as it was
   std::setvbuf(f, nullptr, ::isatty(STDOUT_FILENO) ? _IOLBF : _IOFBF, BUFSIZ);
   stdout = f;
-  std::cout.rdbuf(&buf);
+  std::cout.rdbuf(buf);
 }
 
 bool flush_stdout() { return std::fflush(stdout) == 0 && !std::ferror(stdout); }

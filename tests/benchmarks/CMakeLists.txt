@@ -51,3 +51,14 @@ if(NRTRACK_BUILD_BENCHMARKS)
     target_compile_options(nmpc_bench PRIVATE -Wno-maybe-uninitialized)
   endif()
 endif()
+
+# Every benchmark binary runs once, briefly, with the tests (label `benchmarks`): a benchmark that
+# no longer builds or crashes fails CI instead of waiting for the next person who measures. The
+# figures themselves are not checked (timing is never pass/fail); the closed-loop flights of
+# nmpc_bench run once each (about 20 s in all).
+if(NRTRACK_BUILD_BENCHMARKS AND NRTRACK_BUILD_TESTS)
+  foreach(bench IN ITEMS nr_bench fbl_bench nmpc_bench)
+    add_test(NAME benchmark_runs.${bench} COMMAND ${bench} --benchmark_min_time=0.01)
+    set_tests_properties(benchmark_runs.${bench} PROPERTIES LABELS benchmarks TIMEOUT 300)
+  endforeach()
+endif()

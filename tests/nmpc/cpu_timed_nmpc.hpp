@@ -11,6 +11,7 @@
 #include <nrtrack/sdk/controller.hpp>
 
 #include <ctime>
+#include <memory>
 #include <vector>
 
 namespace nrtrack::test {
@@ -55,6 +56,9 @@ inline const plugins::LoadedPlugin& cpu_timed_nmpc_plugin() {
     plugins::LoadedPlugin p;
     p.desc = &desc;
     p.path = "(in-process)";
+    // The loader hands instances a host-layout copy of the vtable; built in this binary, the
+    // adapter's own table is that layout already (not owned: it is static).
+    p.controller_vt = std::shared_ptr<const nrtrack_controller_vtable>(Adapter::vtable(), [](const auto*) {});
     return p;
   }();
   return loaded;
