@@ -235,6 +235,7 @@ std::unique_ptr<trajectory::Trajectory> make_trajectory(const std::string& spec,
     if (options.speed != 1.0) throw Failure("--speed does not apply to " + what + " (flown as written)");
     if (options.cushion_s)
       throw Failure("--cushion does not apply to " + what + " (flown as written)");
+    if (options.start) throw Failure("--start does not apply to " + what + " (flown as written)");
   };
   try {
     if (vehicle.plugin && spec.find_first_of("./") == std::string::npos) {

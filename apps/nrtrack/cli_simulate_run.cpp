@@ -56,6 +56,7 @@ const std::vector<OptionField>& option_fields() {
       {"vehicle-set", nullptr, nullptr, nullptr, &O::vehicle_sets},
       {"plant", &O::plant},              {"plant-set", nullptr, nullptr, nullptr, &O::plant_sets},
       {"trajectory", &O::trajectory},    {"speed", nullptr, &O::speed},
+      {"start", &O::start},
       timed(optional_field("cushion", &O::cushion), TimeUnit::kSeconds),
       timed(optional_field("duration", &O::duration), TimeUnit::kSeconds),
       timed({"plant-step", nullptr, &O::plant_step_ms}, TimeUnit::kMilliseconds),
@@ -335,6 +336,11 @@ std::map<std::string, CLI::Option*> add_run_options(CLI::App* cmd, SimulateOptio
       ->capture_default_str();
   add("speed", r.speed, "Trajectory speed factor (2 = the papers' 2x variants)")
       ->capture_default_str();
+  add("start", r.start,
+      "Start pose of the blimp's built-in trajectories, m, m, m, rad: lemniscates are centred on "
+      "it, circles and helices start at its angle about (0, 0), as in the paper's code; the vehicle "
+      "starts there at rest unless --x0 (default: 0.8,0,-1.3,0; any finite pose)")
+      ->type_name("X,Y,Z,YAW");
   add("cushion", r.cushion, "Hover before and after the quadrotor trajectories (default: the "
       "set's, 8 s)");
   add("duration", r.duration, "Simulated time (default: the trajectory's length)");
@@ -435,9 +441,21 @@ RunOutput simulate_run(const SimulateOptions& o, const plugins::Registry& regist
   // --speed and --cushion for trajectories flown as written).
   if (const char* set = model.vehicle.info().trajectory_set; o.cushion && set && std::string(set) == "blimp")
     throw Failure("--cushion applies to the quadrotor trajectories; the blimp's hold is part of each path");
+  if (!o.start.empty()) {
+    const auto p = parse_numbers(o.start, trajectory::kOutputs, "--start");
+    topt.start = trajectory::Vec4{p[0], p[1], p[2], p[3]};
+  }
   auto traj = make_trajectory(o.trajectory, model, topt);
 
   auto sopt = sim_options(o, plant.nx(), plant.nu());
+  if (topt.start && sopt.x0.empty()) {
+    // The vehicle starts where the trajectory was anchored, at rest (its paths may not pass there:
+    // the circles impose their radius at once, as the paper's do).
+    std::vector<double> x(plant.nx()), u(plant.nu());
+    plant.equilibrium(topt.start->data(), x.data(), u.data());
+    sopt.x0 = x;
+    if (sopt.u0.empty()) sopt.u0 = u;
+  }
   check_work(sopt, traj->duration(), controller.period(), plant.nx(), plant.nu());
   // A run without one whole control period has no command acting on the vehicle: its figures
   // would be zeros from nothing.

@@ -40,6 +40,7 @@ struct SimulateOptions {
   double plant_step_ms = 1.0;
   uint64_t seed = 1;
   std::string noise, wind, x0, u0;
+  std::string start;  // "x,y,z,yaw": the pose a built-in blimp trajectory starts from
   double gust = 0.0, gust_tau = 2.0;
   double input_delay_ms = 0.0;
   std::string latency;

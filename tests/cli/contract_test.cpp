@@ -209,6 +209,11 @@ TEST(Contract, EveryBadInputExitsWithItsCodeAndOneCleanErrorLine) {
       {"simulate --duration 10ms --log {out}", 2, "is shorter than one control period of 'nr' (0.025 s)"},
       {"simulate --set rate_hz=0.001 --log {out}", 2, "shorter than one control period of 'nr' (1000 s)"},
       {"simulate --platform {platform_huge} --log {out}", 2, "key 'std_ms': must be a compute time from 0 to 1 h"},
+      // #18.4: --start anchors the blimp's built-in paths; nothing else takes it
+      {"simulate --vehicle quadrotor --start 0,0,-1,0 --log {out}", 2, "the quadrotor trajectories are fixed in space"},
+      {"simulate --vehicle quadrotor -t {in} --start 0,0,-1,0 --log {out}", 2, "--start does not apply to a trajectory file"},
+      {"simulate --start 1,2,3 --log {out}", 2, "--start: expected 4 comma-separated values, got 3"},
+      {"simulate --start 1,2,3,nan --log {out}", 2, "--start: 'nan' is not a number"},
       // #21.8: an empty value names nothing, whichever option it is given to
       {"simulate --log \"\"", 2, "--log: an empty value names nothing"},
       {"simulate --plot \"\"", 2, "--plot: an empty value names nothing"},

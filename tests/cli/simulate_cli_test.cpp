@@ -6,6 +6,8 @@
 #include <cmath>
 #include <filesystem>
 #include <regex>
+#include <sstream>
+#include <vector>
 
 namespace {
 
@@ -133,6 +135,58 @@ TEST(Simulate, ControllerMustSupportTheVehicle) {
   const auto r = nrtrack("simulate --vehicle quadrotor --controller fbl");
   EXPECT_EQ(r.code, 2);
   EXPECT_CONTAINS(r.err, "controller 'fbl' does not support vehicle 'quadrotor'");
+}
+
+// The first data row of a log: t, the states, the inputs, the reference, ... as numbers.
+std::vector<double> first_row(const std::string& log) {
+  std::istringstream in(slurp(log));
+  std::string line;
+  while (std::getline(in, line) && (line.empty() || line[0] == '#' || line[0] == 't')) {}
+  std::vector<double> cells;
+  std::istringstream cs(line);
+  for (std::string c; std::getline(cs, c, ',');) cells.push_back(std::stod(c));
+  return cells;
+}
+
+TEST(Simulate, StartMovesTheBlimpTrajectoriesAsThePapersCodeDoes) {
+  // #18.4: the blimp starts at --start at rest; lemniscates are centred on it (Lemniscate A at
+  // z = -1.1), circles and helices start at its angle about (0, 0). Row: t, 12 states (v, w,
+  // x, y, z, phi, theta, psi), 4 inputs, then x_ref, y_ref, z_ref, yaw_ref.
+  const std::string log = scratch_path("simulate_start.csv");
+  struct Case {
+    const char* trajectory;
+    double x_ref, y_ref, z_ref;
+  };
+  const double r = 0.8 / std::sqrt(2.0);  // Circle A's radius at 45 degrees
+  for (const Case& c : {Case{"fig8_horz", 1.0, 0.5, -1.1}, Case{"fig8_vert_tall", 1.0, 0.5, -1.2},
+                        Case{"circle_horz", r, r, -1.3}, Case{"helix", 0.5 / std::sqrt(2.0), 0.5 / std::sqrt(2.0), -1.2}}) {
+    const std::string start = std::string(c.trajectory) == "circle_horz" || std::string(c.trajectory) == "helix"
+                                  ? "0.7,0.7,-1.2,0.3" : "1,0.5,-1.2,0.3";
+    ASSERT_EQ(nrtrack(std::string("simulate -t ") + c.trajectory + " --start " + start +
+                      " --duration 0.1 --latency 0 --log " + log).code, 0) << c.trajectory;
+    const auto row = first_row(log);
+    ASSERT_GE(row.size(), 21u);
+    const double sx = std::string(start)[0] == '1' ? 1.0 : 0.7, sy = sx == 1.0 ? 0.5 : 0.7;
+    EXPECT_DOUBLE_EQ(row[7], sx) << c.trajectory;  // x
+    EXPECT_DOUBLE_EQ(row[8], sy) << c.trajectory;  // y
+    EXPECT_DOUBLE_EQ(row[9], -1.2) << c.trajectory;
+    EXPECT_DOUBLE_EQ(row[12], 0.3) << c.trajectory;  // psi: the paper's yaw references start at 0 anyway
+    EXPECT_NEAR(row[17], c.x_ref, 1e-12) << c.trajectory;
+    EXPECT_NEAR(row[18], c.y_ref, 1e-12) << c.trajectory;
+    EXPECT_NEAR(row[19], c.z_ref, 1e-12) << c.trajectory;
+    EXPECT_NEAR(row[20], 0.0, 1e-12) << c.trajectory;
+  }
+  // Recorded, so a rerun starts there too; and a suite file takes it as `start:`.
+  EXPECT_NE(slurp(log).find("# option.start: [\"0.7,0.7,-1.2,0.3\"]"), std::string::npos);
+  const std::string suite = scratch_path("simulate_start_suite.yaml");
+  write_text(suite, "name: start\ndefaults: {start: [1, 0.5, -1.2, 0.3], duration: 1}\n"
+                    "runs:\n  - {controllers: [nr], trajectories: [fig8_horz]}\n");
+  const auto a = nrtrack("simulate --suite " + suite + " --json");
+  const auto b = nrtrack("simulate -t fig8_horz --start 1,0.5,-1.2,0.3 --duration 1 --json");
+  ASSERT_EQ(a.code, 0) << a.err;
+  ASSERT_EQ(b.code, 0) << b.err;
+  EXPECT_NEAR(json_number(a.out, "rmse_position_m"), json_number(b.out, "rmse_position_m"), 1e-12);
+  EXPECT_GT(json_number(b.out, "rmse_position_m"), 0.05);  // z starts 0.1 m off Lemniscate A's -1.1
 }
 
 }  // namespace

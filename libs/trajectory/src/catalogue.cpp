@@ -10,9 +10,12 @@ namespace {
 struct Set {
   const char* name;
   std::span<const Entry> (*entries)();
+  bool from_start_pose;  // the paths are built from the pose the vehicle starts at (Options::start)
 };
 
-constexpr Set kSets[] = {{"blimp", blimp_entries}, {"quadrotor", quadrotor_entries}};
+// The blimp's paths start wherever the blimp is, as in the authors' code; the quadrotor's are
+// fixed in space.
+constexpr Set kSets[] = {{"blimp", blimp_entries, true}, {"quadrotor", quadrotor_entries, false}};
 
 const Set& find_set(const std::string& set) {
   for (const Set& s : kSets)
@@ -22,11 +25,14 @@ const Set& find_set(const std::string& set) {
   throw TrajectoryError("unknown trajectory set '" + set + "'; known: " + known);
 }
 
-void check(const Options& o, const std::string& what) {
+void check(const Set& set, const Options& o, const std::string& what) {
   if (!std::isfinite(o.speed) || o.speed <= 0.0)
     throw TrajectoryError(what + ": speed must be a positive number, got " + std::to_string(o.speed));
   if (o.cushion_s && (!std::isfinite(*o.cushion_s) || *o.cushion_s < 0.0))
     throw TrajectoryError(what + ": cushion must be >= 0 s, got " + std::to_string(*o.cushion_s));
+  if (o.start && !set.from_start_pose)
+    throw TrajectoryError(what + ": the " + set.name + " trajectories are fixed in space; a start pose cannot "
+                          "move them (start the vehicle elsewhere with its initial state)");
   if (o.start)
     for (double v : *o.start)
       if (!std::isfinite(v)) throw TrajectoryError(what + ": start pose must be finite");
@@ -48,7 +54,7 @@ std::unique_ptr<Trajectory> make(const std::string& set, const std::string& name
   const Set& s = find_set(set);
   for (const Entry& e : s.entries()) {
     if (name != e.name) continue;
-    check(options, set + " " + name);
+    check(s, options, set + " " + name);
     return e.build(options);
   }
   std::string known;

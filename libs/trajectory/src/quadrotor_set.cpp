@@ -15,7 +15,7 @@
 //  * fig8_horz at z −0.8 (code, NR 2x and MPC logs; the NR 1x log had −0.7); triangle at −0.7 (NR).
 //  * The triangle has no proximity gate: the original held the first corner until the vehicle
 //    came within 0.1 m, which makes r depend on the state. Here r is a function of t only.
-// Options::start is ignored: the quadrotor paths are fixed in space.
+// Options::start is refused (catalogue.cpp): the quadrotor paths are fixed in space.
 #include "catalogue.hpp"
 #include "harmonic_path.hpp"
 #include "polyline_path.hpp"

@@ -41,7 +41,7 @@ class Trajectory {
 struct Options {
   double speed = 1.0;                // 2.0 = the papers' "2x" variants; scales every period
   std::optional<Vec4> start;         // blimp start pose; default (0.8, 0, -1.3, 0); the
-                                     // quadrotor paths are fixed in space and ignore it
+                                     // quadrotor paths are fixed in space and refuse one
   std::optional<double> cushion_s;   // quadrotor hover before and after; default 8 s; blimp: unused
 };
 
