@@ -5,6 +5,8 @@
 #include "resolve.hpp"
 #include "yaml_file.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 namespace nrtrack::cli {
@@ -72,14 +74,42 @@ ComputeEntry read_entry(const YamlFile& f, const YAML::Node& node,
 
 }  // namespace
 
-const ComputeEntry* Platform::find(const std::string& controller, const std::string& vehicle,
-                                   const std::string& trajectory) const {
+std::optional<ComputeEntry> Platform::find(const std::string& controller, const std::string& vehicle,
+                                           const std::string& trajectory) const {
+  auto covers = [&](const ComputeEntry& e, bool any_trajectory) {
+    return (e.controller.empty() || e.controller == controller) && (e.vehicle.empty() || e.vehicle == vehicle) &&
+           (any_trajectory || e.trajectory.empty() || e.trajectory == trajectory);
+  };
   for (const auto& e : entries)
-    if ((e.controller.empty() || e.controller == controller) &&
-        (e.vehicle.empty() || e.vehicle == vehicle) &&
-        (e.trajectory.empty() || e.trajectory == trajectory))
-      return &e;
-  return nullptr;
+    if (covers(e, false)) return e;
+  std::vector<const ComputeEntry*> own;
+  for (const auto& e : entries)
+    if (covers(e, true)) own.push_back(&e);
+  if (own.empty()) return std::nullopt;
+  const sim::Latency& first = own[0]->latency;
+  double sum = 0, sum_sq = 0;
+  for (const ComputeEntry* e : own) {
+    const sim::Latency& l = e->latency;
+    if (l.mode != first.mode || l.architecture != first.architecture ||
+        l.delay_compensation != first.delay_compensation || e->power_w != own[0]->power_w ||
+        (l.mode != sim::Latency::Mode::kLognormal && l.mode != sim::Latency::Mode::kFixed) ||
+        (l.mode == sim::Latency::Mode::kFixed && l.fixed_s != first.fixed_s))
+      throw Failure(path + ": no compute entry for trajectory '" + trajectory + "', and the entries of controller '" +
+                    controller + "' on '" + vehicle + "' differ (" + own[0]->where + ", " + e->where +
+                    "), so they cannot stand in for it: add an entry for it");
+    sum += l.mean_s;
+    sum_sq += l.std_s * l.std_s + l.mean_s * l.mean_s;
+  }
+  ComputeEntry pooled = *own[0];
+  pooled.trajectory = trajectory;
+  pooled.where = path + ": the " + std::to_string(own.size()) + " entries of '" + controller + "' on '" +
+                 vehicle + "', pooled";
+  if (first.mode == sim::Latency::Mode::kLognormal) {
+    const double n = static_cast<double>(own.size()), mean = sum / n;
+    pooled.latency.mean_s = mean;
+    pooled.latency.std_s = std::sqrt(std::max(0.0, sum_sq / n - mean * mean));  // the mixture's spread
+  }
+  return pooled;
 }
 
 Platform load_platform(const std::string& spec) {

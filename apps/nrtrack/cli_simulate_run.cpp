@@ -467,7 +467,7 @@ RunOutput simulate_run(const SimulateOptions& o, const plugins::Registry& regist
                   controller.name().c_str(), controller.period());
     throw Failure(buf);
   }
-  const ComputeEntry* entry = nullptr;
+  std::optional<ComputeEntry> entry;
   if (platform) {
     if (!o.latency.empty() || o.mcu_hz)
       throw Failure(std::string(o.mcu_hz ? "--mcu-hz" : "--latency") +
@@ -567,6 +567,13 @@ RunOutput simulate_run(const SimulateOptions& o, const plugins::Registry& regist
       .field("duration_s", res.t_end)
       .field("diverged", res.diverged);
   if (res.diverged) j.field("message", res.message);
+  // What flew, by file: "plant" above is the plugin, here the config (blimp_flown.yaml, ...).
+  const auto config_of = [](const std::string& path) { return path.empty() ? std::string("defaults") : path; };
+  j.key("configs").begin_object()
+      .field("vehicle", config_of(model.config_path))
+      .field("plant", config_of(plant_setup ? plant_setup->config_path : model.config_path))
+      .field("controller", pil ? config_path : config_of(config_path))
+      .end_object();
   j.key("metrics").begin_object();
   write_tracking_fields(j, out.tracking);
   j.end_object();
@@ -574,6 +581,7 @@ RunOutput simulate_run(const SimulateOptions& o, const plugins::Registry& regist
   write_compute_fields(j, out.compute);
   j.field("source", sopt.latency.mode == sim::Latency::Mode::kNone ? "measured" : "emulated")
       .field("model", compute_model);
+  if (entry) j.field("platform_entry", entry->where);
   if (counts) {
     j.key("pil").begin_object()
         .field("command", o.pil)
@@ -589,7 +597,7 @@ RunOutput simulate_run(const SimulateOptions& o, const plugins::Registry& regist
   j.end_object();
   if (platform) j.field("platform", platform->name);
   else j.key("platform").null();
-  write_energy(j, log, entry);
+  write_energy(j, log, entry ? &*entry : nullptr);
   j.key("events").begin_object();
   for (const auto& e : res.counters) j.field(e.name, e.value);
   j.end_object().end_object();

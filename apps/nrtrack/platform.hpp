@@ -25,9 +25,13 @@ struct Platform {
   std::string path;
   std::vector<ComputeEntry> entries;
 
-  // The entry for a run, or null when the platform says nothing about it.
-  const ComputeEntry* find(const std::string& controller, const std::string& vehicle,
-                           const std::string& trajectory) const;
+  // The entry for a run: the first that matches it. For a trajectory the platform does not list
+  // (a file, a shipped one), the controller's entries on that vehicle pooled into one: the
+  // mixture's mean and std as a lognormal (or their one fixed time), when they agree on model,
+  // architecture and power. Nothing when the platform says nothing about the run; throws
+  // Failure when its entries for the controller cannot be pooled.
+  std::optional<ComputeEntry> find(const std::string& controller, const std::string& vehicle,
+                                   const std::string& trajectory) const;
 };
 
 // `spec` is an installed platform name (configs/platforms/NAME.yaml) or a YAML file. Throws

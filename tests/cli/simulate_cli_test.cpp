@@ -189,4 +189,27 @@ TEST(Simulate, StartMovesTheBlimpTrajectoriesAsThePapersCodeDoes) {
   EXPECT_GT(json_number(b.out, "rmse_position_m"), 0.05);  // z starts 0.1 m off Lemniscate A's -1.1
 }
 
+TEST(Simulate, APlatformPoolsTheControllersEntriesForATrajectoryItDoesNotList) {
+  // #18.6: a trajectory file flies on a paper platform: NR's eight Table II entries pooled into
+  // one lognormal, the mixture's mean 0.8825 ms and std sqrt(mean(std^2 + mean^2) - mean^2).
+  const std::string traj = scratch_path("simulate_platform_traj.csv");
+  write_text(traj, "t,x,y,z,yaw\n0,0.8,0,-1.3,0\n10,0.5,0,-1.3,0\n");
+  const auto r = nrtrack("simulate -t " + traj + " --platform paper-blimp-laptop --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_CONTAINS(r.out, "\"model\":\"lognormal 0.8825 +- 0.1026 ms, blocking\"");
+  EXPECT_CONTAINS(r.out, "paper-blimp-laptop.yaml: the 8 entries of 'nr' on 'blimp', pooled");
+  // Entries that disagree cannot stand in for a trajectory they do not name.
+  const std::string platform = scratch_path("simulate_platform_mixed.yaml");
+  write_text(platform, "name: mixed\ncompute:\n  - {controller: nr, trajectory: circle_horz, model: fixed, fixed_ms: 1}\n"
+                       "  - {controller: nr, trajectory: helix, model: lognormal, mean_ms: 1, std_ms: 0.1}\n");
+  const auto bad = nrtrack("simulate -t " + traj + " --platform " + platform);
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_CONTAINS(bad.err, "no compute entry for trajectory 'simulate_platform_traj', and the entries of controller 'nr'");
+  // And the JSON names the configs that flew, not only the plugins.
+  const auto p = nrtrack("simulate --plant blimp_flown --duration 1 --json");
+  ASSERT_EQ(p.code, 0) << p.err;
+  EXPECT_CONTAINS(p.out, "\"plant\":\"blimp\"");
+  EXPECT_CONTAINS(p.out, "vehicles/blimp_flown.yaml\"");
+}
+
 }  // namespace
