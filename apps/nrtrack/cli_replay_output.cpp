@@ -3,6 +3,9 @@
 #include "replay.hpp"
 
 #include <cmath>
+#include <limits>
+#include <optional>
+#include <tuple>
 #include <cstdio>
 #include <filesystem>
 
@@ -114,6 +117,64 @@ void print_counterfactual(const Extras& x) {
   if (c.failures) std::printf("    %zu steps failed; first: %s\n", c.failures, c.first_failure.c_str());
 }
 
+std::optional<double> ratio(double twin, double flight) {
+  if (!std::isfinite(twin) || !std::isfinite(flight) || !(flight > 0)) return std::nullopt;
+  return twin / flight;
+}
+
+// The figures flight and twin share: key, flight, twin (NaN where one has none).
+std::vector<std::tuple<const char*, double, double>> twin_figures(const flightlog::Report& r, const Twin& tw) {
+  constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+  const auto& f = r.tracking;
+  const auto& t = tw.run.tracking;
+  std::vector<std::tuple<const char*, double, double>> out = {
+      {"rmse_position_m", r.has_tracking ? f.rmse_position_m : nan, t.rmse_position_m},
+      {"rmse_yaw_rad", r.has_tracking ? f.rmse_yaw_rad : nan, t.rmse_yaw_rad},
+      {"rmse_combined", r.has_tracking ? f.rmse_combined : nan, t.rmse_combined}};
+  if (tw.paper_rule == "blimp")
+    out.emplace_back("rmse_blimp", r.paper.rmse_blimp.value_or(nan), tw.paper_rmse.value_or(nan));
+  return out;
+}
+
+void print_twin(const flightlog::Report& r, const Extras& x) {
+  if (!x.twin) return;
+  const Twin& tw = *x.twin;
+  const SimulateOptions& s = tw.options;
+  std::printf("\n  flight twin (docs/replay.md#flight-twin---twin): %s%s%s on plant %s\n", tw.controller.c_str(),
+              s.config.empty() ? "" : " with ", s.config.c_str(), s.plant.empty() ? s.vehicle.c_str() : s.plant.c_str());
+  const double held_pct = tw.rows ? 100.0 * static_cast<double>(tw.held_rows) / static_cast<double>(tw.rows) : 0.0;
+  std::printf("    from the log     start row %zu of %zu; %zu rows (%.1f %%) repeat the previous one (held samples)\n",
+              tw.start_row + 1, tw.rows, tw.held_rows, held_pct);
+  const auto short_list = [](const auto& values) {
+    std::string out;
+    char buf[32];
+    for (double v : values) {
+      std::snprintf(buf, sizeof buf, "%s%.3g", out.empty() ? "" : ", ", v);
+      out += buf;
+    }
+    return out;
+  };
+  std::printf("                     held against a mean force of %s N (world frame, from %zu rows): the twin's wind\n",
+              short_list(tw.force_n).c_str(), tw.force_rows);
+  std::printf("                     measurement noise per state %s\n", short_list(tw.noise).c_str());
+  std::printf("                     compute: %s\n", tw.compute_description.c_str());
+  std::printf("    stated           gust %g N (tau %g s), command delay %g ms\n", s.gust, s.gust_tau, s.input_delay_ms);
+  if (!tw.overridden.empty()) {
+    std::string keys;
+    for (const auto& k : tw.overridden) keys += (keys.empty() ? "" : ", ") + k;
+    std::printf("    --twin-set       %s\n", keys.c_str());
+  }
+  if (tw.run.diverged) std::printf("    the twin stopped early: %s\n", tw.run.message.c_str());
+  std::printf("    %-18s %10s %10s %12s\n", "", "flight", "twin", "twin/flight");
+  for (const auto& [name, flight, twin] : twin_figures(r, tw)) {
+    const auto q = ratio(twin, flight);
+    char qt[32] = "n/a";
+    if (q) std::snprintf(qt, sizeof qt, "%.3f", *q);
+    std::printf("    %-18s %10s %10s %12s\n", name, std::isfinite(flight) ? figure_text(flight).c_str() : "n/a",
+                std::isfinite(twin) ? figure_text(twin).c_str() : "n/a", qt);
+  }
+}
+
 }  // namespace
 
 void print_table(const flightlog::FlightLog& log, const flightlog::Report& r, const Extras& extras) {
@@ -132,6 +193,7 @@ void print_table(const flightlog::FlightLog& log, const flightlog::Report& r, co
   print_paper(r);
   print_model_fit(extras);
   print_counterfactual(extras);
+  print_twin(r, extras);
 }
 
 std::string report_json(const flightlog::FlightLog& log, const flightlog::Report& r, const Extras& extras) {
@@ -245,8 +307,47 @@ std::string report_json(const flightlog::FlightLog& log, const flightlog::Report
         .end_object();
     j.end_object();
   }
+  if (extras.twin) {
+    const Twin& tw = *extras.twin;
+    const SimulateOptions& s = tw.options;
+    j.key("twin").extend_object(tw.run.json);
+    j.key("paper").begin_object();
+    if (tw.paper_rule == "blimp") {
+      j.field("rule", "docs/replay.md#blimp-rmse-rule");
+      if (tw.paper_rmse) j.field("rmse_blimp", *tw.paper_rmse);
+      else j.key("rmse_blimp").null().field("reason", "no row with a finite state and reference");
+    } else {
+      j.key("rule").null().field("reason", r.paper.rule.empty() ? r.paper.why_not
+                                                                : "the twin is scored by the blimp rule only so far");
+    }
+    j.end_object();
+    j.key("estimated").begin_object()
+        .field("start_row", tw.start_row)
+        .field("held_rows", tw.held_rows)
+        .field("force_rows", tw.force_rows)
+        .field("wind", s.wind)
+        .field("noise", s.noise)
+        .field("x0", s.x0)
+        .field("u0", s.u0)
+        .field("compute", tw.compute_description)
+        .end_object();
+    j.key("stated").begin_object()
+        .field("gust", s.gust).field("gust_tau", s.gust_tau).field("input_delay_ms", s.input_delay_ms)
+        .field("plant", s.plant.empty() ? s.vehicle : s.plant).field("config", s.config)
+        .end_object();
+    j.key("overridden").begin_array();
+    for (const auto& k : tw.overridden) j.value(k);
+    j.end_array().end_object();
+    j.key("twin_ratio").begin_object();
+    for (const auto& [name, flight, twin] : twin_figures(r, tw)) {
+      if (const auto q = ratio(twin, flight)) j.field(name, *q);
+      else j.key(name).null();
+    }
+    j.end_object();
+  }
   j.end_object();
   return j.str();
 }
+
 
 }  // namespace nrtrack::cli::replay

@@ -20,6 +20,8 @@
 #include <fstream>
 #include <cstdio>
 #include <map>
+#include <memory>
+#include <random>
 
 namespace nrtrack::cli {
 
@@ -412,7 +414,7 @@ void copy_simulate_option(SimulateOptions& to, const SimulateOptions& from, cons
 
 RunOutput simulate_run(const SimulateOptions& o, const plugins::Registry& registry,
                        const Platform* platform, const std::function<void(double, double)>& progress,
-                       const RerunCheck* rerun) {
+                       const RerunCheck* rerun, const GivenInputs* given) {
   auto model = make_vehicle(registry, o.vehicle, o.vehicle_sets);
   std::optional<VehicleSetup> plant_setup;
   if (!o.plant.empty() || !o.plant_sets.empty())
@@ -445,7 +447,9 @@ RunOutput simulate_run(const SimulateOptions& o, const plugins::Registry& regist
     const auto p = parse_numbers(o.start, trajectory::kOutputs, "--start");
     topt.start = trajectory::Vec4{p[0], p[1], p[2], p[3]};
   }
-  auto traj = make_trajectory(o.trajectory, model, topt);
+  std::shared_ptr<const trajectory::Trajectory> traj;
+  if (given && given->reference) traj = given->reference;
+  else traj = make_trajectory(o.trajectory, model, topt);
 
   auto sopt = sim_options(o, plant.nx(), plant.nu());
   if (topt.start && sopt.x0.empty()) {
@@ -483,7 +487,19 @@ RunOutput simulate_run(const SimulateOptions& o, const plugins::Registry& regist
     const double t_end = sopt.duration_s > 0 ? sopt.duration_s : traj->duration();
     pil->reserve(static_cast<size_t>(t_end / controller.period()) + 2);
   }
-  std::string compute_model = describe(sopt.latency);
+  // Data as the compute model: each step's time drawn from the given samples, seeded.
+  std::shared_ptr<std::mt19937_64> draw;
+  if (given && !given->compute_samples_s.empty()) {
+    if (!o.latency.empty() || platform || o.mcu_hz)
+      throw Failure("the run's compute times come from its log; --latency, --platform and --mcu-hz do not apply");
+    draw = std::make_shared<std::mt19937_64>(o.seed ^ 0x5bd1e995u);
+    sopt.latency.mode = sim::Latency::Mode::kReported;
+    sopt.latency.architecture = given->architecture;
+    sopt.latency.step_cost_s = [draw, s = &given->compute_samples_s] {
+      return (*s)[std::uniform_int_distribution<size_t>(0, s->size() - 1)(*draw)];
+    };
+  }
+  std::string compute_model = draw ? given->compute_description : describe(sopt.latency);
   if (pil && o.mcu_hz) {
     sopt.latency.mode = sim::Latency::Mode::kReported;
     sopt.latency.step_cost_s = [p = &*pil, hz = *o.mcu_hz] { return static_cast<double>(p->last_count()) / hz; };

@@ -79,12 +79,16 @@ void check_options(const Options& o) {
     throw Failure("--lookahead must be a positive, finite time (got " + exact_number(*o.lookahead_s) + " s)");
   if (!o.model_fit && (o.lookahead_s || o.fit_stride != 1))
     throw Failure("--lookahead and --fit-stride go with --model-fit");
-  if (o.controller.empty()) {
+  if (o.controller.empty() && !o.twin) {
     if (!o.config.empty() || !o.sets.empty()) throw Failure("--config and --set go with --controller NAME");
     if (o.reset_each_row) throw Failure("--reset-each-row goes with --controller NAME");
     if (!o.commands_csv.empty()) throw Failure("--commands-csv needs --controller NAME");
   }
-  if (!o.model_fit && o.controller.empty() &&
+  if (!o.twin && !o.twin_sets.empty()) throw Failure("--twin-set goes with --twin");
+  if (o.twin && (o.reset_each_row || !o.commands_csv.empty()))
+    throw Failure("--reset-each-row and --commands-csv compare a controller on the logged states; "
+                  "--twin flies it (give one of them)");
+  if (!o.model_fit && o.controller.empty() && !o.twin &&
       (!o.vehicle.empty() || !o.vehicle_sets.empty() || !o.thrust_map.empty()))
     throw Failure("--vehicle, --vehicle-set and --thrust-map choose the model of --model-fit or "
                   "--controller; give one of those");
@@ -108,7 +112,11 @@ void run(const Options& o, const Globals& g) {
   Extras extras;
   std::unique_ptr<plugins::Registry> registry;
   std::optional<VehicleSetup> vehicle;
-  if (o.model_fit || !o.controller.empty()) {
+  if (o.twin) {
+    registry = open_registry(g);
+    extras.twin = fly_twin(log, report, o, *registry);
+  }
+  if (o.model_fit || (!o.controller.empty() && !o.twin)) {
     const std::string spec = o.vehicle.empty() ? default_vehicle(log) : o.vehicle;
     if (spec.empty())
       throw Failure(log.path + ": the log does not say which vehicle flew; give --vehicle NAME|FILE.yaml");
@@ -126,7 +134,7 @@ void run(const Options& o, const Globals& g) {
       extras.model_fit = fit_model(log, vehicle->vehicle, *io, lookahead, o.fit_stride);
     }
   }
-  if (!o.controller.empty()) {
+  if (!o.controller.empty() && !o.twin) {
     if (!io->usable) throw Failure(log.path + ": --controller cannot run on this log: " + io->why_not);
     if (!log.no_reference.empty()) throw Failure(log.path + ": --controller needs a reference: " + log.no_reference);
     auto setup = make_controller(*registry, o.controller, o.config, o.sets, *vehicle);
@@ -177,6 +185,12 @@ const Registration reg{"replay", 30, [](CLI::App& parent, Globals& g) {
                                                        "previous input");
   cmd->add_option("--commands-csv", o->commands_csv, "Write the logged and the controller's commands per row")
       ->type_name("FILE.csv");
+  cmd->add_flag("--twin", o->twin, "Fly the flight's twin: its reference, start, controller (--controller for "
+                                   "another) and compute times, in the conditions estimated from the log; "
+                                   "flight and twin side by side (docs/replay.md#flight-twin---twin)");
+  cmd->add_option("--twin-set", o->twin_sets, "Override what the twin estimated or states, with a simulate "
+                                              "option: wind=0,0,0.02, noise=0, gust=0, input-delay=0, plant=blimp")
+      ->type_name("KEY=VALUE");
   cmd->callback([o, &g] { run(*o, g); });
 }};
 

@@ -67,6 +67,14 @@ class JsonWriter {
     for (double d : v) value(d);
     return end_array();
   }
+  // Continues an object written elsewhere (a complete "{...}", e.g. a run's summary): its fields
+  // stay, more may follow, end_object() closes it.
+  JsonWriter& extend_object(const std::string& object) {
+    comma();
+    out_.append(object, 0, object.empty() ? 0 : object.size() - 1);
+    first_.push_back(object.size() <= 2);  // "{}" has no field yet
+    return *this;
+  }
   const std::string& str() const { return out_; }
 
  private:

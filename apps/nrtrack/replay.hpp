@@ -3,6 +3,7 @@
 // and controller plugins, the ULog topic listing, and the table / JSON output.
 #pragma once
 
+#include "simulate_run.hpp"
 #include "subcommand.hpp"
 
 #include <nrtrack/flightlog/analysis.hpp>
@@ -11,6 +12,7 @@
 #include <nrtrack/metrics/metrics.hpp>
 #include <nrtrack/plugin_loader/instances.hpp>
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -38,6 +40,9 @@ struct Options {
   std::vector<std::string> sets;
   bool reset_each_row = false;
   std::string commands_csv;
+  // --twin
+  bool twin = false;
+  std::vector<std::string> twin_sets;  // KEY=VALUE over what the twin estimated
 };
 
 // --- log <-> vehicle model (cli_replay_model_io.cpp)
@@ -107,12 +112,42 @@ Counterfactual run_counterfactual(const flightlog::FlightLog& log, plugins::Cont
 void write_commands_csv(const flightlog::FlightLog& log, const Counterfactual& cf,
                         const std::string& path);
 
+// --- flight twin (cli_replay_twin.cpp)
+
+// The conditions the twin does not estimate, stated (docs/replay.md#flight-twin---twin): the
+// command-to-vehicle delay that every blimp controller showed (docs/fidelity.md), and the gust
+// level of a flight too short to estimate it from.
+constexpr double kTwinGustN = 0.0025;
+constexpr double kTwinInputDelayMs = 50;
+
+struct Twin {
+  std::string controller;
+  SimulateOptions options;              // the run as flown, estimated pieces in place
+  std::vector<std::string> overridden;  // keys --twin-set changed
+  size_t rows = 0, start_row = 0, held_rows = 0, force_rows = 0;
+  std::array<double, 3> force_n{};  // the mean world-frame force the flight held against (the twin's wind)
+  std::vector<double> noise;         // per state, the states' units
+  double gust_n = 0;                 // the gust level estimated (N per axis, OU with tau 2 s)
+  std::string compute_description;
+  RunOutput run;
+  std::string paper_rule;             // the flight's rule, when the twin could be scored by it
+  std::optional<double> paper_rmse;  // the twin by that rule
+};
+
+// The log's metadata value, or "".
+std::string metadata_or_empty(const flightlog::FlightLog& log, const std::string& key);
+// Flies the twin of `log` (its reference, start, controller, compute and conditions); `o` gives
+// --vehicle, --controller, --config, --set and --twin-set. Throws Failure.
+Twin fly_twin(const flightlog::FlightLog& log, const flightlog::Report& report, const Options& o,
+              const plugins::Registry& registry);
+
 // --- output (cli_replay_output.cpp)
 
 struct Extras {
   std::optional<ModelFit> model_fit;
   std::string model_fit_unavailable;
   std::optional<Counterfactual> counterfactual;
+  std::optional<Twin> twin;
 };
 
 void print_table(const flightlog::FlightLog& log, const flightlog::Report& report, const Extras& extras);

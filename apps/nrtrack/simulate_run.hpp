@@ -10,10 +10,13 @@
 #include <nrtrack/metrics/metrics.hpp>
 #include <nrtrack/plugin_loader/registry.hpp>
 #include <nrtrack/runlog/run_log.hpp>
+#include <nrtrack/sim/simulator.hpp>
+#include <nrtrack/trajectory/trajectory.hpp>
 
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
@@ -92,13 +95,24 @@ struct RerunCheck {
 // The metadata keys of those fingerprints, in the order runs record them.
 const std::vector<std::string>& file_fingerprint_keys();
 
+// What a caller hands a run as data rather than by name: a flight twin's reference (the log's
+// own samples, in place of --trajectory) and compute times (the log's own timing column, drawn
+// per step with the run's seed, in place of --latency/--platform).
+struct GivenInputs {
+  std::shared_ptr<const trajectory::Trajectory> reference;  // null: the option's trajectory
+  std::vector<double> compute_samples_s;                     // empty: the options' compute model
+  sim::Latency::Architecture architecture = sim::Latency::Architecture::kBlocking;
+  std::string compute_description;                           // e.g. "the log's solve_time, 1884 steps"
+};
+
 // Flies one run. `platform` (may be null) sets the compute model unless --latency is given;
 // `progress` (may be empty) is called with the simulated and final time; `rerun` (may be null)
-// refuses, before the work, a file that changed since the log recorded it. Throws Failure.
+// refuses, before the work, a file that changed since the log recorded it; `given` (may be null)
+// replaces the trajectory and compute model by data. Throws Failure.
 RunOutput simulate_run(const SimulateOptions& options, const plugins::Registry& registry,
                        const Platform* platform,
                        const std::function<void(double, double)>& progress = {},
-                       const RerunCheck* rerun = nullptr);
+                       const RerunCheck* rerun = nullptr, const GivenInputs* given = nullptr);
 
 // The table `simulate` prints for one run.
 void print_run_table(const RunOutput& run);

@@ -71,6 +71,16 @@ std::unique_ptr<Trajectory> parse_file(const std::string& path, const std::strin
   return is_yaml_file(path) ? read_yaml_waypoints(path, text) : read_csv_samples(path, text);
 }
 
+std::unique_ptr<Trajectory> through_samples(const std::string& name, const std::vector<double>& times,
+                                            const std::vector<Vec4>& points) {
+  if (times.size() != points.size()) throw TrajectoryError(name + ": as many times as points are needed");
+  std::vector<Waypoint> w;
+  w.reserve(times.size());
+  for (size_t i = 0; i < times.size(); ++i) w.push_back({times[i], points[i], static_cast<int>(i + 1)});
+  check_waypoints(name, w, "sample", 0);
+  return make_waypoint_track(name, "sample", name, w, Interpolation::cubic);
+}
+
 // Tens of thousands of waypoints; beyond that a CSV of samples is the format.
 constexpr size_t kMaxWaypointFileBytes = size_t{16} << 20;
 

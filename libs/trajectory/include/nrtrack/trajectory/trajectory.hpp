@@ -62,5 +62,10 @@ std::unique_ptr<Trajectory> load_file(const std::string& path);
 // The same on the file's content already in memory: `path` picks the reader by its extension
 // and names the file in messages.
 std::unique_ptr<Trajectory> parse_file(const std::string& path, const std::string& text);
+// A trajectory through samples held in memory (a flight log's reference): the clamped cubic
+// spline of a CSV of samples, so r, ṙ and r̈ are consistent. `times` strictly increasing from
+// >= 0, at least two; throws TrajectoryError naming `name` and the sample otherwise.
+std::unique_ptr<Trajectory> through_samples(const std::string& name, const std::vector<double>& times,
+                                            const std::vector<Vec4>& points);
 
 }  // namespace nrtrack::trajectory

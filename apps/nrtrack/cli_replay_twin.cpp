@@ -1,0 +1,315 @@
+// cli_replay_twin.cpp — `replay LOG --twin`: the flight's twin. What the flight flew (its own
+// reference, start, controller and compute times) and the conditions it flew in (the mean
+// world-frame force its commands held against, the measurement noise), estimated from the log
+// and flown through the same run as `simulate` (docs/replay.md#flight-twin---twin).
+#include "replay.hpp"
+
+#include "platform.hpp"
+#include "resolve.hpp"
+#include "yaml_file.hpp"
+
+#include <nrtrack/config/param_set.hpp>
+#include <nrtrack/metrics/paper.hpp>
+#include <nrtrack/runlog/number_text.hpp>
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+namespace nrtrack::cli::replay {
+
+std::string metadata_or_empty(const flightlog::FlightLog& log, const std::string& key) {
+  const auto it = log.log.metadata.find(key);
+  return it == log.log.metadata.end() ? std::string() : it->second;
+}
+
+namespace {
+
+// gust_level's calibration, on simulated blimp flights (NR, nr-blimp-hardware, plant blimp_flown;
+// circle_horz, fig8_horz, helix_spin; gusts 0 to 0.02 N): its band keeps half of an
+// Ornstein-Uhlenbeck force's standard deviation (tau 2 s), on top of 0.001 N that the commands
+// show without any gust (tracking and noise), which is removed in quadrature.
+constexpr double kGustBandShare = 0.5;
+constexpr double kGustFreeBandN = 0.001;
+
+std::string numbers_text(const std::vector<double>& v) {
+  std::string out;
+  for (double x : v) {
+    if (!out.empty()) out += ',';
+    runlog::append_number(out, x);
+  }
+  return out;
+}
+
+// A row that repeats the previous one in every state: the logger held its last sample.
+bool held(const runlog::RunLog& log, size_t r) {
+  if (r == 0) return false;
+  const size_t nx = log.nx();
+  return std::equal(log.x.begin() + static_cast<long>(r * nx), log.x.begin() + static_cast<long>((r + 1) * nx),
+                    log.x.begin() + static_cast<long>((r - 1) * nx));
+}
+
+// Median absolute deviation scaled to a standard deviation: outliers (mocap glitches) do not
+// inflate it.
+double robust_std(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  const auto mid = v.begin() + static_cast<long>(v.size() / 2);
+  std::nth_element(v.begin(), mid, v.end());
+  const double median = *mid;
+  for (double& x : v) x = std::fabs(x - median);
+  std::nth_element(v.begin(), mid, v.end());
+  return 1.4826 * *mid;
+}
+
+// The measurement noise of each state: white noise n on a smooth signal leaves
+// d_r = x_r - (x_{r-1} + x_{r+1}) / 2 with variance 1.5 sigma^2 (the signal's part is O(h^2)).
+// Rows next to a held sample are left out (they difference to nothing).
+std::vector<double> noise_per_state(const runlog::RunLog& log, size_t begin) {
+  const size_t nx = log.nx(), rows = log.rows();
+  std::vector<double> sigma(nx, 0.0);
+  for (size_t i = 0; i < nx; ++i) {
+    std::vector<double> d;
+    for (size_t r = begin + 1; r + 1 < rows; ++r) {
+      if (held(log, r) || held(log, r + 1)) continue;
+      const double v = log.x[r * nx + i] - 0.5 * (log.x[(r - 1) * nx + i] + log.x[(r + 1) * nx + i]);
+      if (std::isfinite(v)) d.push_back(v);
+    }
+    sigma[i] = robust_std(std::move(d)) / std::sqrt(1.5);
+  }
+  return sigma;
+}
+
+// The mean world-frame force the flight's commands held against. A command's departure from the
+// equilibrium input changes the state derivative by d_u = f(x, u) - f(x, u_eq); what that does to
+// the vehicle's world acceleration is J d_u, J = d(position')/dx (the position rows of the
+// model's Jacobian, through jvp). A world force F does J B F with B F = f_ext(x, u_eq, F) -
+// f(x, u_eq). Per row, F = (J B)^-1 J d_u is the force of the same push (a thrust lever's torque
+// is no push); averaged over the flight, its opposite is the disturbance the commands balanced
+// (mean acceleration ~ 0 over a flight that ends where it began).
+struct HeldForce {
+  std::array<double, 3> mean{};           // the disturbance: minus the mean pushed force
+  std::vector<double> t;                  // rows used
+  std::vector<std::array<double, 3>> f;   // the force each row pushed
+};
+
+HeldForce held_force(const flightlog::FlightLog& log, const plugins::Vehicle& v, const ModelIo& io, size_t begin,
+                     const std::vector<double>& u_eq) {
+  const size_t nx = v.nx(), nu = v.nu();
+  constexpr int kDirections = 4;  // d_u and the three unit forces
+  std::vector<double> x(nx), u(nu), lo(nu), hi(nu), f_u(nx), f_eq(nx), f_c(nx);
+  std::vector<double> dx(nx * kDirections), du(nu * kDirections, 0.0), xdot(nx), dxdot(nx * kDirections);
+  v.input_limits(lo.data(), hi.data());
+  int pos[3];
+  for (int k = 0; k < 3; ++k) pos[k] = v.output_state(k);
+  HeldForce out;
+  for (size_t r = begin; r < log.log.rows(); ++r) {
+    if (!io.state(log, r, x.data()) || !io.input(log, r, u.data())) continue;
+    for (size_t k = 0; k < nu; ++k) u[k] = std::clamp(u[k], lo[k], hi[k]);  // what the actuators gave
+    v.f(x.data(), u.data(), f_u.data());
+    v.f(x.data(), u_eq.data(), f_eq.data());
+    for (size_t i = 0; i < nx; ++i) dx[i] = f_u[i] - f_eq[i];
+    for (int c = 0; c < 3; ++c) {
+      double e[3] = {0, 0, 0};
+      e[c] = 1.0;
+      v.f_ext(x.data(), u_eq.data(), e, f_c.data());
+      for (size_t i = 0; i < nx; ++i) dx[(c + 1) * nx + i] = f_c[i] - f_eq[i];
+    }
+    v.jvp(x.data(), u_eq.data(), kDirections, dx.data(), du.data(), xdot.data(), dxdot.data());
+    // Column-major directions: direction d's derivative of state i is dxdot[d * nx + i].
+    double a[3][3], rhs[3];
+    for (int p = 0; p < 3; ++p) {
+      rhs[p] = dxdot[pos[p]];
+      for (int c = 0; c < 3; ++c) a[p][c] = dxdot[(c + 1) * nx + pos[p]];
+    }
+    const auto det3 = [](const double m[3][3]) {
+      return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+             m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+    };
+    const double det = det3(a);
+    if (!(std::fabs(det) > 0) || !std::isfinite(det)) continue;
+    std::array<double, 3> F{};
+    for (int c = 0; c < 3; ++c) {  // Cramer's rule
+      double m[3][3];
+      for (int p = 0; p < 3; ++p)
+        for (int q = 0; q < 3; ++q) m[p][q] = q == c ? rhs[p] : a[p][q];
+      F[c] = det3(m) / det;
+      out.mean[c] -= F[c];
+    }
+    out.t.push_back(log.log.t[r]);
+    out.f.push_back(F);
+  }
+  for (double& m : out.mean) m = out.f.empty() ? 0.0 : m / static_cast<double>(out.f.size());
+  return out;
+}
+
+// Moving average of one axis of `f` over a window of `w` s centred on each row (times `t`).
+std::vector<double> moving_average(const std::vector<double>& t, const std::vector<std::array<double, 3>>& f,
+                                   int axis, double w) {
+  std::vector<double> out(t.size());
+  size_t lo = 0, hi = 0;
+  double sum = 0;
+  for (size_t i = 0; i < t.size(); ++i) {
+    while (hi < t.size() && t[hi] <= t[i] + 0.5 * w) sum += f[hi++][axis];
+    while (t[lo] < t[i] - 0.5 * w) sum -= f[lo++][axis];
+    out[i] = sum / static_cast<double>(hi - lo);
+  }
+  return out;
+}
+
+// The gust level: the pushed force's fluctuation at the gusts' time scale (the band between a
+// 2 s and a 10 s average, which leaves out the commands' noise and the trajectory's own slow
+// accelerations), per axis, less what it shows without gusts, scaled by the band's share of an
+// Ornstein-Uhlenbeck force of correlation time tau = 2 s (calibrated below; tests/replay).
+double gust_level(const HeldForce& h) {
+  if (h.t.size() < 3 || h.t.back() - h.t.front() < 20.0) return kTwinGustN;  // too short to tell
+  double var = 0;
+  for (int axis = 0; axis < 3; ++axis) {
+    const auto fast = moving_average(h.t, h.f, axis, 2.0), slow = moving_average(h.t, h.f, axis, 10.0);
+    double s = 0, s2 = 0;
+    for (size_t i = 0; i < fast.size(); ++i) {
+      const double d = fast[i] - slow[i];
+      s += d;
+      s2 += d * d;
+    }
+    const double n = static_cast<double>(fast.size());
+    var += s2 / n - (s / n) * (s / n);
+  }
+  return std::sqrt(std::max(0.0, var / 3.0 - kGustFreeBandN * kGustFreeBandN)) / kGustBandShare;
+}
+
+// The paper's computer for the vehicle (docs/platforms.md): it gives the control architecture
+// of the controller that flew.
+sim::Latency::Architecture flown_architecture(const flightlog::FlightLog& log, const std::string& controller) {
+  std::string name = metadata_or_empty(log, "platform");
+  if (name.empty() || find_installed("platforms", name).empty())
+    name = log.vehicle == "quadrotor" ? "paper-quadrotor-rpi4" : "paper-blimp-laptop";
+  if (find_installed("platforms", name).empty()) return sim::Latency::Architecture::kBlocking;
+  const Platform p = load_platform(name);
+  const auto entry = p.find(controller, log.vehicle, "");
+  return entry ? entry->latency.architecture : sim::Latency::Architecture::kBlocking;
+}
+
+}  // namespace
+
+Twin fly_twin(const flightlog::FlightLog& log, const flightlog::Report& report, const Options& o,
+              const plugins::Registry& registry) {
+  if (!log.no_reference.empty()) throw Failure(log.path + ": --twin flies the log's reference: " + log.no_reference);
+  const std::string vehicle_spec = o.vehicle.empty() ? default_vehicle(log) : o.vehicle;
+  if (vehicle_spec.empty())
+    throw Failure(log.path + ": the log does not say which vehicle flew; give --vehicle NAME|FILE.yaml");
+  const VehicleSetup model = make_vehicle(registry, vehicle_spec, o.vehicle_sets);
+  const ModelIo io = model_io(log, model.vehicle, o.thrust_map);
+  if (!io.usable) throw Failure(log.path + ": --twin cannot start the model from this log: " + io.why_not);
+  if (!model.vehicle.has_f_ext())
+    throw Failure("--twin: vehicle '" + model.vehicle.name() + "' takes no world-frame force (f_ext), so the "
+                  "flight's conditions cannot be flown");
+  const runlog::RunLog& run = log.log;
+  const size_t nx = model.vehicle.nx(), nu = model.vehicle.nu(), rows = run.rows();
+
+  Twin tw;
+  // The first row with a finite state and command that is not a held sample.
+  size_t start = 0;
+  std::vector<double> x0(nx), u0(nu);
+  while (start < rows && (held(run, start) || !io.state(log, start, x0.data()) || !io.input(log, start, u0.data())))
+    ++start;
+  if (start + 2 >= rows) throw Failure(log.path + ": --twin needs at least 3 rows with a finite state and command");
+  for (size_t r = 1; r < rows; ++r) tw.held_rows += held(run, r) ? 1 : 0;
+  tw.rows = rows;
+  tw.start_row = start;
+  const double t0 = run.t[start];
+
+  // The reference as flown, on the flight's time base from its start row.
+  std::vector<double> times;
+  std::vector<trajectory::Vec4> points;
+  for (size_t r = start; r < rows; ++r) {
+    const double t = run.t[r] + log.reference_lead_s - t0;
+    const double* ref = &run.ref[r * 4];
+    if (!(std::isfinite(ref[0]) && std::isfinite(ref[1]) && std::isfinite(ref[2]) && std::isfinite(ref[3])) ||
+        (!times.empty() && !(t > times.back())))
+      continue;
+    times.push_back(t);
+    points.push_back({ref[0], ref[1], ref[2], ref[3]});
+  }
+  GivenInputs given;
+  const std::string name = std::filesystem::path(log.path).stem().string();
+  try {
+    given.reference = trajectory::through_samples(name + " (flown reference)", times, points);
+  } catch (const trajectory::TrajectoryError& e) {
+    throw Failure(log.path + ": the logged reference cannot be flown: " + e.what());
+  }
+
+  // The flight's compute times, drawn per step (the paper's rule skips the first rows).
+  if (const auto* col = log.find_extra(log.compute_column); col && log.compute_column_to_ms > 0) {
+    for (size_t r = std::max(start, flightlog::PaperBlock::kSkippedRows); r < col->values.size(); ++r)
+      if (const double ms = col->values[r] * log.compute_column_to_ms; std::isfinite(ms) && ms >= 0)
+        given.compute_samples_s.push_back(ms * 1e-3);
+  }
+  tw.controller = o.controller.empty() ? log.controller : o.controller;
+  if (tw.controller.empty()) throw Failure(log.path + ": the log does not say which controller flew; give --controller NAME");
+  if (given.compute_samples_s.empty())
+    throw Failure(log.path + ": --twin needs the log's compute times (no " +
+                  (log.compute_column.empty() ? std::string("compute column") : log.compute_column) + " values)");
+  given.architecture = flown_architecture(log, tw.controller);
+  char desc[200];
+  std::snprintf(desc, sizeof desc, "the log's %s, %zu steps drawn per step, %s", log.compute_column.c_str(),
+                given.compute_samples_s.size(),
+                given.architecture == sim::Latency::Architecture::kBlocking ? "blocking" : "decoupled");
+  given.compute_description = desc;
+
+  // The conditions: the mean force held against, the noise, and the stated defaults.
+  std::vector<double> u_eq(nu), x_eq(nx);
+  model.vehicle.equilibrium(points.front().data(), x_eq.data(), u_eq.data());
+  const HeldForce held = held_force(log, model.vehicle, io, start, u_eq);
+  const auto force = tw.force_n = held.mean;
+  tw.force_rows = held.f.size();
+  const auto noise = tw.noise = noise_per_state(run, start);
+  tw.gust_n = gust_level(held);
+
+  SimulateOptions& s = tw.options;
+  s.vehicle = vehicle_spec;
+  s.vehicle_sets = o.vehicle_sets;
+  const std::string flown_plant = vehicle_spec + "_flown";
+  s.plant = config::find_config(NRTRACK_KIND_VEHICLE, flown_plant) ? flown_plant : "";
+  s.controller = tw.controller;
+  s.config = o.config;
+  if (s.config.empty())
+    if (const std::string hw = tw.controller + "-" + model.vehicle.name() + "-hardware";
+        config::find_config(NRTRACK_KIND_CONTROLLER, hw, ""))
+      s.config = hw;
+  s.sets = o.sets;
+  s.x0 = numbers_text(x0);
+  s.u0 = numbers_text(u0);
+  s.wind = numbers_text({force[0], force[1], force[2]});
+  s.noise = numbers_text(noise);
+  s.gust = tw.gust_n;
+  s.input_delay_ms = kTwinInputDelayMs;
+  s.duration = run.t[rows - 1] - t0;
+  for (const auto& kv : o.twin_sets) {
+    const auto eq = kv.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw Failure("--twin-set '" + kv + "': expected KEY=VALUE with a simulate option as KEY (wind, noise, "
+                    "gust, input-delay, plant, x0, ...)");
+    const std::string key = kv.substr(0, eq);
+    if (key == "trajectory" || key == "latency" || key == "pil" || key == "mcu-hz")
+      throw Failure("--twin-set " + key + ": the twin flies the log's own " +
+                    (key == "trajectory" ? "reference" : "compute times") + "; it cannot be set");
+    set_simulate_option(s, key, YAML::Node(kv.substr(eq + 1)), "--twin-set " + kv);
+    tw.overridden.push_back(key);
+  }
+
+  tw.run = simulate_run(s, registry, nullptr, {}, nullptr, &given);
+  tw.run.log.metadata["twin_of"] = log.path;
+  tw.compute_description = given.compute_description;
+  // The twin scored by the flight's own rule, as the flight was.
+  if (report.paper.rule == "blimp") {
+    tw.paper_rule = "blimp";
+    if (const double v = metrics::paper_blimp_rmse(tw.run.log); std::isfinite(v)) tw.paper_rmse = v;
+  }
+  return tw;
+}
+
+}  // namespace nrtrack::cli::replay
