@@ -154,11 +154,12 @@ void print_twin(const flightlog::Report& r, const Extras& x) {
     }
     return out;
   };
-  std::printf("                     held against a mean force of %s N (world frame, from %zu rows): the twin's wind\n",
+  std::printf("                     steady force the model leaves unexplained %s N (world frame, %zu rows): the wind\n",
               short_list(tw.force_n).c_str(), tw.force_rows);
+  std::printf("                     its fluctuation over 2-10 s: gusts of %.3g N per axis (tau %g s)\n", s.gust, s.gust_tau);
   std::printf("                     measurement noise per state %s\n", short_list(tw.noise).c_str());
   std::printf("                     compute: %s\n", tw.compute_description.c_str());
-  std::printf("    stated           gust %g N (tau %g s), command delay %g ms\n", s.gust, s.gust_tau, s.input_delay_ms);
+  std::printf("    stated           command delay %g ms\n", s.input_delay_ms);
   if (!tw.overridden.empty()) {
     std::string keys;
     for (const auto& k : tw.overridden) keys += (keys.empty() ? "" : ", ") + k;
@@ -323,6 +324,7 @@ std::string report_json(const flightlog::FlightLog& log, const flightlog::Report
     j.end_object();
     j.key("estimated").begin_object()
         .field("start_row", tw.start_row)
+        .field("gust", s.gust)
         .field("held_rows", tw.held_rows)
         .field("force_rows", tw.force_rows)
         .field("wind", s.wind)
@@ -332,7 +334,7 @@ std::string report_json(const flightlog::FlightLog& log, const flightlog::Report
         .field("compute", tw.compute_description)
         .end_object();
     j.key("stated").begin_object()
-        .field("gust", s.gust).field("gust_tau", s.gust_tau).field("input_delay_ms", s.input_delay_ms)
+        .field("gust_tau", s.gust_tau).field("input_delay_ms", s.input_delay_ms)
         .field("plant", s.plant.empty() ? s.vehicle : s.plant).field("config", s.config)
         .end_object();
     j.key("overridden").begin_array();

@@ -83,63 +83,92 @@ std::vector<double> noise_per_state(const runlog::RunLog& log, size_t begin) {
   return sigma;
 }
 
-// The mean world-frame force the flight's commands held against. A command's departure from the
-// equilibrium input changes the state derivative by d_u = f(x, u) - f(x, u_eq); what that does to
-// the vehicle's world acceleration is J d_u, J = d(position')/dx (the position rows of the
-// model's Jacobian, through jvp). A world force F does J B F with B F = f_ext(x, u_eq, F) -
-// f(x, u_eq). Per row, F = (J B)^-1 J d_u is the force of the same push (a thrust lever's torque
-// is no push); averaged over the flight, its opposite is the disturbance the commands balanced
-// (mean acceleration ~ 0 over a flight that ends where it began).
-struct HeldForce {
-  std::array<double, 3> mean{};           // the disturbance: minus the mean pushed force
-  std::vector<double> t;                  // rows used
-  std::vector<std::array<double, 3>> f;   // the force each row pushed
+// The world force the model leaves unexplained, row by row, and its mean.
+struct Disturbance {
+  std::array<double, 3> mean{};
+  std::vector<double> t;                 // the rows with a whole window
+  std::vector<std::array<double, 3>> f;  // N, world frame
 };
 
-HeldForce held_force(const flightlog::FlightLog& log, const plugins::Vehicle& v, const ModelIo& io, size_t begin,
-                     const std::vector<double>& u_eq) {
+// The force the model leaves unexplained: on each row, the world acceleration the vehicle showed
+// (positions differenced over +-W, a triangular average over 2W) less the one the model gives
+// for the logged state and command (J f(x, u), averaged alike), as a world force through
+// (J B)^-1. Its mean is the steady force (net weight, an air current); its fluctuation the gusts.
+Disturbance unexplained_force(const flightlog::FlightLog& log, const plugins::Vehicle& v, const ModelIo& io,
+                            size_t begin) {
+  constexpr double W = 1.0;
   const size_t nx = v.nx(), nu = v.nu();
-  constexpr int kDirections = 4;  // d_u and the three unit forces
-  std::vector<double> x(nx), u(nu), lo(nu), hi(nu), f_u(nx), f_eq(nx), f_c(nx);
+  constexpr int kDirections = 4;
+  std::vector<double> x(nx), u(nu), lo(nu), hi(nu), f_u(nx), f_c(nx);
   std::vector<double> dx(nx * kDirections), du(nu * kDirections, 0.0), xdot(nx), dxdot(nx * kDirections);
   v.input_limits(lo.data(), hi.data());
   int pos[3];
   for (int k = 0; k < 3; ++k) pos[k] = v.output_state(k);
-  HeldForce out;
+  const auto det3 = [](const double m[3][3]) {
+    return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+           m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+  };
+  struct Row {
+    double t;
+    std::array<double, 3> p, a_model;
+    double a[3][3];
+  };
+  std::vector<Row> rows;
   for (size_t r = begin; r < log.log.rows(); ++r) {
-    if (!io.state(log, r, x.data()) || !io.input(log, r, u.data())) continue;
-    for (size_t k = 0; k < nu; ++k) u[k] = std::clamp(u[k], lo[k], hi[k]);  // what the actuators gave
+    if (held(log.log, r) || !io.state(log, r, x.data()) || !io.input(log, r, u.data())) continue;
+    for (size_t k = 0; k < nu; ++k) u[k] = std::clamp(u[k], lo[k], hi[k]);
     v.f(x.data(), u.data(), f_u.data());
-    v.f(x.data(), u_eq.data(), f_eq.data());
-    for (size_t i = 0; i < nx; ++i) dx[i] = f_u[i] - f_eq[i];
+    for (size_t i = 0; i < nx; ++i) dx[i] = f_u[i];
     for (int c = 0; c < 3; ++c) {
       double e[3] = {0, 0, 0};
       e[c] = 1.0;
-      v.f_ext(x.data(), u_eq.data(), e, f_c.data());
-      for (size_t i = 0; i < nx; ++i) dx[(c + 1) * nx + i] = f_c[i] - f_eq[i];
+      v.f_ext(x.data(), u.data(), e, f_c.data());
+      for (size_t i = 0; i < nx; ++i) dx[(c + 1) * nx + i] = f_c[i] - f_u[i];
     }
-    v.jvp(x.data(), u_eq.data(), kDirections, dx.data(), du.data(), xdot.data(), dxdot.data());
-    // Column-major directions: direction d's derivative of state i is dxdot[d * nx + i].
-    double a[3][3], rhs[3];
+    v.jvp(x.data(), u.data(), kDirections, dx.data(), du.data(), xdot.data(), dxdot.data());
+    Row row{log.log.t[r], {x[pos[0]], x[pos[1]], x[pos[2]]}, {}, {}};
     for (int p = 0; p < 3; ++p) {
-      rhs[p] = dxdot[pos[p]];
-      for (int c = 0; c < 3; ++c) a[p][c] = dxdot[(c + 1) * nx + pos[p]];
+      row.a_model[p] = dxdot[pos[p]];
+      for (int c = 0; c < 3; ++c) row.a[p][c] = dxdot[(c + 1) * nx + pos[p]];
     }
-    const auto det3 = [](const double m[3][3]) {
-      return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
-             m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
-    };
-    const double det = det3(a);
+    rows.push_back(row);
+  }
+  Disturbance out;
+  if (rows.size() < 3) return out;
+  const auto position_at = [&](double t, int axis) {
+    const auto it = std::lower_bound(rows.begin(), rows.end(), t, [](const Row& r, double v) { return r.t < v; });
+    if (it == rows.begin()) return it->p[axis];
+    if (it == rows.end()) return rows.back().p[axis];
+    const Row& b = *it;
+    const Row& a = *(it - 1);
+    return a.p[axis] + (b.p[axis] - a.p[axis]) * (t - a.t) / (b.t - a.t);
+  };
+  size_t lo_i = 0;
+  for (size_t i = 0; i < rows.size(); ++i) {
+    const double t = rows[i].t;
+    if (t - W < rows.front().t || t + W > rows.back().t) continue;
+    while (rows[lo_i].t < t - W) ++lo_i;
+    std::array<double, 3> model{};
+    double wsum = 0;
+    for (size_t k = lo_i; k < rows.size() && rows[k].t <= t + W; ++k) {
+      const double w = 1.0 - std::fabs(rows[k].t - t) / W;
+      for (int p = 0; p < 3; ++p) model[p] += w * rows[k].a_model[p];
+      wsum += w;
+    }
+    double res[3];
+    for (int p = 0; p < 3; ++p)
+      res[p] = (position_at(t + W, p) - 2.0 * rows[i].p[p] + position_at(t - W, p)) / (W * W) - model[p] / wsum;
+    const double det = det3(rows[i].a);
     if (!(std::fabs(det) > 0) || !std::isfinite(det)) continue;
     std::array<double, 3> F{};
-    for (int c = 0; c < 3; ++c) {  // Cramer's rule
+    for (int c = 0; c < 3; ++c) {
       double m[3][3];
       for (int p = 0; p < 3; ++p)
-        for (int q = 0; q < 3; ++q) m[p][q] = q == c ? rhs[p] : a[p][q];
+        for (int q = 0; q < 3; ++q) m[p][q] = q == c ? res[p] : rows[i].a[p][q];
       F[c] = det3(m) / det;
-      out.mean[c] -= F[c];
+      out.mean[c] += F[c];
     }
-    out.t.push_back(log.log.t[r]);
+    out.t.push_back(t);
     out.f.push_back(F);
   }
   for (double& m : out.mean) m = out.f.empty() ? 0.0 : m / static_cast<double>(out.f.size());
@@ -164,7 +193,7 @@ std::vector<double> moving_average(const std::vector<double>& t, const std::vect
 // 2 s and a 10 s average, which leaves out the commands' noise and the trajectory's own slow
 // accelerations), per axis, less what it shows without gusts, scaled by the band's share of an
 // Ornstein-Uhlenbeck force of correlation time tau = 2 s (calibrated below; tests/replay).
-double gust_level(const HeldForce& h) {
+double gust_level(const Disturbance& h) {
   if (h.t.size() < 3 || h.t.back() - h.t.front() < 20.0) return kTwinGustN;  // too short to tell
   double var = 0;
   for (int axis = 0; axis < 3; ++axis) {
@@ -181,16 +210,13 @@ double gust_level(const HeldForce& h) {
   return std::sqrt(std::max(0.0, var / 3.0 - kGustFreeBandN * kGustFreeBandN)) / kGustBandShare;
 }
 
-// The paper's computer for the vehicle (docs/platforms.md): it gives the control architecture
-// of the controller that flew.
-sim::Latency::Architecture flown_architecture(const flightlog::FlightLog& log, const std::string& controller) {
-  std::string name = metadata_or_empty(log, "platform");
-  if (name.empty() || find_installed("platforms", name).empty())
-    name = log.vehicle == "quadrotor" ? "paper-quadrotor-rpi4" : "paper-blimp-laptop";
-  if (find_installed("platforms", name).empty()) return sim::Latency::Architecture::kBlocking;
-  const Platform p = load_platform(name);
-  const auto entry = p.find(controller, log.vehicle, "");
-  return entry ? entry->latency.architecture : sim::Latency::Architecture::kBlocking;
+// The computer the flight ran on, as an installed platform: the log's own (an nrtrack log names
+// it), else the paper's for the vehicle (docs/platforms.md). Empty when none is installed.
+std::string flight_platform(const flightlog::FlightLog& log) {
+  if (const std::string own = metadata_or_empty(log, "platform"); !own.empty() && !find_installed("platforms", own).empty())
+    return own;
+  const std::string paper = log.vehicle == "quadrotor" ? "paper-quadrotor-rpi4" : "paper-blimp-laptop";
+  return find_installed("platforms", paper).empty() ? std::string() : paper;
 }
 
 }  // namespace
@@ -242,32 +268,41 @@ Twin fly_twin(const flightlog::FlightLog& log, const flightlog::Report& report, 
     throw Failure(log.path + ": the logged reference cannot be flown: " + e.what());
   }
 
-  // The flight's compute times, drawn per step (the paper's rule skips the first rows).
-  if (const auto* col = log.find_extra(log.compute_column); col && log.compute_column_to_ms > 0) {
-    for (size_t r = std::max(start, flightlog::PaperBlock::kSkippedRows); r < col->values.size(); ++r)
-      if (const double ms = col->values[r] * log.compute_column_to_ms; std::isfinite(ms) && ms >= 0)
-        given.compute_samples_s.push_back(ms * 1e-3);
-  }
+  // The flight's compute times, drawn per step (the paper's rule skips the first rows); another
+  // controller computes as the platform says it does on that computer.
   tw.controller = o.controller.empty() ? log.controller : o.controller;
   if (tw.controller.empty()) throw Failure(log.path + ": the log does not say which controller flew; give --controller NAME");
-  if (given.compute_samples_s.empty())
-    throw Failure(log.path + ": --twin needs the log's compute times (no " +
-                  (log.compute_column.empty() ? std::string("compute column") : log.compute_column) + " values)");
-  given.architecture = flown_architecture(log, tw.controller);
-  char desc[200];
-  std::snprintf(desc, sizeof desc, "the log's %s, %zu steps drawn per step, %s", log.compute_column.c_str(),
-                given.compute_samples_s.size(),
-                given.architecture == sim::Latency::Architecture::kBlocking ? "blocking" : "decoupled");
-  given.compute_description = desc;
+  const std::string platform_name = flight_platform(log);
+  std::optional<Platform> platform;
+  if (!platform_name.empty()) platform = load_platform(platform_name);
+  const bool as_flown = tw.controller == log.controller;
+  if (as_flown) {
+    if (const auto* col = log.find_extra(log.compute_column); col && log.compute_column_to_ms > 0)
+      for (size_t r = std::max(start, flightlog::PaperBlock::kSkippedRows); r < col->values.size(); ++r)
+        if (const double ms = col->values[r] * log.compute_column_to_ms; std::isfinite(ms) && ms >= 0)
+          given.compute_samples_s.push_back(ms * 1e-3);
+    if (given.compute_samples_s.empty())
+      throw Failure(log.path + ": --twin needs the log's compute times (no " +
+                    (log.compute_column.empty() ? std::string("compute column") : log.compute_column) + " values)");
+    const auto entry = platform ? platform->find(tw.controller, model.vehicle.name(), "") : std::nullopt;
+    given.architecture = entry ? entry->latency.architecture : sim::Latency::Architecture::kBlocking;
+    char desc[200];
+    std::snprintf(desc, sizeof desc, "the log's %s, %zu steps drawn per step, %s", log.compute_column.c_str(),
+                  given.compute_samples_s.size(),
+                  given.architecture == sim::Latency::Architecture::kBlocking ? "blocking" : "decoupled");
+    given.compute_description = desc;
+  } else if (!platform) {
+    throw Failure("--twin --controller " + tw.controller + ": no installed platform says how it computes on the "
+                  "flight's computer");
+  }
 
-  // The conditions: the mean force held against, the noise, and the stated defaults.
-  std::vector<double> u_eq(nu), x_eq(nx);
-  model.vehicle.equilibrium(points.front().data(), x_eq.data(), u_eq.data());
-  const HeldForce held = held_force(log, model.vehicle, io, start, u_eq);
-  const auto force = tw.force_n = held.mean;
-  tw.force_rows = held.f.size();
+  // The conditions: the force the model leaves unexplained (its mean the twin's wind, its
+  // fluctuation the gust level), the noise, and the stated delay.
+  const Disturbance disturbance = unexplained_force(log, model.vehicle, io, start);
+  const auto force = tw.force_n = disturbance.mean;
+  tw.force_rows = disturbance.f.size();
   const auto noise = tw.noise = noise_per_state(run, start);
-  tw.gust_n = gust_level(held);
+  tw.gust_n = gust_level(disturbance);
 
   SimulateOptions& s = tw.options;
   s.vehicle = vehicle_spec;
@@ -301,9 +336,8 @@ Twin fly_twin(const flightlog::FlightLog& log, const flightlog::Report& report, 
     tw.overridden.push_back(key);
   }
 
-  tw.run = simulate_run(s, registry, nullptr, {}, nullptr, &given);
-  tw.run.log.metadata["twin_of"] = log.path;
-  tw.compute_description = given.compute_description;
+  tw.run = simulate_run(s, registry, as_flown ? nullptr : &*platform, {}, nullptr, &given);
+  tw.compute_description = as_flown ? given.compute_description : platform_name + ": " + tw.run.log.metadata["compute_model"];
   // The twin scored by the flight's own rule, as the flight was.
   if (report.paper.rule == "blimp") {
     tw.paper_rule = "blimp";

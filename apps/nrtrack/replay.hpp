@@ -125,7 +125,7 @@ struct Twin {
   SimulateOptions options;              // the run as flown, estimated pieces in place
   std::vector<std::string> overridden;  // keys --twin-set changed
   size_t rows = 0, start_row = 0, held_rows = 0, force_rows = 0;
-  std::array<double, 3> force_n{};  // the mean world-frame force the flight held against (the twin's wind)
+  std::array<double, 3> force_n{};  // the mean world force the model leaves unexplained (the twin's wind)
   std::vector<double> noise;         // per state, the states' units
   double gust_n = 0;                 // the gust level estimated (N per axis, OU with tau 2 s)
   std::string compute_description;

@@ -214,6 +214,13 @@ TEST(Contract, EveryBadInputExitsWithItsCodeAndOneCleanErrorLine) {
       {"simulate --vehicle quadrotor -t {in} --start 0,0,-1,0 --log {out}", 2, "--start does not apply to a trajectory file"},
       {"simulate --start 1,2,3 --log {out}", 2, "--start: expected 4 comma-separated values, got 3"},
       {"simulate --start 1,2,3,nan --log {out}", 2, "--start: 'nan' is not a number"},
+      // #18.1: the flight twin's options
+      {"replay {log} --twin-set gust=0 --plot {out}", 2, "--twin-set goes with --twin"},
+      {"replay {qlog} --twin --plot {out}", 2, "--twin cannot start the model from this log: the log holds 4 state values"},
+      {"replay {log} --twin --twin-set trajectory=helix --plot {out}", 2, "--twin-set trajectory: the twin flies the log's own reference"},
+      {"replay {log} --twin --twin-set bogus=1 --plot {out}", 2, "--twin-set bogus=1: key 'bogus': not a simulate option"},
+      {"replay {log} --twin --twin-set gust --plot {out}", 2, "--twin-set 'gust': expected KEY=VALUE"},
+      {"replay {log} --twin --commands-csv {out}", 2, "--twin flies it"},
       // #21.8: an empty value names nothing, whichever option it is given to
       {"simulate --log \"\"", 2, "--log: an empty value names nothing"},
       {"simulate --plot \"\"", 2, "--plot: an empty value names nothing"},
@@ -233,7 +240,8 @@ TEST(Contract, EveryBadInputExitsWithItsCodeAndOneCleanErrorLine) {
                               {"{foreign}", foreign}, {"{esc_name}", esc_name}, {"{csi_suite}", csi_suite},
                               {"{nl_suite}", nl_suite}, {"{label_suite}", label_suite},
                               {"{huge_suite}", huge_suite}, {"{big_cfg}", big_cfg},
-                              {"{platform_huge}", platform_huge}};
+                              {"{platform_huge}", platform_huge},
+                              {"{qlog}", std::string(NRTRACK_TEST_DATA_DIR) + "/quad/mpc_CH.log"}};
     const std::string args = expand(c.args, values);
     const auto r = nrtrack(args);
     EXPECT_EQ(r.code, c.code) << args << "\n" << r.err;

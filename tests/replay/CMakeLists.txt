@@ -6,8 +6,8 @@ nrtrack_add_test(flightlog_test
           replay_speed_test.cpp
   LIBRARIES nrtrack::flightlog)
 nrtrack_add_test(replay_cli_test
-  SOURCES cli_test.cpp
-  LIBRARIES nrtrack::flightlog)
+  SOURCES cli_test.cpp twin_test.cpp
+  LIBRARIES nrtrack::flightlog nlohmann_json::nlohmann_json)
 # The end-to-end tests run the binary and, for --model-fit and --controller, its plugins.
 foreach(target IN ITEMS nrtrack blimp quadrotor nr)
   if(TARGET ${target})
