@@ -6,12 +6,21 @@
 #include <nrtrack/runlog/atomic_file.hpp>
 #include <nrtrack/runlog/run_log.hpp>
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <set>
 #include <sstream>
+#include <thread>
 
 namespace nrtrack::cli {
 namespace {
@@ -50,6 +59,38 @@ std::string joined(const std::vector<std::string>& names) {
   return s;
 }
 
+// How long a run waits for another codegen's write into the same folder (milliseconds: only
+// the write itself is locked, not the generation before it).
+constexpr auto kLockWait = std::chrono::seconds(2);
+
+// One codegen at a time writes into a folder: flock on the folder itself (no lock file is left
+// among the user's), from before the manifest is read until the last rename. Two runs at once
+// would otherwise leave one's main.c beside the other's Makefile.
+class FolderLock {
+ public:
+  FolderLock(const fs::path& dir, const std::string& where) {
+    fd_ = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (fd_ < 0)
+      throw Failure(where + ": cannot open the folder (" + std::strerror(errno) + ")", kOutputFailed);
+    const auto until = std::chrono::steady_clock::now() + kLockWait;
+    while (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+      if (errno == EINTR) continue;
+      if (errno != EWOULDBLOCK || std::chrono::steady_clock::now() >= until) {
+        ::close(fd_);
+        throw Failure(where + ": another nrtrack codegen is writing into this folder; nothing was "
+                      "written (run again once it has finished)", kOutputFailed);
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+  }
+  FolderLock(const FolderLock&) = delete;
+  FolderLock& operator=(const FolderLock&) = delete;
+  ~FolderLock() { ::close(fd_); }  // releases the lock
+
+ private:
+  int fd_ = -1;
+};
+
 // Folders below `folder` left empty by removing `name`, removed up to the folder itself.
 void remove_empty_parents(const fs::path& folder, const std::string& name) {
   std::error_code ec;
@@ -73,6 +114,30 @@ FolderWrite write_generated_folder(const std::string& folder, const codegen::Gen
       throw Failure("codegen: generated file name '" + f.name + "' is not a new name inside the folder",
                     kRunFailed);
   }
+  // The folder first, to lock it: removed again if the run fails.
+  std::vector<fs::path> created;  // folders made here, removed again on failure
+  auto make_folder = [&](const fs::path& p) {
+    std::vector<fs::path> missing;
+    for (fs::path q = p; !q.empty() && !fs::exists(q, ec); q = q.parent_path()) missing.push_back(q);
+    if (!fs::create_directories(p, ec) && !fs::is_directory(p, ec))
+      throw Failure(where + ": cannot create the folder " + p.string() + " (" + ec.message() + ")",
+                    kOutputFailed);
+    created.insert(created.end(), missing.begin(), missing.end());
+  };
+  auto undo_folders = [&] {
+    std::sort(created.begin(), created.end(), [](const fs::path& a, const fs::path& b) {
+      return a.string().size() > b.string().size();  // deepest first; only empty ones go
+    });
+    for (const auto& p : created) fs::remove(p, ec);
+  };
+  make_folder(dir);
+  std::optional<FolderLock> lock;
+  try {
+    lock.emplace(dir, where);
+  } catch (...) {
+    undo_folders();
+    throw;
+  }
   const fs::path manifest = dir / kCodegenManifest;
   const std::set<std::string> previous = read_manifest(manifest);
 
@@ -93,26 +158,10 @@ FolderWrite write_generated_folder(const std::string& folder, const codegen::Gen
                   "); give another folder, or --force to overwrite");
 
   // 2. Every file written beside its final name before any is renamed into place.
-  std::vector<fs::path> created;  // folders made here, removed again on failure
-  auto make_folder = [&](const fs::path& p) {
-    std::vector<fs::path> missing;
-    for (fs::path q = p; !q.empty() && !fs::exists(q, ec); q = q.parent_path()) missing.push_back(q);
-    if (!fs::create_directories(p, ec) && !fs::is_directory(p, ec))
-      throw Failure(where + ": cannot create the folder " + p.string() + " (" + ec.message() + ")",
-                    kOutputFailed);
-    created.insert(created.end(), missing.begin(), missing.end());
-  };
-  auto undo_folders = [&] {
-    std::sort(created.begin(), created.end(), [](const fs::path& a, const fs::path& b) {
-      return a.string().size() > b.string().size();  // deepest first; only empty ones go
-    });
-    for (const auto& p : created) fs::remove(p, ec);
-  };
   std::set<std::string> listed = previous;  // what may be ours once renames start
   listed.insert(names.begin(), names.end());
   std::vector<std::unique_ptr<runlog::AtomicFile>> staged;
   try {
-    make_folder(dir);
     for (const auto& f : files) {
       if (fs::path(f.name).has_parent_path()) make_folder(dir / fs::path(f.name).parent_path());
       staged.push_back(std::make_unique<runlog::AtomicFile>((dir / f.name).string(), "generated file"));

@@ -1,7 +1,8 @@
 // cli_pil_controller.cpp — see pil_controller.hpp. The protocol (docs/codegen.md):
 //   process, once:  NRTRACK-PIL 1 <name> NX NU NY PERIOD_S LEAD_S USES_RDOT UNIT
-//   nrtrack:        R u0...                    process: R 0
+//   nrtrack:        R u0...                    process: R rc
 //   nrtrack:        S t x... r... rdot...      process: U rc count u...
+// rc as the generated step returns it: 0 ok, 16 ok and clamped; else a failure.
 // Numbers go out as the shortest text that reads back to the same double (std::to_chars), so
 // the process sees exactly the simulator's values, as %.17g would give them.
 #include "pil_controller.hpp"
@@ -13,6 +14,7 @@
 #include <nrtrack/runlog/number_text.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <limits>
@@ -23,6 +25,19 @@ namespace nrtrack::cli {
 namespace {
 
 constexpr int kProtocolVersion = 1;
+// The generated step's results (libs/codegen's <prefix>nr.h, the nr core's codes).
+constexpr int64_t kOk = 0, kClamped = 16;
+
+bool succeeded(int64_t rc) { return rc == kOk || rc == kClamped; }
+
+const char* step_failure(int64_t rc) {
+  switch (rc) {
+    case 1: return "the PIL step returned 1: the new command is not finite";
+    case 2: return "the PIL step returned 2: the measured state is not finite";
+    case 4: return "the PIL step returned 4: the reference is not finite";
+    default: return "the PIL step returned an unknown code";
+  }
+}
 // Text of a line shown in a message: escaped, and short enough for one error line.
 constexpr size_t kShownBytes = 160;
 
@@ -88,8 +103,11 @@ struct PilController::Link {
     const std::string_view line = process.read_line(timeout_s);
     size_t at = 0;
     int64_t rc = -1;
-    if (next_word(line, at) != "R" || !next_int(line, at, rc) || rc != 0 || !at_end(line, at))
-      throw PilProcessError{at_line("expected 'R 0' (the reply to a reset), got " + shown(line))};
+    if (next_word(line, at) != "R" || !next_int(line, at, rc) || !at_end(line, at))
+      throw PilProcessError{at_line("expected 'R rc' (the reply to a reset), got " + shown(line))};
+    if (!succeeded(rc))
+      throw PilProcessError{at_line("the PIL process refused the reset (" + shown(line) +
+                                    (rc == 5 ? ": the initial input is not finite)" : ")"))};
   }
 
   // One step; false with `error` set when the process's step failed (its rc) — the protocol
@@ -118,11 +136,16 @@ struct PilController::Link {
                                     " inputs (the reply to a step), got " + shown(line))};
     last_count = static_cast<uint64_t>(count);
     if (counts.size() < counts.capacity()) counts.push_back(last_count);  // reserved: no allocation
-    if (rc == 0) return true;
-    error = rc == 2 ? "the PIL step returned 2: the measured state is not finite"
-            : rc == 1 ? "the PIL step returned 1: the new command is not finite"
-                      : "the PIL step returned an unknown code";
-    return false;
+    if (!succeeded(rc)) {
+      error = step_failure(rc);
+      return false;
+    }
+    // A NaN command reported as a success is the PIL program's failure, not the plant's.
+    for (int i = 0; i < hello.nu; ++i)
+      if (!std::isfinite(u[i]))
+        throw PilProcessError{at_line("the PIL process sent a non-finite command (u[" + std::to_string(i) +
+                                      "] in " + shown(line) + ")")};
+    return true;
   }
 };
 

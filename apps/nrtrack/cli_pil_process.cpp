@@ -81,8 +81,17 @@ void PilProcess::kill_now() {
 bool PilProcess::reap(double wait_s) {
   const auto until = Clock::now() + std::chrono::duration<double>(std::max(0.0, wait_s));
   while (!reaped_) {
-    const pid_t r = waitpid(pid_, &status_, wait_s < 0 ? 0 : WNOHANG);
-    if (r == pid_ || (r < 0 && errno == ECHILD)) {
+    // WNOWAIT: the leader, once it has ended, stays a zombie until reaped, so the group's id is
+    // still its own and the group can be killed without hitting a process that reused the id:
+    // whatever it left running (a QEMU, a background child) ends with it, success or not.
+    siginfo_t info{};
+    const int options = WEXITED | WNOWAIT | (wait_s < 0 ? 0 : WNOHANG);
+    const int r = waitid(P_PID, static_cast<id_t>(pid_), &info, options);
+    if (r == 0 && info.si_pid == pid_) {
+      kill(-pid_, SIGKILL);
+      while (waitpid(pid_, &status_, 0) < 0 && errno == EINTR) {}
+      reaped_ = true;
+    } else if (r < 0 && errno == ECHILD) {
       reaped_ = true;
     } else if (r < 0 && errno == EINTR) {
       continue;

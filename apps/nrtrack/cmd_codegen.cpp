@@ -33,6 +33,7 @@ struct CodegenOptions {
   bool single = false;
   bool double_precision = false;
   std::string prefix;  // empty: "<vehicle plugin>_"
+  bool prefix_given = false;
   std::string target = "host";
   std::string out;
   bool force = false;  // overwrite files in --out that codegen did not write
@@ -40,17 +41,6 @@ struct CodegenOptions {
 
 int count_lines(const std::string& text) {
   return static_cast<int>(std::count(text.begin(), text.end(), '\n'));
-}
-
-// The generated library: the model's .c files and the controller's, not the programs around it.
-std::vector<std::string> library_sources(const codegen::GeneratedFiles& files,
-                                         const codegen::CodeNames& names) {
-  std::vector<std::string> sources;
-  for (const auto& f : files)
-    if (f.name.ends_with(".c") && f.name.starts_with(names.prefix) &&
-        f.name != names.prefix + "nr_plugin.c" && f.name != "nr_core.c")  // <P>nr.c includes it
-      sources.push_back(f.name);
-  return sources;
 }
 
 // The model's numbers are folded from the instance's parameters: its header says which.
@@ -75,20 +65,19 @@ void record_vehicle_parameters(const CodegenOptions& o, const VehicleSetup& vehi
 // start-up and memory map, the stack report, the build files.
 void add_project_files(codegen::Target target, bool controller, const codegen::CodeNames& names,
                        codegen::GeneratedFiles& files) {
-  const auto sources = library_sources(files, names);
   files.push_back(codegen::counter_header(target, names));
   if (target == codegen::Target::kCortexM4)
     for (auto& f : codegen::bare_metal_files(names)) files.push_back(std::move(f));
   files.push_back(codegen::stack_usage_script());
-  if (target == codegen::Target::kHost) files.push_back(codegen::cmake_lists(sources, names, controller));
-  files.push_back(codegen::makefile(sources, names, target, controller));
+  if (target == codegen::Target::kHost) files.push_back(codegen::cmake_lists(files, names, controller));
+  files.push_back(codegen::makefile(files, names, target, controller));
 }
 
 // The NR controller's files, configured exactly as `simulate` would configure the plugin.
 void add_controller(const plugins::Registry& registry, const CodegenOptions& o,
                     const VehicleSetup& vehicle, const std::vector<double>& rest_x,
                     const std::vector<double>& rest_u, const codegen::CodeNames& names,
-                    codegen::Target target, codegen::GeneratedFiles& files) {
+                    codegen::Target target, bool quiet, codegen::GeneratedFiles& files) {
   if (!o.controller.empty() && o.controller != "nr")
     throw Failure("codegen generates the nr controller only, not '" + o.controller + "'");
   // Creating the controller runs the plugin's own checks, with file and line in the errors.
@@ -113,7 +102,8 @@ void add_controller(const plugins::Registry& registry, const CodegenOptions& o,
     settings.source += (i ? ", " : " with --set ") + o.sets[i];
   settings.vehicle_parameters = codegen::parameter_lines(vehicle.params);
   settings.controller_parameters = codegen::parameter_lines(setup.params);
-  for (const auto& note : settings.notes) spdlog::warn("{}", note);
+  if (!quiet)
+    for (const auto& note : settings.notes) spdlog::warn("{}", note);
   files.push_back(codegen::nr_header(settings, names));
   files.push_back(codegen::nr_source(settings, names));
   // The algorithm itself: the C core the nr plugin runs, as it ships it.
@@ -123,7 +113,7 @@ void add_controller(const plugins::Registry& registry, const CodegenOptions& o,
     if (!f)
       throw Failure("the nr plugin (" + terminal_safe(nr.path) + ") ships no core/" + core +
                     "; rebuild it against this nrtrack");
-    files.push_back({core, f->text});
+    files.push_back({core, f->text, true});
   }
   files.push_back(codegen::example_main_nr(settings, names));
   files.push_back(codegen::pil_main(settings, names));
@@ -133,17 +123,13 @@ void add_controller(const plugins::Registry& registry, const CodegenOptions& o,
   }
 }
 
-void run(const CodegenOptions& o, const Globals& g) {
-  auto registry = open_registry(g);
-  VehicleSetup vehicle = make_vehicle(*registry, o.vehicle, o.vehicle_sets);
+// Every file of the folder, in memory, for these names. `quiet`: no warnings (a probe).
+codegen::GeneratedFiles generate(const plugins::Registry& registry, const CodegenOptions& o,
+                                 const VehicleSetup& vehicle, const codegen::CodeNames& names,
+                                 codegen::Target target, bool quiet) {
   const auto& v = vehicle.vehicle;
-
   codegen::GeneratedFiles files;
-  codegen::CodeNames names;
-  codegen::Target target;
   try {
-    target = codegen::parse_target(o.target);
-    names = codegen::CodeNames::make(o.prefix.empty() ? v.name() + "_" : o.prefix, o.single);
     files = codegen::model_code(v.model(), v.name(), names);
   } catch (const codegen::CodegenError& e) {
     throw Failure(e.what());
@@ -156,11 +142,45 @@ void run(const CodegenOptions& o, const Globals& g) {
 
   const bool controller = !o.controller.empty() || !o.config.empty() || !o.sets.empty();
   if (controller) {
-    add_controller(*registry, o, vehicle, rest_x, rest_u, names, target, files);
+    add_controller(registry, o, vehicle, rest_x, rest_u, names, target, quiet, files);
   } else {
     files.push_back(codegen::example_main_model(rest_x, rest_u, names));
   }
   add_project_files(target, controller, names, files);
+  codegen::stamp(files, NRTRACK_VERSION);
+  return files;
+}
+
+// A prefix names the library's files and symbols only: one that would make a name of the
+// fixed files' (main.c, nrtrack_sincosf, ...) is refused, by the rule of codegen::prefix_clash
+// on this very request generated with the probe prefix.
+void check_prefix_is_free(const plugins::Registry& registry, const CodegenOptions& o,
+                          const VehicleSetup& vehicle, const codegen::CodeNames& names,
+                          codegen::Target target) {
+  const auto probe_names = codegen::CodeNames::make(codegen::kProbePrefix, o.single);
+  const auto probe = generate(registry, o, vehicle, probe_names, target, true);
+  if (const std::string clash = codegen::prefix_clash(probe, names.prefix); !clash.empty())
+    throw Failure("--prefix " + names.prefix + ": " + clash + "; choose another prefix");
+}
+
+void run(const CodegenOptions& o, const Globals& g) {
+  if (o.prefix_given && o.prefix.empty())
+    throw Failure("--prefix: empty; give the start of a C identifier (e.g. quad_), or leave --prefix "
+                  "out for '<vehicle>_'");
+  auto registry = open_registry(g);
+  VehicleSetup vehicle = make_vehicle(*registry, o.vehicle, o.vehicle_sets);
+  const auto& v = vehicle.vehicle;
+
+  codegen::CodeNames names;
+  codegen::Target target;
+  try {
+    target = codegen::parse_target(o.target);
+    names = codegen::CodeNames::make(o.prefix.empty() ? v.name() + "_" : o.prefix, o.single);
+  } catch (const codegen::CodegenError& e) {
+    throw Failure(e.what());
+  }
+  const codegen::GeneratedFiles files = generate(*registry, o, vehicle, names, target, false);
+  check_prefix_is_free(*registry, o, vehicle, names, target);
 
   // Every file is generated before any is written; then all of them or none.
   const FolderWrite written = write_generated_folder(o.out, files, o.force, "--out");
@@ -204,9 +224,11 @@ const Registration reg{"codegen", 60, [](CLI::App& parent, Globals& g) {
   auto* single = cmd->add_flag("--float", o->single, "Compute in float (sinf, cosf, ...)");
   auto* dbl = cmd->add_flag("--double", o->double_precision, "Compute in double (the default)");
   single->excludes(dbl);
-  cmd->add_option("--prefix", o->prefix,
-                  "Prefix of every generated symbol and file name (default: '<vehicle>_')")
-      ->type_name("P");
+  auto* prefix = cmd->add_option("--prefix", o->prefix,
+                                 "Prefix of every generated symbol and library file name (default: "
+                                 "'<vehicle>_'); one that would clash with a fixed name (main.c, "
+                                 "pil.c, nrtrack_sincos, ...) is refused")
+                      ->type_name("P");
   cmd->add_option("--target", o->target,
                   "Where the folder builds and runs: host (cc, plus the controller as an nrtrack "
                   "plugin), cortex-m4 (arm-none-eabi-gcc, QEMU mps2-an386) or aarch64 "
@@ -221,7 +243,10 @@ const Registration reg{"codegen", 60, [](CLI::App& parent, Globals& g) {
       ->required()
       ->type_name("DIR");
   cmd->add_flag("--force", o->force, "Overwrite files in --out that codegen did not write");
-  cmd->callback([o, &g] { run(*o, g); });
+  cmd->callback([o, prefix, &g] {
+    o->prefix_given = prefix->count() > 0;
+    run(*o, g);
+  });
 }};
 
 }  // namespace

@@ -26,3 +26,4 @@ cbf_switch: [0, 0, 0, 0]      # input units; the original's s = 0 (Blimp NR tick
 cbf_both_bounds: false        # one bound watched per tick (Blimp I-CBF sides)
 initial_input: [0, 0, -1.4709, 0]   # N, N m; last_input = [0, 0, -0.15 * 9.806, 0] (Blimp NR initial input)
 paper_lookahead_truncation: true    # reference at n + int(T/dT) (Blimp NR tick, step 6)
+input_clamp: false            # no clamp of the command: the first tick's fy -0.0389 N passes the 0.035 N bound

@@ -23,3 +23,4 @@ cbf_switch: [0, 0, 0, 0]      # input units; s = 0 everywhere (Quadrotor I-CBF)
 cbf_both_bounds: false        # one bound watched per tick
 initial_input: []             # N, rad/s; [] = hover [m g, 0, 0, 0], as the original (Quadrotor NR tick)
 paper_lookahead_truncation: false   # t + T exactly (Quadrotor NR tick, step 3)
+input_clamp: false            # no clamp of the command, as the original

@@ -15,6 +15,7 @@ const char* nrtrack::codegen::abi_header_text() {
 # the fixed-size NR controller in C from a controller config, and the example project around them.
 add_library(nrtrack_codegen STATIC
   src/code_names.cpp
+  src/generated_file.cpp
   src/model_code.cpp
   src/nr_settings.cpp
   src/parameter_lines.cpp

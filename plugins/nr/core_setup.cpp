@@ -23,6 +23,12 @@ CoreSetup::CoreSetup(int ny, int nu, const NewtonFlowSettings& flow) {
   c_.rate_term = flow.rate_term ? NR_CORE_RATE_END_STATE : NR_CORE_RATE_OFF;
   set_inverse(flow.inverse);
   if (flow.cbf) set_barrier(*flow.cbf);
+  if (flow.limits) {
+    limit_lower_ = flow.limits->lower;
+    limit_upper_ = flow.limits->upper;
+    c_.limit_lower = limit_lower_.data();
+    c_.limit_upper = limit_upper_.data();
+  }
 }
 
 CoreSetup::CoreSetup(int ny, int nu, const JacobianInverseSettings& inverse) {

@@ -48,6 +48,8 @@ class CoreSetup {
   int predict(CoreWork& w, const double* x, const double* u) const {
     return predict_(&c_, &w, x, u);
   }
+  // u = u0; NR_CORE_BAD_INPUT (u unchanged) when u0 is not finite.
+  int set_input(const double* u0, double* u) const { return nrtrack_nr_core_set_input(&c_, u0, u); }
 
   // After a core result of NR_CORE_MODEL_FAILED: throws what the predictor threw, or the
   // vehicle's PluginError naming the failed call (as sdk::Vehicle's checked calls do).
@@ -68,7 +70,7 @@ class CoreSetup {
   Prediction prediction_;  // the predictor's result before it is copied into the core's arrays
   std::array<int, kMaxChannels> output_state_{}, output_is_angle_{};
   std::array<double, kMaxChannels * (kMaxChannels + 1)> input_seed_{};
-  ChannelVector alpha_, lower_, upper_, gamma_, switch_;
+  ChannelVector alpha_, lower_, upper_, gamma_, switch_, limit_lower_, limit_upper_;
   ChannelMatrix alpha_matrix_;
   mutable std::exception_ptr error_;
 };

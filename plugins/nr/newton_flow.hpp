@@ -29,6 +29,12 @@ struct NewtonFlowSettings {
   Eigen::Matrix<bool, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxChannels, 1> output_is_angle;
   JacobianInverseSettings inverse;
   std::optional<IntegralCbfSettings> cbf;  // none: no barrier
+  // The command's limits (nu each, +-infinity where none): the core clamps every command into
+  // them. None: unclamped, the paper's flow (input_clamp: false).
+  struct Limits {
+    ChannelVector lower, upper;
+  };
+  std::optional<Limits> limits;
 };
 
 // What happened in one update, for the controller's counters.

@@ -129,6 +129,24 @@ NrSetup resolve(const NrConfig& c, const sdk::Vehicle& vehicle) {
     f.cbf = b;
   }
 
+  if (c.input_clamp) {
+    // The vehicle's actuator limits (+-infinity where it states none), narrowed to the barrier's
+    // bounds, which the controller reports as its own limits.
+    NewtonFlowSettings::Limits limits{ChannelVector(nu), ChannelVector(nu)};
+    vehicle.input_limits(limits.lower.data(), limits.upper.data());
+    if (f.cbf) {
+      limits.lower = limits.lower.cwiseMax(f.cbf->lower);
+      limits.upper = limits.upper.cwiseMin(f.cbf->upper);
+    }
+    for (int i = 0; i < nu; ++i)
+      if (!(limits.lower(i) <= limits.upper(i)))
+        throw ParamError(f.cbf ? "cbf_lower" : "input_clamp",
+                         "input " + std::to_string(i + 1) + ": no command lies within both the "
+                         "vehicle's input limits and the barrier's bounds (input_clamp: false "
+                         "flies unclamped)");
+    f.limits = limits;
+  }
+
   if (!c.initial_input.empty())
     s.initial_input = per_channel("initial_input", c.initial_input, nu, "one per input", false);
   return s;

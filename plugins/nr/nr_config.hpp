@@ -41,6 +41,7 @@ struct NrConfig {
   bool cbf_both_bounds = false;
   std::vector<double> initial_input;         // nu values; empty = the host's u0
   bool paper_lookahead_truncation = false;
+  bool input_clamp = true;  // clamp each command into the vehicle's limits (and the barrier's)
 };
 
 // Reads the validated values the host passes to create() (through the table in nr_schema.hpp).

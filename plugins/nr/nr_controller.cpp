@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace nrtrack::nr {
 NrController::NrController(const sdk::Params& params, const sdk::Vehicle& vehicle)
@@ -28,19 +29,32 @@ NrController::NrController(const NrConfig& config, const sdk::Vehicle& vehicle)
   if (setup_.initial_input) u_ = *setup_.initial_input;
 }
 
+std::string NrController::channel(const char* const* names, const char* letter, int i, double value) {
+  return (names && names[i] ? std::string(names[i]) : letter + ("[" + std::to_string(i) + "]")) +
+         " = " + std::to_string(value);
+}
+
 void NrController::reset(double /*t*/, const double* x, const double* u0) {
+  ChannelVector start(vehicle_.nu());
   if (setup_.initial_input) {
-    u_ = *setup_.initial_input;
+    start = *setup_.initial_input;
   } else if (u0) {
-    u_ = Eigen::Map<const Eigen::VectorXd>(u0, vehicle_.nu());
+    start = Eigen::Map<const Eigen::VectorXd>(u0, vehicle_.nu());
   } else {
     // Rest at the current outputs: for the quadrotor the hover thrust, for the blimp zero.
     ChannelVector y(vehicle_.ny());
     for (int i = 0; i < vehicle_.ny(); ++i) y(i) = x[vehicle_.output_state(i)];
     StateVector x_rest(vehicle_.nx());
-    vehicle_.equilibrium(y.data(), x_rest.data(), u_.data());
+    vehicle_.equilibrium(y.data(), x_rest.data(), start.data());
   }
-  ticks_ = damped_pinv_ = cbf_active_ = 0;
+  // A NaN held input would make every later step fail.
+  if (core_->set_input(start.data(), u_.data()) == NR_CORE_BAD_INPUT) {
+    int j = 0;
+    while (j + 1 < vehicle_.nu() && std::isfinite(start(j))) ++j;
+    throw std::runtime_error("nr: the initial input is not finite (" +
+                             channel(vehicle_.info().input_names, "u", j, start(j)) + ")");
+  }
+  ticks_ = damped_pinv_ = cbf_active_ = clamped_ = 0;
 }
 
 Prediction NrController::prediction() const {
@@ -57,15 +71,17 @@ Prediction NrController::prediction() const {
 
 void NrController::input_limits(double* lo, double* hi) const {
   const auto& cbf = setup_.flow.cbf;
+  const auto& clamp = setup_.flow.limits;
   for (int i = 0; i < vehicle_.nu(); ++i) {
-    lo[i] = cbf ? cbf->lower(i) : -INFINITY;
-    hi[i] = cbf ? cbf->upper(i) : INFINITY;
+    lo[i] = clamp ? clamp->lower(i) : cbf ? cbf->lower(i) : -INFINITY;
+    hi[i] = clamp ? clamp->upper(i) : cbf ? cbf->upper(i) : INFINITY;
   }
 }
 
 int NrController::counters(nrtrack_counter* out, int max) const {
   const nrtrack_counter all[] = {
-      {"ticks", ticks_}, {"damped_pinv", damped_pinv_}, {"cbf_active", cbf_active_}};
+      {"ticks", ticks_}, {"damped_pinv", damped_pinv_}, {"cbf_active", cbf_active_},
+      {"clamped", clamped_}};
   const int n = static_cast<int>(sizeof(all) / sizeof(all[0]));
   for (int i = 0; i < std::min(n, max); ++i) out[i] = all[i];
   return n;

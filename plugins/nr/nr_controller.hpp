@@ -20,6 +20,7 @@
 #include <nrtrack/sdk/controller.hpp>
 
 #include <memory>
+#include <string>
 
 namespace nrtrack::nr {
 
@@ -31,15 +32,18 @@ class NrController {
 
   double period() const { return setup_.period_s; }
   // The held input becomes initial_input if configured, else u0, else the vehicle's
-  // equilibrium input at the outputs of x. Counters restart.
+  // equilibrium input at the outputs of x (not clamped: the blimp original starts outside its
+  // bounds). Counters restart. Throws if that input is not finite.
   void reset(double t, const double* x, const double* u0);
   // One control tick; writes the new command (nu). Allocation-free; throws (keeping the held
   // input) if the reference cannot be sampled, the state is not finite, the vehicle's model or
   // the predictor fails, or the command is not finite.
   void step(double t, const double* x, const sdk::Reference& ref, double* u);
-  // The CBF bounds, or +-infinity without the CBF.
+  // The limits every command is clamped into (input_clamp); unclamped, the CBF bounds, or
+  // +-infinity without the CBF.
   void input_limits(double* lo, double* hi) const;
-  // ticks, damped_pinv (near-singular J), cbf_active (ticks where the barrier corrected).
+  // ticks, damped_pinv (near-singular J), cbf_active (ticks where the barrier corrected),
+  // clamped (ticks whose command the limits changed).
   int counters(nrtrack_counter* out, int max) const;
 
   // Inspection, for logs and tests: the last tick's prediction and flow terms.
@@ -49,13 +53,16 @@ class NrController {
   const ChannelVector& held_input() const { return u_; }
 
  private:
+  // "thrust = nan" (or "u[0] = nan" for a vehicle without names), for messages.
+  static std::string channel(const char* const* names, const char* letter, int i, double value);
+
   sdk::Vehicle vehicle_;
   NrSetup setup_;
   std::unique_ptr<Predictor> finite_differences_;  // jacobian: finite_difference only
   std::unique_ptr<CoreSetup> core_;
   std::unique_ptr<CoreWork> work_;
   ChannelVector u_, r_, rdot_;
-  double ticks_ = 0, damped_pinv_ = 0, cbf_active_ = 0;
+  double ticks_ = 0, damped_pinv_ = 0, cbf_active_ = 0, clamped_ = 0;
 };
 
 }  // namespace nrtrack::nr

@@ -72,6 +72,9 @@ inline const sdk::ParamTable kTable{{
           "input at reset; [] = the host's initial command (the vehicle's equilibrium)"),
     flag(&C::paper_lookahead_truncation, "paper_lookahead_truncation",
          "sample the reference at t + floor(T/dt) dt, as the blimp original did"),
+    flag(&C::input_clamp, "input_clamp",
+         "clamp every command into the vehicle's input limits, narrowed to cbf_lower/cbf_upper "
+         "with the barrier; false: unclamped, as the paper's flow"),
 }};
 // clang-format on
 

@@ -20,13 +20,23 @@ void NrController::step(double t, const double* x, const sdk::Reference& ref, do
   switch (core_->step(*work_, x, r_.data(), rdot_.data(), u_.data())) {
     case NR_CORE_OK:
       break;
+    case NR_CORE_CLAMPED:  // a success: the command is within the limits
+      clamped_ += 1;
+      break;
     case NR_CORE_BAD_STATE: {
       int i = 0;
       while (i + 1 < vehicle_.nx() && std::isfinite(x[i])) ++i;
-      const char* const* names = vehicle_.info().state_names;
       throw std::runtime_error("nr: the measured state is not finite (" +
-                               (names ? std::string(names[i]) : "x[" + std::to_string(i) + "]") +
-                               " = " + std::to_string(x[i]) + "); the held input is kept");
+                               channel(vehicle_.info().state_names, "x", i, x[i]) +
+                               "); the held input is kept");
+    }
+    case NR_CORE_BAD_REFERENCE: {
+      int i = 0;
+      while (i + 1 < vehicle_.ny() && std::isfinite(r_(i)) && std::isfinite(rdot_(i))) ++i;
+      throw std::runtime_error("nr: the reference at the lookahead time is not finite (r[" +
+                               std::to_string(i) + "] = " + std::to_string(r_(i)) + ", rdot[" +
+                               std::to_string(i) + "] = " + std::to_string(rdot_(i)) +
+                               "); the held input is kept");
     }
     case NR_CORE_MODEL_FAILED:
       core_->model_failed(*work_);

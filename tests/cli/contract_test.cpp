@@ -163,6 +163,13 @@ TEST(Contract, EveryBadInputExitsWithItsCodeAndOneCleanErrorLine) {
       {"simulate --vehicle-set bogus=1 --log {out}", 2, "--vehicle-set: key 'bogus'"},
       // hostile bytes are escaped
       {"simulate -t \"$(printf 'bad\\033]0;title\\007.csv')\"", 2, "bad\\x1B]0;title\\x07.csv"},
+      // #21.9: codegen prefixes that would clash with the names codegen writes whatever the prefix
+      {"codegen --prefix '' --out {out}", 2, "--prefix: empty"},
+      {"codegen --prefix main --out {out}", 2, "--prefix main: the file main.c, which codegen writes"},
+      {"codegen --prefix m --out {out}", 2, "--prefix m: the file main.c"},
+      {"codegen --prefix pi --controller nr --out {out}", 2, "--prefix pi: the file pil.c"},
+      {"codegen --prefix nrtrack_sincos --out {out}", 2, "--prefix nrtrack_sincos: the file nrtrack_sincos.h"},
+      {"codegen --prefix i --out {out}", 2, "--prefix i: it makes the name if (from nrtrack_probe_f)"},
   };
   for (const auto& c : cases) {
     const std::string out = scratch_path("contract_out.csv");
@@ -203,7 +210,7 @@ TEST(Contract, FiguresFromNothingAreNullNotZero) {
   EXPECT_EQ(r.code, 1) << r.err;
   EXPECT_EQ(r.out.find("\"rmse_blimp\":0"), std::string::npos) << r.out;
   // A diverged run reports no tracking figures (its partial ones are no result).
-  const auto d = nrtrack("simulate --vehicle quadrotor --set alpha=2000 --json");
+  const auto d = nrtrack("simulate --vehicle quadrotor --set alpha=2000 --set input_clamp=false --json");
   EXPECT_EQ(d.code, 1);
   EXPECT_NE(d.out.find("\"rmse_position_m\":null"), std::string::npos) << d.out;
   EXPECT_NE(d.out.find("\"reason\":\"the run stopped early"), std::string::npos) << d.out;

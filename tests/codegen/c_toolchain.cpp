@@ -61,11 +61,14 @@ bool sanitizers_work() {
   return works;
 }
 
-std::string strict_c_flags(bool single_precision) {
+std::string strict_warnings(bool single_precision) {
   // -Wdouble-promotion catches any silent double arithmetic in float code, which would be
   // software-emulated on a single-precision FPU.
-  return std::string("-std=c99 -pedantic -Wall -Wextra -Werror -O2") +
-         (single_precision ? " -Wdouble-promotion" : "");
+  return std::string("-pedantic -Wall -Wextra -Werror") + (single_precision ? " -Wdouble-promotion" : "");
+}
+
+std::string strict_c_flags(bool single_precision) {
+  return "-std=c99 -O2 " + strict_warnings(single_precision);
 }
 
 std::string compile_objects(const std::string& dir, const std::vector<std::string>& sources,

@@ -27,7 +27,8 @@ std::string c_compiler();
 // Whether that compiler can build and run a program with -fsanitize=address,undefined.
 bool sanitizers_work();
 
-// The flags generated code must compile cleanly with (warnings are errors).
+// The warnings generated code must compile without (as errors), and the flags with them.
+std::string strict_warnings(bool single_precision);
 std::string strict_c_flags(bool single_precision);
 
 // Compiles each of `sources` (in `dir`) to `dir`/<name>.o with strict_c_flags; returns the

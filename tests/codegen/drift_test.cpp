@@ -223,7 +223,7 @@ void check(const Variant& v) {
     int rc = -1;
     double count = 0;
     in >> rc >> count;
-    ASSERT_EQ(rc, 0) << "tick " << k;
+    ASSERT_TRUE(rc == 0 || rc == 16) << "tick " << k << ": rc " << rc;  // 16: clamped, a success
     for (int j = 0; j < nu; ++j) {
       double u = NAN;
       in >> u;

@@ -9,6 +9,7 @@
 
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <filesystem>
 
 namespace {
@@ -80,10 +81,17 @@ int main(void) {
 // is compiled from, byte for byte, and <prefix>nr.c only instantiates them.
 TEST(CodegenFirmware, TheAlgorithmIsThePluginsOwnCore) {
   const std::string dir = generate("fw_core", "--vehicle blimp --controller nr --float");
-  for (const char* name : {"nr_core.h", "nr_core.c"})
-    EXPECT_EQ(read_text(dir + "/" + name),
-              read_text(std::string(NRTRACK_SOURCE_DIR) + "/plugins/nr/core/" + name))
-        << name;
+  for (const char* name : {"nr_core.h", "nr_core.c"}) {
+    // After the stamp's comment lines (licence, generator), the plugin's file byte for byte.
+    const std::string copy = read_text(dir + "/" + name);
+    const std::string source = read_text(std::string(NRTRACK_SOURCE_DIR) + "/plugins/nr/core/" + name);
+    ASSERT_GE(copy.size(), source.size()) << name;
+    const std::string stamp = copy.substr(0, copy.size() - source.size());
+    EXPECT_EQ(copy.substr(stamp.size()), source) << name;
+    EXPECT_TRUE(stamp.starts_with("/* ") && stamp.ends_with(" */\n") &&
+                std::count(stamp.begin(), stamp.end(), '\n') <= 2)
+        << name << ": " << stamp;
+  }
   const std::string nr = read_text(dir + "/blimp_nr.c");
   EXPECT_TRUE(contains(nr, "#include \"nr_core.c\""));
   for (const char* algorithm : {"lu_inverse", "damped_least_squares", "stage[", "remainder"})
@@ -192,6 +200,176 @@ TEST(CodegenFirmware, StackIsMeasuredByMakeSize) {
     EXPECT_TRUE(contains(r.text, "size/" + std::string(c.vehicle) + "_nr.o")) << r.text;
     if (std::getenv("NRTRACK_CODEGEN_REPORT"))
       std::printf("stack %s %s: %g bytes\n", c.vehicle, c.precision, stack);
+  }
+}
+
+// #21.10: the counters wrap (SysTick 24 bits, DWT 32), and a cost is their difference modulo
+// the width: a reading pair across the wrap gives the small true count, not 2^64 - something.
+TEST(CodegenFirmware, CountDifferencesWrapAtTheCounterWidth) {
+  const std::string dir = generate("fw_wrap", "--vehicle quadrotor --controller nr --float --target cortex-m4");
+  // The Cortex-M4 header's arithmetic on the host: its registers are only named, never read.
+  write_text(dir + "/wrap.c", R"(#include "quadrotor_counter.h"
+#include <stdio.h>
+int main(void) {
+  quadrotor_count_by_dwt = 1;
+  printf("dwt %llu %llu\n", quadrotor_count_elapsed(0xFFFFFFF0u, 0x10u), quadrotor_count_elapsed(5, 12));
+  quadrotor_count_by_dwt = 0;
+  printf("systick %llu\n", quadrotor_count_elapsed(0xFFFFF0u, 0x10u));
+  (void)quadrotor_count_init;
+  (void)quadrotor_count_now;
+  (void)quadrotor_count_unit;
+  return 0;
+}
+)");
+  const auto ran = build_and_run(dir, "wrap.c", {}, dir);
+  ASSERT_EQ(ran.code, 0) << ran.text;
+  const auto out = parse_named_numbers(ran.text);
+  EXPECT_EQ(out.at("dwt"), (std::vector<double>{32, 7}));
+  EXPECT_EQ(out.at("systick"), std::vector<double>{32 * 40});  // 32 ticks of 40 instructions
+  // Every difference the programs take goes through it.
+  for (const char* program : {"main.c", "pil.c"}) {
+    const std::string text = read_text(dir + "/" + program);
+    EXPECT_TRUE(contains(text, "quadrotor_count_elapsed(")) << program;
+    EXPECT_FALSE(contains(text, "count_now() - ")) << program;
+  }
+}
+
+// #21.10: `make test` fails on an absurd count (the wrapped 18446744073039393456 of issue #21)
+// instead of printing it "at most" and passing. (A step slower than its period gets a WARNING:
+// CodegenTargets.CortexM4SelfTestRunsUnderQemuAndReportsSizes, where counts are exact.)
+TEST(CodegenFirmware, MakeTestFailsOnAnAbsurdCount) {
+  const std::string dir = generate("fw_absurd", "--vehicle quadrotor --controller nr");
+  const auto fine = run("make -s -C " + dir + " test CC=" + c_compiler());
+  ASSERT_EQ(fine.code, 0) << fine.text;
+  EXPECT_TRUE(contains(fine.text, "% of the 0.01 s period at 1e+09 ns per second")) << fine.text;
+  EXPECT_FALSE(contains(fine.text, "WARNING")) << fine.text;
+  // A counter that wraps in 64 bits, as the old difference did.
+  std::string counter = read_text(dir + "/quadrotor_counter.h");
+  const std::string honest = "return end - begin; }";
+  ASSERT_TRUE(contains(counter, honest)) << counter;
+  counter.replace(counter.find(honest), honest.size(), "(void)end; (void)begin; return 18446744073039393456ull; }");
+  write_text(dir + "/quadrotor_counter.h", counter);
+  const auto wrapped = run("make -s -B -C " + dir + " test CC=" + c_compiler());
+  EXPECT_NE(wrapped.code, 0) << wrapped.text;
+  EXPECT_TRUE(contains(wrapped.text, "FAILED: a step counted 18446744073039393456 ns, over 1000 periods")) << wrapped.text;
+}
+
+// #21.11: the generated step clamps into the limits (QUADROTOR_NR_CLAMPED, a success), refuses a
+// non-finite reference (QUADROTOR_NR_BAD_REFERENCE) and a non-finite u0 at reset
+// (QUADROTOR_NR_BAD_INPUT, the equilibrium input taken instead); input_clamp=false flies the
+// paper's unclamped flow.
+TEST(CodegenFirmware, CommandsStayWithinTheirLimits) {
+  const char* const program = R"(#include "quadrotor_nr.h"
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+static void show(const char* name, int rc, const quadrotor_real* u) {
+  printf("%s %d %.9g %.9g %.9g %.9g\n", name, rc, (double)u[0], (double)u[1], (double)u[2], (double)u[3]);
+}
+int main(void) {
+  quadrotor_real x[QUADROTOR_NX] = {0}, r[4] = {0, 0, 0, 0}, u[4], bad[4] = {NAN, 0, 0, 0};
+  quadrotor_nr_state s, before;
+  int rc;
+  rc = quadrotor_nr_reset(&s, bad);
+  show("reset_nan", rc, s.u);
+  r[2] = 100; /* issue #21: thrust -92.4 N */
+  show("far_up", quadrotor_nr_step(&s, x, r, NULL, u), u);
+  quadrotor_nr_reset(&s, NULL);
+  r[2] = 0;
+  r[0] = 1e30; /* issue #21: q = -5.5e29 */
+  show("far_x", quadrotor_nr_step(&s, x, r, NULL, u), u);
+  quadrotor_nr_reset(&s, NULL);
+  r[0] = 0.5;
+  x[6] = 1.5707963267948966; /* phi = pi/2, issue #21: p = -1.5 rad/s */
+  show("side_on", quadrotor_nr_step(&s, x, r, NULL, u), u);
+  printf("clamped %lu\n", s.clamped);
+  before = s;
+  r[1] = NAN;
+  rc = quadrotor_nr_step(&s, x, r, NULL, u);
+  printf("bad_reference %d %d\n", rc, memcmp(&s, &before, sizeof s) == 0);
+  return 0;
+}
+)";
+  const std::string dir = generate("fw_limits", "--vehicle quadrotor --controller nr");
+  write_text(dir + "/limits.c", program);
+  const auto ran = build_and_run(dir, "limits.c", {"quadrotor_model.c", "quadrotor_nr.c"}, dir);
+  ASSERT_EQ(ran.code, 0) << ran.text;
+  const auto out = parse_named_numbers(ran.text);
+  const std::vector<double> lower = {0.5, -0.8, -0.8, -0.8}, upper = {27, 0.8, 0.8, 0.8};  // nr.yaml's
+  EXPECT_EQ(out.at("reset_nan")[0], 5) << ran.text;
+  EXPECT_GT(out.at("reset_nan")[1], 10) << ran.text;  // the hover thrust instead
+  for (const char* name : {"far_up", "far_x", "side_on"}) {
+    const auto& v = out.at(name);
+    EXPECT_EQ(v[0], 16) << name << "\n" << ran.text;  // QUADROTOR_NR_CLAMPED
+    for (int j = 0; j < 4; ++j) {
+      EXPECT_GE(v[1 + j], lower[j]) << name << " input " << j;
+      EXPECT_LE(v[1 + j], upper[j]) << name << " input " << j;
+    }
+  }
+  EXPECT_EQ(out.at("clamped"), std::vector<double>{1});  // counted since the last reset
+  EXPECT_EQ(out.at("bad_reference"), (std::vector<double>{4, 1}));
+  const std::string header = read_text(dir + "/quadrotor_nr.h");
+  EXPECT_TRUE(contains(header, "#define QUADROTOR_NR_CLAMPED 16")) << header;
+  EXPECT_TRUE(contains(header, "#define QUADROTOR_NR_BAD_REFERENCE 4")) << header;
+
+  const std::string paper = generate("fw_limits_off", "--vehicle quadrotor --controller nr --set input_clamp=false");
+  write_text(paper + "/limits.c", program);
+  const auto unclamped = build_and_run(paper, "limits.c", {"quadrotor_model.c", "quadrotor_nr.c"}, paper);
+  ASSERT_EQ(unclamped.code, 0) << unclamped.text;
+  const auto far_up = parse_named_numbers(unclamped.text).at("far_up");
+  EXPECT_EQ(far_up[0], 0) << unclamped.text;
+  EXPECT_LT(far_up[1], 0.5) << unclamped.text;  // the paper's flow: a thrust below the floor
+}
+
+// #21.13: which files are the library is written down (the Makefile's LIBRARY_FILES, compiled:
+// LIBRARY), nr_core.c compiled on its own says what to do instead, and the Makefile turns
+// errno off for the math functions.
+TEST(CodegenFirmware, TheLibraryIsNamedAndNrCoreCIsNotCompiledAlone) {
+  const std::string dir = generate("fw_library", "--vehicle quadrotor --controller nr --float --target cortex-m4");
+  const std::string makefile = read_text(dir + "/Makefile");
+  EXPECT_TRUE(contains(makefile, "\nLIBRARY = quadrotor_model.c quadrotor_nr.c\n")) << makefile;
+  EXPECT_TRUE(contains(makefile, "\nLIBRARY_FILES = quadrotor_model.h quadrotor_model.c nrtrack_sincos.h "
+                                 "quadrotor_nr.h quadrotor_nr.c nr_core.h nr_core.c\n")) << makefile;
+  EXPECT_TRUE(contains(makefile, "main.c, pil.c, startup.c are the self-test harness")) << makefile;
+  EXPECT_TRUE(contains(makefile, " -fno-math-errno ")) << makefile;
+  const auto alone = run(c_compiler() + " -std=c99 -c " + dir + "/nr_core.c -o " + dir + "/alone.o");
+  EXPECT_NE(alone.code, 0);
+  EXPECT_TRUE(contains(alone.text, "nr_core.c is not compiled on its own")) << alone.text;
+  EXPECT_FALSE(contains(alone.text, "NR_CORE_API")) << alone.text;  // the old, cryptic first error
+}
+
+// #21.13: every generated file says its licence and the nrtrack that wrote it, and no date (the
+// bytes stay reproducible: SameInputGivesTheSameBytesWherever).
+TEST(CodegenFirmware, EveryFileCarriesTheLicenceAndTheGeneratorVersion) {
+  const std::string version = nrtrack("--version").text;  // "nrtrack 0.1.0\n"
+  ASSERT_TRUE(version.starts_with("nrtrack ")) << version;
+  const std::string stamp = "Generated by " + version.substr(0, version.find('\n'));
+  for (const char* target : {"host", "cortex-m4"}) {
+    const std::string dir = generate(std::string("fw_stamp_") + target,
+                                     std::string("--vehicle blimp --controller nr --target ") + target);
+    int files = 0;
+    for (const auto& entry : fs::recursive_directory_iterator(dir)) {
+      if (!entry.is_regular_file() || entry.path().filename() == ".nrtrack-codegen") continue;
+      const std::string head = read_text(entry.path().string()).substr(0, 300);
+      EXPECT_TRUE(contains(head, "SPDX-License-Identifier: BSD-3-Clause")) << entry.path();
+      EXPECT_TRUE(contains(head, stamp)) << entry.path() << "\n" << head;
+      ++files;
+    }
+    EXPECT_GE(files, 10) << target;
+  }
+}
+
+// #21.13: clang's static analyzer finds nothing in the generated C (it found pil.c reading
+// numbers a short reset line never gave).
+TEST(CodegenFirmware, ClangsAnalyzerFindsNothing) {
+  if (const auto why = missing_tool({{"clang", "clang"}}); !why.empty()) GTEST_SKIP() << why;
+  for (const char* precision : {"--float", "--double"}) {
+    const std::string dir = generate(std::string("fw_analyze") + precision,
+                                     std::string("--vehicle blimp --controller nr ") + precision);
+    const auto r = run("cd " + dir + " && clang --analyze -Xclang -analyzer-output=text -std=c99 -I. "
+                       "blimp_model.c blimp_nr.c main.c pil.c blimp_nr_plugin.c");
+    EXPECT_EQ(r.code, 0) << r.text;
+    EXPECT_FALSE(contains(r.text, "warning")) << precision << "\n" << r.text;
   }
 }
 

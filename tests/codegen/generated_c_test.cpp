@@ -326,7 +326,8 @@ void run_case(const Case& c, bool single) {
     expect_close(out.at("held" + key), e.held, single ? 1e-7 : 0.0, 1.0, label + "held input");
     for (int tick = 0; tick < kTicks; ++tick) {
       const std::string t = key + "_" + std::to_string(tick);
-      ASSERT_EQ(out.at("rc" + t), std::vector<double>{0.0});
+      const double rc = out.at("rc" + t).at(0);
+      ASSERT_TRUE(rc == 0 || rc == 16) << "rc " << rc;  // 16: clamped into the limits, a success
       const auto& c_u = out.at("u" + t);
       expect_close(c_u, e.u[tick], nr_tol, 1e-3, label + "u tick " + std::to_string(tick));
       // The update itself, dt u', against its own size: u can be large next to its change
@@ -360,7 +361,7 @@ TEST(GeneratedC, BlimpReproducesTheSpecTestVector) {
   for (bool single : {false, true}) {
     const Case c = blimp_case();
     const std::string dir = fresh_folder(std::string("first_blimp_tick_") + (single ? "float" : "double"));
-    write_text(dir + "/nr.yaml", c.config);
+    write_text(dir + "/nr.yaml", c.config + "input_clamp: false  # the original's: fy passes its bound\n");
     const auto generated = run(std::string(NRTRACK_BINARY_DIR) + "/bin/nrtrack codegen --vehicle blimp --config " +
                                dir + "/nr.yaml" + (single ? " --float" : "") + " --out " + dir + "/generated");
     ASSERT_EQ(generated.code, 0) << generated.text;

@@ -83,9 +83,12 @@ TEST(CodegenTargets, CortexM4SelfTestRunsUnderQemuAndReportsSizes) {
   EXPECT_TRUE(contains(makefile, "-mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16")) << makefile;
   EXPECT_TRUE(contains(makefile, "qemu-system-arm -M mps2-an386")) << makefile;
 
-  const auto r = run("make -s -C " + dir + " test size");
+  const auto r = run("make -s -C " + dir + " test size WARNINGS='" + strict_warnings(true) + "'");
   ASSERT_EQ(r.code, 0) << r.text;
   EXPECT_TRUE(contains(r.text, "self-test passed")) << r.text;
+  // The step's share of the period at the stated clock (168 MHz), and no warning at this cost.
+  EXPECT_TRUE(contains(r.text, "% of the 0.01 s period at 1.68e+08 instructions per second")) << r.text;
+  EXPECT_FALSE(contains(r.text, "WARNING")) << r.text;
   // QEMU has no DWT: the count is instructions (SysTick under -icount), and a step is thousands.
   const double per_step = number_after(r.text, "nr step: ");
   EXPECT_TRUE(contains(r.text, " instructions on average")) << r.text;
@@ -102,6 +105,32 @@ TEST(CodegenTargets, CortexM4SelfTestRunsUnderQemuAndReportsSizes) {
   EXPECT_FALSE(contains(symbols.text, "__aeabi_d")) << symbols.text;
 
   expect_same_response(response(r.text), host_response("target_m4", args));
+
+  // #21.12: at a clock where the step (about 7,700 instructions) outlasts the 10 ms period, a
+  // WARNING says so; the counts under -icount are exact, so this is no timing.
+  const auto slow = run("make -s -B -C " + dir + " test OPT='-O2 -DQUADROTOR_COUNT_HZ=5e5'");
+  EXPECT_EQ(slow.code, 0) << slow.text;
+  EXPECT_TRUE(contains(slow.text, "WARNING: the step takes ")) << slow.text;
+  EXPECT_TRUE(contains(slow.text, "times its period")) << slow.text;
+}
+
+// #21.13: the library, the self-test and pil.c build for the Cortex-M4 without one warning
+// under the strict set as errors, at -O2 and -O3, for both vehicles in float and the blimp in
+// double too (the blimp's nr.c gave four -Waggressive-loop-optimizations).
+TEST(CodegenTargets, CortexM4BuildsWithoutAWarning) {
+  if (const auto why = missing_tool(kCortexM4Tools); !why.empty()) GTEST_SKIP() << why;
+  if (const auto why = missing_newlib(); !why.empty()) GTEST_SKIP() << why;
+  for (const char* args : {"--vehicle blimp --float", "--vehicle quadrotor --float", "--vehicle blimp --double"}) {
+    const bool single = contains(args, "--float");
+    const std::string dir = generate(std::string("target_m4_strict") + (single ? "_f" : "_d") + args[10],
+                                     std::string(args) + " --controller nr --target cortex-m4");
+    for (const char* opt : {"-O2", "-O3"}) {
+      const auto r = run("make -s -B -C " + dir + " example.elf pil.elf OPT=" + opt + " WARNINGS='" +
+                         strict_warnings(single) + "'");
+      EXPECT_EQ(r.code, 0) << args << " " << opt << "\n" << r.text;
+      EXPECT_FALSE(contains(r.text, "warning")) << args << " " << opt << "\n" << r.text;
+    }
+  }
 }
 
 TEST(CodegenTargets, Aarch64SelfTestRunsUnderQemuUser) {

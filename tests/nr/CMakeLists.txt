@@ -15,6 +15,7 @@ nrtrack_add_test(nr_test
     plugin_test.cpp
     closed_loop_test.cpp
     bad_state_test.cpp
+    command_limits_test.cpp
   LIBRARIES nrtrack_allocation_counter nrtrack_nr_core nrtrack_blimp_model nrtrack_quadrotor_model nrtrack_config
             ${CMAKE_DL_LIBS})
 target_include_directories(nr_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

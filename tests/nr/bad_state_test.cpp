@@ -41,7 +41,7 @@ TEST(NrBadState, NonFiniteMeasurementIsRefusedAndChangesNothing) {
     EXPECT_EQ(controller.held_input(), held);
   }
   nrtrack_counter counters[3];
-  ASSERT_EQ(controller.counters(counters, 3), 3);
+  ASSERT_EQ(controller.counters(counters, 3), 4);
   EXPECT_EQ(counters[0].value, 1.0);  // ticks: only the good step
 
   controller.step(0.01, good.data(), sdk::Reference(ref.c()), u);

@@ -65,7 +65,7 @@ TEST_F(BlimpFirstStep, DirectionBarrierAndCommand) {
     EXPECT_NEAR(u_[i], u1[i], 1e-7) << i;
   }
   nrtrack_counter c[3];
-  ASSERT_EQ(controller_->counters(c, 3), 3);
+  ASSERT_EQ(controller_->counters(c, 3), 4);
   EXPECT_STREQ(c[2].name, "cbf_active");
   EXPECT_EQ(c[2].value, 1.0);
   EXPECT_EQ(c[1].value, 0.0);  // J is well conditioned here

@@ -32,6 +32,7 @@ inline NrConfig blimp_original_simulator_config() {
   c.paper_lookahead_truncation = true;
   c.jacobian_regularization = 1e-4;
   c.initial_input = {0.0, 0.0, -0.15 * 9.806, 0.0};
+  c.input_clamp = false;  // the original has no clamp: its first command leaves the fy bound
   return c;
 }
 

@@ -63,7 +63,7 @@ TEST_F(NrPlugin, CreateResetStepThroughTheVtable) {
   ASSERT_EQ(vt->step(c, 0.0, x, &ref.c(), u, &err), 0) << err.message;
   EXPECT_GT(u[0], u0[0]);  // 0.1 m below the target: more thrust
   nrtrack_counter counters[4];
-  EXPECT_EQ(vt->counters(c, counters, 4), 3);
+  EXPECT_EQ(vt->counters(c, counters, 4), 4);
   EXPECT_EQ(counters[0].value, 1.0);
   vt->destroy(c);
 

@@ -39,13 +39,15 @@ Json fly(const std::string& args) {
 double rmse(const Json& j) { return j["metrics"]["rmse_position_m"].get<double>(); }
 
 // A stand-in PIL program for the quadrotor: a fixed hover command and a fixed count per step.
-// Arguments: COUNT [NX] [MODE]; MODE die ends it after 5 steps (status 3), garbage answers the
-// 6th step with a line holding an escape sequence, mute never says hello.
+// Arguments: COUNT [NX] [MODE] [FILE]; MODE die ends it after 5 steps (status 3), garbage answers
+// the 6th step with a line holding an escape sequence, nan with a NaN command and rc 0, mute
+// never says hello, orphan leaves a sleeping child behind (its pid in FILE).
 std::string fake_pil() {
   const std::string path = fresh_folder("pil_fake") + "/fake_pil.sh";
   write_text(path, R"(#!/bin/sh
 count=$1; nx=${2:-9}; mode=${3:-ok}; n=0
 if [ "$mode" = mute ]; then sleep 30; fi
+if [ "$mode" = orphan ]; then sleep 300 & echo $! > "$4"; fi
 echo "NRTRACK-PIL 1 fake $nx 4 4 0.01 0 0 cycles"
 while read -r cmd rest; do
   case $cmd in
@@ -53,6 +55,7 @@ while read -r cmd rest; do
     S) n=$((n + 1))
        if [ "$mode" = die ] && [ $n -gt 5 ]; then exit 3; fi
        if [ "$mode" = garbage ] && [ $n -gt 5 ]; then printf 'U 0 oops \033[31mred\n'; continue; fi
+       if [ "$mode" = nan ] && [ $n -gt 5 ]; then echo "U 0 $count 14.715 nan 0 0"; continue; fi
        echo "U 0 $count 14.715 0 0 0" ;;
   esac
 done
@@ -173,6 +176,31 @@ TEST(ProcessorInTheLoop, GarbageFailsTheRunWithTheLineEscaped) {
   EXPECT_NE(r.text.find("line 8: expected 'U rc count' and 4 inputs (the reply to a step), got "
                         "'U 0 oops \\x1B[31mred'"), std::string::npos) << r.text;
   EXPECT_EQ(r.text.find('\x1b'), std::string::npos) << "the escape reached the terminal";
+}
+
+// #21.9: a NaN command with rc 0 is the PIL program's failure, not a diverging plant.
+TEST(ProcessorInTheLoop, ANonFiniteCommandIsTheProcessesFailure) {
+  const auto r = nrtrack("simulate " + kQuadFlight + " --pil '" + fake_pil() + " 100 9 nan'");
+  EXPECT_EQ(r.code, 1) << r.text;
+  EXPECT_NE(r.text.find("error: controller failed at t = 0.05"), std::string::npos) << r.text;
+  EXPECT_NE(r.text.find("pil process: line 8: the PIL process sent a non-finite command (u[1] in "
+                        "'U 0 100 14.715 nan 0 0')"), std::string::npos) << r.text;
+  EXPECT_EQ(r.text.find("diverge"), std::string::npos) << r.text;
+}
+
+// #21.9: whatever the PIL command left running ends with the run, a successful one too.
+TEST(ProcessorInTheLoop, TheProcessGroupEndsWithASuccessfulRun) {
+  const std::string pid_file = fresh_folder("pil_orphan") + "/child.pid";
+  const auto r = nrtrack("simulate " + kQuadFlight + " --duration 1 --pil '" + fake_pil() + " 100 9 orphan " +
+                         pid_file + "'");
+  ASSERT_EQ(r.code, 0) << r.text;
+  const std::string pid = read_text(pid_file).substr(0, read_text(pid_file).find('\n'));
+  ASSERT_FALSE(pid.empty());
+  // Killed before nrtrack returned: gone, or a zombie its new parent has not reaped yet.
+  const std::string stat = read_text("/proc/" + pid + "/stat");
+  const auto state = stat.find(") ");
+  EXPECT_TRUE(stat.empty() || (state != std::string::npos && stat[state + 2] == 'Z'))
+      << "the PIL's child " << pid << " outlived the run: " << stat;
 }
 
 TEST(ProcessorInTheLoop, SilenceTimesOutAndEndsTheProcess) {

@@ -10,7 +10,8 @@ endfunction()
 
 # Deliberately broken plugins the loader must refuse.
 set(_broken_dir ${PROJECT_BINARY_DIR}/tests/broken_plugins)
-test_plugins(${_broken_dir} broken broken wrong_abi no_entry incomplete_vehicle short_vtable)
+test_plugins(${_broken_dir} broken broken wrong_abi no_entry incomplete_vehicle short_vtable null_version
+             huge_vehicle)
 # Plugins that load fine and then fail or throw inside their calls.
 set(_doubles_dir ${PROJECT_BINARY_DIR}/tests/plugin_doubles)
 test_plugins(${_doubles_dir} double doubles failing_vehicle throwing_controller)
@@ -19,13 +20,15 @@ nrtrack_add_test(plugin_loader_test SOURCES registry_test.cpp call_checks_test.c
 target_compile_definitions(plugin_loader_test PRIVATE NRTRACK_BROKEN_PLUGIN_DIR="${_broken_dir}"
   NRTRACK_DOUBLE_PLUGIN_DIR="${_doubles_dir}")
 add_dependencies(plugin_loader_test broken_wrong_abi broken_no_entry broken_incomplete_vehicle broken_short_vtable
-  double_failing_vehicle double_throwing_controller blimp quadrotor)
+  broken_null_version broken_huge_vehicle double_failing_vehicle double_throwing_controller blimp quadrotor)
 
 # The same doubles through the nrtrack binary: one error line naming the plugin; bench.
 nrtrack_add_test(plugin_calls_cli_test SOURCES host_errors_test.cpp)
 target_include_directories(plugin_calls_cli_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/cli)
-target_compile_definitions(plugin_calls_cli_test PRIVATE NRTRACK_DOUBLE_PLUGIN_DIR="${_doubles_dir}")
+target_compile_definitions(plugin_calls_cli_test PRIVATE NRTRACK_DOUBLE_PLUGIN_DIR="${_doubles_dir}"
+  NRTRACK_BROKEN_PLUGIN_DIR="${_broken_dir}")
 add_dependencies(plugin_calls_cli_test nrtrack double_failing_vehicle double_throwing_controller
+  broken_null_version broken_huge_vehicle
   blimp quadrotor nr nmpc fbl)
 
 # A vehicle description whose sizes are not its model's does not compile: each case must fail

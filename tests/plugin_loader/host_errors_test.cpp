@@ -39,6 +39,22 @@ TEST(HostErrors, AControllerWhosePeriodThrowsIsNamed) {
   EXPECT_EQ(r.err, "error: controller 'throwing_controller': period gave nan s\n");
 }
 
+// #21.9: a plugin with a NULL version or an absurd size is skipped with a warning naming its
+// file, as an ABI mismatch is; listing and evaluating the others still work.
+TEST(HostErrors, ABadDescriptorIsSkippedWithAWarningNamingTheFile) {
+  const std::string broken = std::string("--plugin-dir ") + NRTRACK_BROKEN_PLUGIN_DIR + " ";
+  const auto list = nrtrack(broken + "plugins --json");
+  EXPECT_EQ(list.code, 0) << list.err;
+  EXPECT_CONTAINS(list.err, "libbroken_null_version.so: the descriptor has no version string");
+  EXPECT_CONTAINS(list.err, "libbroken_huge_vehicle.so: vehicle claims nx = 1000000 states");
+  EXPECT_EQ(list.out.find("versionless"), std::string::npos) << list.out;
+  EXPECT_EQ(list.out.find("(null)"), std::string::npos) << list.out;
+  const auto eval = nrtrack(broken + "model eval --vehicle huge");
+  EXPECT_EQ(eval.code, 2) << eval.err;
+  EXPECT_CONTAINS(eval.err, "error: unknown vehicle 'huge'");
+  EXPECT_EQ(eval.err.find("bad_alloc"), std::string::npos) << eval.err;
+}
+
 TEST(Bench, BenchesEveryVehicleFoundAndSkipsUnsupportedPairs) {
   const auto r = nrtrack(kDoubles + "bench --controller throwing_controller --controller fbl "
                                     "--steps 5 --warmup 0 --json");

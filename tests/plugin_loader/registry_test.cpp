@@ -25,7 +25,7 @@ TEST(Registry, RefusesBrokenPluginsWithReasons) {
   Registry r;
   r.load({NRTRACK_BROKEN_PLUGIN_DIR});
   EXPECT_TRUE(r.plugins().empty());
-  ASSERT_EQ(r.skipped().size(), 4u);
+  ASSERT_EQ(r.skipped().size(), 6u);
   std::string all;
   for (const auto& s : r.skipped()) all += s.path + ": " + s.reason + "\n";
   EXPECT_NE(all.find("libbroken_wrong_abi.so: ABI version 42, this nrtrack needs 2"), std::string::npos) << all;
@@ -33,6 +33,12 @@ TEST(Registry, RefusesBrokenPluginsWithReasons) {
   EXPECT_NE(all.find("libbroken_incomplete_vehicle.so: vehicle descriptor lacks a required function"),
             std::string::npos) << all;
   EXPECT_NE(all.find("libbroken_short_vtable.so: controller vtable of 8 bytes is too small"),
+            std::string::npos) << all;
+  // #21.9: a descriptor's strings and sizes are checked at load, naming the file.
+  EXPECT_NE(all.find("libbroken_null_version.so: the descriptor has no version string (NULL)"),
+            std::string::npos) << all;
+  EXPECT_NE(all.find("libbroken_huge_vehicle.so: vehicle claims nx = 1000000 states and nu = 1 inputs; "
+                     "nrtrack takes at most 1024 and 1024"),
             std::string::npos) << all;
 }
 

@@ -1,6 +1,7 @@
 // nrtrack/sincos.h against libm: the double version within 2e-16 of sin/cos (its stated error),
-// the float one within 2 ulp of sinf/cosf and 1e-7 of the exact values, over many periods;
-// libm beyond their ranges and for NaN and infinities.
+// the float one within 2 ulp of sinf/cosf and 1e-7 of the exact values, over many periods and
+// for every finite float beyond (its own exact reduction); libm beyond the double version's
+// range and, in both, for NaN and infinities.
 #include <nrtrack/sincos.h>
 
 #include <gtest/gtest.h>
@@ -33,40 +34,69 @@ TEST(Sincos, DoubleAgreesWithLibmToItsStatedError) {
   EXPECT_LT(worst, 2.5e-16);
 }
 
-TEST(Sincos, FloatWithinTwoUlpOfSinfAndCosf) {
+// nrtrack_sincosf's worst distance from sinf/cosf (ulps) and from the exact values.
+struct FloatErrors {
   int worst_ulps = 0;
   double worst_error = 0.0;
-  for (int i = -400000; i <= 400000; ++i) {
-    const float a = static_cast<float>(i) * 0.02f;  // -8000 .. 8000 rad
+  void add(float a) {
     float s, c;
     nrtrack_sincosf(a, &s, &c);
     const double a_exact = a;
-    worst_error = std::max({worst_error, std::fabs(s - std::sin(a_exact)),
-                            std::fabs(c - std::cos(a_exact))});
+    worst_error = std::max({worst_error, std::fabs(s - std::sin(a_exact)), std::fabs(c - std::cos(a_exact))});
     // Ulps are meaningful away from the zeros, where both are tiny absolute differences.
     if (std::fabs(std::sin(a)) > 1e-3f) worst_ulps = std::max(worst_ulps, ulps(s, std::sin(a)));
     if (std::fabs(std::cos(a)) > 1e-3f) worst_ulps = std::max(worst_ulps, ulps(c, std::cos(a)));
   }
-  EXPECT_LE(worst_ulps, 2);
-  EXPECT_LT(worst_error, 1e-7);
+};
+
+TEST(Sincos, FloatWithinTwoUlpOfSinfAndCosf) {
+  FloatErrors e;
+  for (int i = -400000; i <= 400000; ++i) e.add(static_cast<float>(i) * 0.02f);  // -8000 .. 8000 rad
+  EXPECT_LE(e.worst_ulps, 2);
+  EXPECT_LT(e.worst_error, 1e-7);
 }
 
-// Beyond its range (`beyond`), and for NaN and infinities, a version gives libm's values.
+// Large floats are reduced exactly, not by libm: 3 ulp (one rounding more than below 8192)
+// and 1.3e-7 of the exact values, from 8192 (the Cody-Waite range's end) to FLT_MAX.
+TEST(Sincos, FloatReducesEveryLargeAngleExactly) {
+  FloatErrors e;
+  std::uint32_t seed = 1;
+  int tried = 0;
+  for (int n = 0; n < 2000000; ++n) {
+    seed = seed * 1664525u + 1013904223u;  // every bit pattern alike: all exponents
+    float a;
+    std::memcpy(&a, &seed, sizeof a);
+    if (!(std::fabs(a) >= 8192.0f && std::fabs(a) <= std::numeric_limits<float>::max())) continue;
+    ++tried;
+    e.add(a);
+  }
+  EXPECT_GT(tried, 500000);
+  EXPECT_LE(e.worst_ulps, 3);
+  EXPECT_LT(e.worst_error, 1.3e-7);
+  float s, c;
+  nrtrack_sincosf(1e30f, &s, &c);  // the angle of issue #21's 5.85 M-instruction step
+  EXPECT_NEAR(s, std::sin(static_cast<double>(1e30f)), 2e-7);
+  EXPECT_NEAR(c, std::cos(static_cast<double>(1e30f)), 2e-7);
+}
+
+// NaN and infinities give NaN (libm's) in both versions.
 template <class Real>
-void expect_libm_outside_the_range(void (*sincos)(Real, Real*, Real*), Real beyond) {
-  Real s, c;
-  sincos(beyond, &s, &c);
-  EXPECT_EQ(s, std::sin(beyond));
-  EXPECT_EQ(c, std::cos(beyond));
-  for (const Real a : {std::numeric_limits<Real>::quiet_NaN(), std::numeric_limits<Real>::infinity()}) {
+void expect_nan_for_non_finite(void (*sincos)(Real, Real*, Real*)) {
+  for (const Real a : {std::numeric_limits<Real>::quiet_NaN(), std::numeric_limits<Real>::infinity(),
+                       -std::numeric_limits<Real>::infinity()}) {
+    Real s, c;
     sincos(a, &s, &c);
     EXPECT_TRUE(std::isnan(s) && std::isnan(c)) << a;
   }
 }
 
-TEST(Sincos, OutsideTheRangesAndNonFiniteGoToLibm) {
-  expect_libm_outside_the_range(&nrtrack_sincos, 3e5);
-  expect_libm_outside_the_range(&nrtrack_sincosf, 1e4f);
+TEST(Sincos, DoubleBeyondItsRangeAndNonFiniteGoToLibm) {
+  double s, c;
+  nrtrack_sincos(3e5, &s, &c);
+  EXPECT_EQ(s, std::sin(3e5));
+  EXPECT_EQ(c, std::cos(3e5));
+  expect_nan_for_non_finite(&nrtrack_sincos);
+  expect_nan_for_non_finite(&nrtrack_sincosf);
 }
 
 }  // namespace

@@ -31,7 +31,9 @@ GeneratedFiles model_code(const nrtrack_vehicle_model& vehicle, const std::strin
   }
   if (text.empty())
     throw CodegenError("vehicle '" + vehicle_name + "' generated no model code");
-  return split_bundle(text, names.prefix + "model.c");
+  GeneratedFiles files = split_bundle(text, names.prefix + "model.c");
+  for (auto& f : files) f.library = true;  // the model and what it includes (nrtrack_sincos.h)
+  return files;
 }
 
 GeneratedFiles split_bundle(const std::string& text, const std::string& unnamed) {

@@ -23,9 +23,16 @@ const char* const kHeader = R"(/* @p@nr.h: Newton-Raphson flow tracking for the 
  *  - One step costs @jvp_calls@ calls of @p@jvp with @nt@ directions@f_call@ and one
  *    @ny@ x @nu@ solve. Its stack depends on the compiler and target: `make size` measures
  *    it (-fstack-usage, the deepest call path from @p@nr_step), with .text/.data/.bss.
+ *  - Its worst case is bounded: every loop has a fixed count, the sine and cosine of any
+ *    finite angle take a bounded number of operations (float: exact reduction past 8192 rad),
+ *    the damped least squares' SVD at most 60 sweeps and none for a non-finite J. `make test`
+ *    measures it: the worst count over extreme states (values up to 1e6, angles up to 1e30,
+ *    NaN and infinite inputs) and its share of @M@NR_PERIOD_S at @p@counter.h's clock, with
+ *    a WARNING when a step takes longer than its period.
  *  - @real@ is @type@; all arithmetic is in that precision@float_words@.
- *  - A measured state that is not finite is refused (@M@NR_BAD_STATE) before anything
- *    changes; @p@nr.c refuses to compile under -ffast-math, which would remove that check.
+ *  - A measured state or a reference that is not finite is refused (@M@NR_BAD_STATE,
+ *    @M@NR_BAD_REFERENCE) before anything changes; @p@nr.c refuses to compile under
+ *    -ffast-math, which would remove those checks.
  *
  * State x: @states@.
  * Inputs u: @inputs@.
@@ -44,10 +51,13 @@ const char* const kHeader = R"(/* @p@nr.h: Newton-Raphson flow tracking for the 
 #define @M@NR_REFERENCE_LEAD_S @lead@ /* sample the reference this far ahead of now, s */
 #define @M@NR_USES_REFERENCE_RATE @uses_rate@ /* 1: rdot is read (rate term); 0: it may be NULL */
 
-/* @p@nr_step results. */
+/* @p@nr_step and @p@nr_reset results: success is @M@NR_OK or @M@NR_CLAMPED. */
 #define @M@NR_OK 0
-#define @M@NR_NOT_FINITE 1 /* the new command was not finite; the held input is kept */
-#define @M@NR_BAD_STATE 2  /* x had a NaN or an infinity; nothing was computed or changed */
+#define @M@NR_NOT_FINITE 1    /* the new command was not finite; the held input is kept */
+#define @M@NR_BAD_STATE 2     /* x had a NaN or an infinity; nothing was computed or changed */
+#define @M@NR_BAD_REFERENCE 4 /* r (or rdot, when read) had a NaN or an infinity; ditto */
+#define @M@NR_BAD_INPUT 5     /* reset's u0 had a NaN or an infinity: refused */
+#define @M@NR_CLAMPED 16      /* success, and the command was clamped into its limits */
 
 /* The controller's whole memory, owned by the caller. */
 typedef struct @p@nr_state {
@@ -55,21 +65,25 @@ typedef struct @p@nr_state {
   unsigned long ticks;       /* successful steps since reset */
   unsigned long damped_pinv; /* steps that used damped least squares (J near-singular) */
   unsigned long cbf_active;  /* steps where the barrier corrected the flow */
+  unsigned long clamped;     /* steps whose command was clamped into its limits */
 } @p@nr_state;
 
 #ifdef __cplusplus
 extern "C" {
 #endif
 
-/* Starts over: clears the counters and sets the held input to @reset_rule@. */
-void @p@nr_reset(@p@nr_state* s, const @real@* u0);
+/* Starts over: clears the counters and sets the held input to @reset_rule@.
+ * Returns @M@NR_OK, or @M@NR_BAD_INPUT when u0 has a NaN or an infinity (the equilibrium
+ * input is taken instead). */
+int @p@nr_reset(@p@nr_state* s, const @real@* u0);
 
 /* One control tick.
  *   x     the measured state (NX values)
  *   r     the reference at now + @M@NR_REFERENCE_LEAD_S (NY values; angles continuous)
  *   rdot  its rate (NY values; read only when @M@NR_USES_REFERENCE_RATE)
  *   u     receives the new command (NU values), unless NULL; it is also s->u
- * Returns @M@NR_OK, @M@NR_NOT_FINITE or @M@NR_BAD_STATE (s is then unchanged). */
+ * Returns @M@NR_OK or @M@NR_CLAMPED (the new command was clamped@limits_words@), or
+ * @M@NR_BAD_STATE, @M@NR_BAD_REFERENCE or @M@NR_NOT_FINITE (s is then unchanged). */
 int @p@nr_step(@p@nr_state* s, const @real@* x, const @real@* r, const @real@* rdot, @real@* u);
 
 #ifdef __cplusplus
@@ -167,8 +181,12 @@ GeneratedFile nr_header(const NrSettings& s, const CodeNames& n) {
       {"states", comment_safe(wrapped(joined(states)))},
       {"uses_rate", s.rate_term ? "1" : "0"},
       {"reset_rule", reset_rule},
+      {"limits_words", s.limit_lower.empty()
+                           ? ": never, input_clamp is off"
+                           : " into " + real_list(s.limit_lower, CPrecision{}) + " .. " +
+                                 real_list(s.limit_upper, CPrecision{})},
   };
-  return {n.prefix + "nr.h", fill(kHeader, subs)};
+  return {n.prefix + "nr.h", fill(kHeader, subs), true};
 }
 
 }  // namespace nrtrack::codegen

@@ -46,6 +46,7 @@ NrSettings nr_settings(const config::ParamSet& p, const nrtrack_vehicle_model& m
   for (int i = 0; i < v.nx; ++i) {
     s.state_names.push_back(v.state_names ? std::string(v.state_names[i]) : indexed("x", i));
     s.state_units.push_back(v.state_units ? v.state_units[i] : "");
+    s.state_is_angle.push_back(s.state_units.back() == "rad" ? 1 : 0);
   }
   for (int j = 0; j < v.nu; ++j) {
     s.input_names.push_back(v.input_names ? v.input_names[j] : "");
@@ -85,6 +86,10 @@ NrSettings nr_settings(const config::ParamSet& p, const nrtrack_vehicle_model& m
     s.cbf_both_bounds = flow.cbf->both_bounds;
   }
   if (setup.initial_input) s.initial_input = to_vector(*setup.initial_input);
+  if (flow.limits) {
+    s.limit_lower = to_vector(flow.limits->lower);
+    s.limit_upper = to_vector(flow.limits->upper);
+  }
   return s;
 }
 

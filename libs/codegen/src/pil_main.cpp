@@ -13,11 +13,12 @@ const char* const kPil = R"(/* pil.c: @p@nr_step behind nrtrack's processor-in-t
  *
  * One line each way, numbers as %.17g:
  *   out, once:  NRTRACK-PIL 1 @name@ NX NU NY PERIOD_S LEAD_S USES_RDOT COUNT_UNIT
- *   in:  R [u0 (NU)]            reset (no values: the equilibrium input)  out: R 0
+ *   in:  R [u0 (NU)]            reset (no values: the equilibrium input)  out: R rc
  *   in:  S t x (NX) r (NY) rdot (NY)   one step, r and rdot at t + LEAD_S
  *                                      out: U rc count u (NU)
- * rc is @p@nr_step's result (0 ok, 1 command not finite, 2 state not finite), count what the
- * step alone cost (@p@counter.h). End of input ends the program. */
+ * rc is @p@nr_reset's or @p@nr_step's result (0 ok, 16 ok and clamped into the limits; 1
+ * command not finite, 2 state not finite, 4 reference not finite, 5 u0 not finite), count what
+ * the step alone cost (@p@counter.h). End of input ends the program. */
 #define _POSIX_C_SOURCE 199309L /* clock_gettime, on hosted targets */
 #include "@p@counter.h"
 #include "@p@nr.h"
@@ -54,9 +55,9 @@ int main(void) {
   while (fgets(line, sizeof line, stdin)) {
     if (line[0] == 'R') {
       const int got = @s@numbers(line, in, @NU@);
-      for (i = 0; i < @NU@; ++i) u[i] = (@real@)in[i];
-      @p@nr_reset(&s, got == @NU@ ? u : NULL);
-      printf("R 0\n");
+      if (got == @NU@)
+        for (i = 0; i < @NU@; ++i) u[i] = (@real@)in[i];
+      printf("R %d\n", @p@nr_reset(&s, got == @NU@ ? u : NULL));
     } else if (line[0] == 'S') {
       @p@count begin, spent;
       int rc;
@@ -72,8 +73,8 @@ int main(void) {
       }
       begin = @p@count_now();
       rc = @p@nr_step(&s, x, r, rdot, u);
-      spent = @p@count_now() - begin;
-      if (rc != @M@NR_OK)
+      spent = @p@count_elapsed(begin, @p@count_now());
+      if (rc != @M@NR_OK && rc != @M@NR_CLAMPED)
         for (i = 0; i < @NU@; ++i) u[i] = s.u[i]; /* the held input */
       printf("U %d %llu", rc, (unsigned long long)spent);
       for (i = 0; i < @NU@; ++i) printf(" %.17g", (double)u[i]);

@@ -29,7 +29,8 @@ const char* const kAdapter = R"C(/* @p@nr_plugin.c: the generated controller as 
 /* The timing in double, exactly as the nr plugin has it: the host schedules ticks by it. */
 static const double @s@period_s = @period@;
 static const double @s@lead_s = @lead@;
-/* The barrier's bounds, reported as the controller's input limits (infinite without it). */
+/* The controller's input limits, as the nr plugin reports them: those its commands are clamped
+ * into; unclamped, the barrier's bounds (infinite without it). */
 static const double @s@lower[@NU@] = @lower@;
 static const double @s@upper[@NU@] = @upper@;
 
@@ -64,10 +65,12 @@ static int @s@reset(void* self, double t, const double* x, const double* u0, nrt
   int j;
   (void)t;
   (void)x;
-  (void)err;
   if (u0)
     for (j = 0; j < @NU@; ++j) u[j] = (@real@)u0[j];
-  @p@nr_reset((@p@nr_state*)self, u0 ? u : NULL);
+  if (@p@nr_reset((@p@nr_state*)self, u0 ? u : NULL) == @M@NR_BAD_INPUT) {
+    @s@fail(err, "the initial input is not finite");
+    return 1;
+  }
   return 0;
 }
 
@@ -95,7 +98,11 @@ static int @s@step(void* self, double t, const double* x, const nrtrack_referenc
     @s@fail(err, "the measured state is not finite; the held input is kept");
     return 1;
   }
-  if (rc != @M@NR_OK) {
+  if (rc == @M@NR_BAD_REFERENCE) {
+    @s@fail(err, "the reference at the lookahead time is not finite; the held input is kept");
+    return 1;
+  }
+  if (rc != @M@NR_OK && rc != @M@NR_CLAMPED) {
     @s@fail(err, "the new command is not finite (has the prediction diverged?)");
     return 1;
   }
@@ -115,13 +122,15 @@ static int @s@input_limits(void* self, double* lo, double* hi) {
 
 static int @s@counters(void* self, nrtrack_counter* out, int max) {
   const @p@nr_state* s = (const @p@nr_state*)self;
-  const nrtrack_counter all[3] = {{"ticks", 0.0}, {"damped_pinv", 0.0}, {"cbf_active", 0.0}};
+  const nrtrack_counter all[4] = {{"ticks", 0.0}, {"damped_pinv", 0.0}, {"cbf_active", 0.0},
+                                  {"clamped", 0.0}};
+  const unsigned long value[4] = {s->ticks, s->damped_pinv, s->cbf_active, s->clamped};
   int i;
-  for (i = 0; i < 3 && i < max; ++i) {
+  for (i = 0; i < 4 && i < max; ++i) {
     out[i] = all[i];
-    out[i].value = (double)(i == 0 ? s->ticks : i == 1 ? s->damped_pinv : s->cbf_active);
+    out[i].value = (double)value[i];
   }
-  return 3;
+  return 4;
 }
 
 static const nrtrack_controller_vtable @s@vtable = {
@@ -168,8 +177,13 @@ std::string plugin_name(const CodeNames& n) {
 
 GeneratedFile plugin_adapter(const NrSettings& s, const CodeNames& n) {
   const auto nu = static_cast<std::size_t>(s.nu);
-  const std::vector<double> lower = s.cbf ? s.cbf_lower : std::vector<double>(nu, -HUGE_VAL);
-  const std::vector<double> upper = s.cbf ? s.cbf_upper : std::vector<double>(nu, HUGE_VAL);
+  const bool clamped = !s.limit_lower.empty();
+  const std::vector<double> lower = clamped ? s.limit_lower
+                                    : s.cbf ? s.cbf_lower
+                                            : std::vector<double>(nu, -HUGE_VAL);
+  const std::vector<double> upper = clamped ? s.limit_upper
+                                    : s.cbf ? s.cbf_upper
+                                            : std::vector<double>(nu, HUGE_VAL);
   const Substitutions subs = {
       {"p", n.prefix},
       {"s", n.prefix + "nr_plugin_"},

@@ -23,6 +23,13 @@ static @p@count @p@count_now(void) {
   return (@p@count)t.tv_sec * 1000000000ull + (@p@count)t.tv_nsec;
 }
 
+/* The count from reading `begin` to reading `end` (a 64-bit clock: it does not wrap). */
+static @p@count @p@count_elapsed(@p@count begin, @p@count end) { return end - begin; }
+
+#ifndef @M@COUNT_HZ
+#define @M@COUNT_HZ 1e9 /* counts per second, to state a count as a share of a period */
+#endif
+
 static const char* @p@count_unit(void) { return "ns"; }
 
 #endif /* @M@COUNTER_H */
@@ -33,8 +40,8 @@ const char* const kCortexM4Counter = R"(/* @p@counter.h: what one call costs on 
  * A real Cortex-M4 counts core cycles in the DWT's CYCCNT. QEMU does not model the DWT (it
  * reads zero), so there the SysTick counts instead: it runs on the board's 25 MHz clock, and
  * under `-icount shift=0` (as `make test` runs QEMU) virtual time advances 1 ns per
- * instruction, so each SysTick tick is 40 instructions. Readings are 32-bit and differences
- * are taken modulo 2^32 (SysTick: 2^24 ticks), enough for one NR step. */
+ * instruction, so each SysTick tick is 40 instructions. Both counters wrap (below): a cost is
+ * @p@count_elapsed(begin, end), never end - begin. */
 #ifndef @M@COUNTER_H
 #define @M@COUNTER_H
 
@@ -49,6 +56,8 @@ typedef unsigned long long @p@count;
 #define @M@SYST_RVR (*(volatile uint32_t*)0xE000E014u)
 #define @M@SYST_CVR (*(volatile uint32_t*)0xE000E018u)
 #define @M@QEMU_INSTRUCTIONS_PER_TICK 40u /* 1 ns per instruction / 25 MHz */
+#define @M@DWT_MASK 0xFFFFFFFFu  /* CYCCNT: 32 bits */
+#define @M@SYSTICK_MASK 0xFFFFFFu /* SysTick: 24 bits */
 
 static int @p@count_by_dwt; /* 1: cycles from the DWT; 0: instructions from the SysTick */
 
@@ -67,11 +76,28 @@ static void @p@count_init(void) {
   }
 }
 
-/* A reading that grows with time: the SysTick counts down, so its distance from the top. */
+/* A raw reading that grows with time, modulo the counter's width: the DWT's 32 bits, or the
+ * SysTick's 24 (it counts down, so its distance from the top). Only differences mean anything:
+ * take them with @p@count_elapsed. */
 static @p@count @p@count_now(void) {
   if (@p@count_by_dwt) return @M@DWT_CYCCNT;
-  return (0xFFFFFFu - @M@SYST_CVR) * (@p@count)@M@QEMU_INSTRUCTIONS_PER_TICK;
+  return 0xFFFFFFu - (@M@SYST_CVR & 0xFFFFFFu);
 }
+
+/* The count from reading `begin` to reading `end`, modulo the counter's width (2^32 DWT cycles:
+ * 25.6 s at 168 MHz; 2^24 SysTick ticks), so a reading that wrapped in between still gives the
+ * right difference; under QEMU in instructions. Exact for anything shorter than one wrap. */
+static @p@count @p@count_elapsed(@p@count begin, @p@count end) {
+  if (@p@count_by_dwt) return (end - begin) & @M@DWT_MASK;
+  return ((end - begin) & @M@SYSTICK_MASK) * @M@QEMU_INSTRUCTIONS_PER_TICK;
+}
+
+/* Counts per second, to state a count as a share of the control period: the core clock the
+ * figures assume, one cycle (under QEMU one instruction) per clock. Define it to your board's
+ * (-D@M@COUNT_HZ=...). */
+#ifndef @M@COUNT_HZ
+#define @M@COUNT_HZ 168e6 /* an STM32F4 at full speed */
+#endif
 
 static const char* @p@count_unit(void) { return @p@count_by_dwt ? "cycles" : "instructions"; }
 

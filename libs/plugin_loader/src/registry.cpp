@@ -34,6 +34,19 @@ bool valid_name(const char* name) {
   return true;
 }
 
+// Sizes beyond these are a corrupt descriptor, not a vehicle: every host buffer is sized by them
+// (nx = 10^6 made `model eval` allocate nx^2 doubles).
+constexpr int kMaxStates = 1024;
+constexpr int kMaxInputs = 1024;
+
+// A table of n names given, none of them NULL.
+bool names_complete(const char* const* names, int n) {
+  if (!names) return false;
+  for (int i = 0; i < n; ++i)
+    if (!names[i]) return false;
+  return true;
+}
+
 // Checks a descriptor's shape before anything else trusts it.
 std::string descriptor_problem(const nrtrack_plugin* d) {
   if (!d) return "the entry point returned no descriptor";
@@ -42,6 +55,7 @@ std::string descriptor_problem(const nrtrack_plugin* d) {
            std::to_string(NRTRACK_ABI_VERSION);
   if (d->struct_size < NRTRACK_PLUGIN_MIN_SIZE) return "descriptor is too small for this ABI";
   if (!valid_name(d->name)) return "invalid plugin name (expected [a-z0-9_]+)";
+  if (!d->version) return "the descriptor has no version string (NULL)";
   if (d->param_count < 0 || (d->param_count > 0 && !d->params)) return "bad parameter table";
   if (d->kind == NRTRACK_KIND_VEHICLE) {
     const auto* v = d->vehicle;
@@ -55,6 +69,14 @@ std::string descriptor_problem(const nrtrack_plugin* d) {
     if (v->nx <= 0 || v->nu <= 0 || !v->state_names || !v->input_names || !v->output_state ||
         !v->output_is_angle)
       return "vehicle description is incomplete (sizes, state and input names, output map)";
+    if (v->nx > kMaxStates || v->nu > kMaxInputs)
+      return "vehicle claims nx = " + std::to_string(v->nx) + " states and nu = " + std::to_string(v->nu) +
+             " inputs; nrtrack takes at most " + std::to_string(kMaxStates) + " and " +
+             std::to_string(kMaxInputs);
+    if (!names_complete(v->state_names, v->nx) || !names_complete(v->input_names, v->nu) ||
+        (v->state_units && !names_complete(v->state_units, v->nx)) ||
+        (v->input_units && !names_complete(v->input_units, v->nu)))
+      return "vehicle description has a NULL state or input name or unit";
     if (v->ny != NRTRACK_NY)
       return "vehicle has ny = " + std::to_string(v->ny) + " outputs; nrtrack tracks exactly " +
              std::to_string(NRTRACK_NY) + " (NRTRACK_NY: x, y, z, yaw)";

@@ -1,6 +1,12 @@
 /* nr_core.c - the Newton-Raphson flow step in C99; see nr_core.h, which must be included
  * first with the instantiation's macros defined. */
 
+/* An IDE or a build that compiles every .c file of a folder stops here with the instruction,
+ * rather than on the first macro this file expects. */
+#ifndef NR_CORE_VERSION
+#error "nr_core.c is not compiled on its own: the generated <prefix>nr.c includes it (after nr_core.h and the instantiation's macros). Leave nr_core.c out of the build's sources and compile <prefix>nr.c."
+#else /* to the end of the file: the #error is the only message */
+
 /* A fixed-size variant (the nr plugin compiles one per shipped vehicle shape): NR_CORE_VARIANT(n)
  * names its functions, which take the instantiation's setup and work types, and
  * NR_CORE_FIXED_NX, _NU, _NY and _NT (tangents) make the sizes compile-time constants, so the
@@ -75,13 +81,15 @@ static int NRC_FN(derivative)(const NR_CORE_NAME(setup) * s, NR_CORE_NAME(work) 
 #if defined(__SSE2__) || defined(__ARM_NEON) || defined(__ARM_NEON__)
 #define NRC_EACH(i, n, S) for (i = 0; i < (n); ++i) S(i)
 #else
-#define NRC_EACH(i, n, S)            \
-  for (i = 0; i + 3 < (n); i += 4) { \
-    S(i);                            \
-    S(i + 1);                        \
-    S(i + 2);                        \
-    S(i + 3);                        \
-  }                                  \
+/* The bound is n rounded down to four, not i + 3 < n: gcc then warns (-Waggressive-loop-
+ * optimizations) that a wrapped i + 3 would be undefined, on the Cortex-M4 at -O2. */
+#define NRC_EACH(i, n, S)                     \
+  for (i = 0; i < (n) - (n) % 4; i += 4) {    \
+    S(i);                                     \
+    S(i + 1);                                 \
+    S(i + 2);                                 \
+    S(i + 3);                                 \
+  }                                           \
   for (; i < (n); ++i) S(i)
 #endif
 
@@ -149,6 +157,16 @@ NR_CORE_API int NRC_FN(predict)(const NR_CORE_NAME(setup) * s, NR_CORE_NAME(work
 }
 
 /* ---- 4. The Newton-Raphson direction ---------------------------------------------------- */
+
+/* Whether v (n values) has no NaN and no infinity: v - v is 0 exactly for every finite v and
+ * NaN otherwise, so one comparison checks them all (a quarter of n isfinite tests' cost on the
+ * Cortex-M4). */
+static int NRC_FN(all_finite)(const NRC_REAL* v, int n) {
+  NRC_REAL poison = NRC_K(0.0);
+  int i;
+  for (i = 0; i < n; ++i) poison += v[i] - v[i];
+  return poison == NRC_K(0.0);
+}
 
 /* The largest column sum of |a| (n x n). */
 static NRC_REAL NRC_FN(one_norm)(const NRC_REAL* a, int n) {
@@ -270,6 +288,13 @@ static void NRC_FN(damped_least_squares)(const NR_CORE_NAME(setup) * s,
   NRC_REAL *v = ws->rotation, *sigma = ws->sigma;
   NRC_REAL sigma_max = NRC_K(0.0), lambda, cutoff;
   int i, j, p, q, sweep;
+  /* A NaN or an infinity in J or b (a diverged prediction; the inverse's determinant test sends
+   * it here) has no direction: phi is NaN, so the step reports NR_CORE_NOT_FINITE at once, not
+   * after every one of the SVD's sweeps. */
+  if (!NRC_FN(all_finite)(a, m * n) || !NRC_FN(all_finite)(b, m)) {
+    for (j = 0; j < n; ++j) phi[j] = (NRC_REAL)NAN;
+    return;
+  }
   for (i = 0; i < n * n; ++i) v[i] = NRC_K(0.0);
   for (i = 0; i < n; ++i) v[i + n * i] = NRC_K(1.0);
   for (sweep = 0; sweep < 60; ++sweep) {
@@ -331,10 +356,10 @@ NR_CORE_API int NRC_FN(solve)(const NR_CORE_NAME(setup) * s, NR_CORE_NAME(work) 
   const int m = NRC_NY(s), n = NRC_NU(s);
   NRC_REAL* a = w->a;
   int i, j;
+  w->rcond = NRC_K(0.0);
   for (i = 0; i < m * n; ++i) a[i] = J[i];
   if (s->regularization != NRC_K(0.0))
     for (i = 0; i < (m < n ? m : n); ++i) a[i + m * i] += s->regularization;
-  w->rcond = NRC_K(0.0);
   if (m == n) {
     const NRC_REAL norm1 = NRC_FN(one_norm)(a, n);
     int inverted;
@@ -441,14 +466,37 @@ NR_CORE_API void NRC_FN(flow)(const NR_CORE_NAME(setup) * s, NR_CORE_NAME(work) 
   for (j = 0; j < nu; ++j) w->next[j] = u[j] + s->period_s * w->udot[j];
 }
 
+/* u clamped into the setup's limits, if it has them; 1 if that changed u. */
+static int NRC_FN(clamp)(const NR_CORE_NAME(setup) * s, NRC_REAL* u) {
+  int j, changed = 0;
+  if (!s->limit_lower || !s->limit_upper) return 0;
+  for (j = 0; j < NRC_NU(s); ++j) {
+    if (u[j] < s->limit_lower[j]) u[j] = s->limit_lower[j], changed = 1;
+    if (u[j] > s->limit_upper[j]) u[j] = s->limit_upper[j], changed = 1;
+  }
+  return changed;
+}
+
+NR_CORE_API int NRC_FN(set_input)(const NR_CORE_NAME(setup) * s, const NRC_REAL* u0,
+                                        NRC_REAL* u) {
+  int j;
+  for (j = 0; j < NRC_NU(s); ++j)
+    if (!isfinite(u0[j])) return NR_CORE_BAD_INPUT;
+  for (j = 0; j < NRC_NU(s); ++j) u[j] = u0[j];
+  return NR_CORE_OK;
+}
+
 NR_CORE_API int NRC_FN(step)(const NR_CORE_NAME(setup) * s, NR_CORE_NAME(work) * w,
                                    const NRC_REAL* x, const NRC_REAL* r, const NRC_REAL* rdot,
                                    NRC_REAL* u) {
-  int i, j;
-  /* 0. A non-finite measurement would poison the prediction and the command; refuse it before
-   *    anything changes. */
-  for (i = 0; i < NRC_NX(s); ++i)
-    if (!isfinite(x[i])) return NR_CORE_BAD_STATE;
+  int j;
+  w->clamped = 0;
+  /* 0. A non-finite measurement or reference would poison the prediction and the command;
+   *    refuse it before anything changes. */
+  if (!NRC_FN(all_finite)(x, NRC_NX(s))) return NR_CORE_BAD_STATE;
+  if (!NRC_FN(all_finite)(r, NRC_NY(s)) ||
+      (s->rate_term != NR_CORE_RATE_OFF && !NRC_FN(all_finite)(rdot, NRC_NY(s))))
+    return NR_CORE_BAD_REFERENCE;
   /* 1-2. */
   if (s->predict) {
     w->model_directions = -1;
@@ -459,10 +507,13 @@ NR_CORE_API int NRC_FN(step)(const NR_CORE_NAME(setup) * s, NR_CORE_NAME(work) *
   }
   /* 3-6. */
   NRC_FN(flow)(s, w, r, rdot, u);
-  for (j = 0; j < NRC_NU(s); ++j)
-    if (!isfinite(w->next[j])) return NR_CORE_NOT_FINITE; /* keep the last good command */
+  if (!NRC_FN(all_finite)(w->next, NRC_NU(s))) return NR_CORE_NOT_FINITE; /* keep the last good command */
+  /* 7. Within the limits: a huge reference error or a J just above the damped least squares'
+   *    threshold asks for any command at all, and the held input must stay one the vehicle
+   *    can give (no wind-up past its actuators). */
+  w->clamped = NRC_FN(clamp)(s, w->next);
   for (j = 0; j < NRC_NU(s); ++j) u[j] = w->next[j];
-  return NR_CORE_OK;
+  return w->clamped ? NR_CORE_CLAMPED : NR_CORE_OK;
 }
 
 #undef NRC_EACH
@@ -494,3 +545,4 @@ NR_CORE_API int NRC_FN(step)(const NR_CORE_NAME(setup) * s, NR_CORE_NAME(work) *
 #undef NR_CORE_MAX_NU
 #undef NR_CORE_MAX_NT
 #endif
+#endif /* NR_CORE_VERSION */

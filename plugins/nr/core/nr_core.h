@@ -13,7 +13,8 @@
  *   4.   the Newton-Raphson direction phi = J^-1 (alpha e + edot) (the inverse: cofactors for
  *        4 x 4, else LU; damped least squares when J is near singular or not square);
  *   5.   the integral CBF correction v that keeps each input within its bounds;
- *   6.   u+ = u + dt u', u' = phi + v (alpha on outputs) or alpha (phi + v) (alpha on inputs).
+ *   6.   u+ = u + dt u', u' = phi + v (alpha on outputs) or alpha (phi + v) (alpha on inputs);
+ *   7.   u+ clamped into the limits (the vehicle's actuators; none: the paper's flow).
  *
  * The file is a template instantiated by macros, so that two generated controllers can share
  * one translation unit (a unity build). Define before including it:
@@ -48,12 +49,17 @@
 /* The core's version: a generated <prefix>nr.c checks it, since its setup initializer must match
  * this file's struct. Results and rate-term methods, the same in every instantiation, stay
  * defined after nr_core.c (the generated interface uses them). */
-#define NR_CORE_VERSION 1
+#define NR_CORE_VERSION 2
 #ifndef NR_CORE_OK
 #define NR_CORE_OK 0
-#define NR_CORE_NOT_FINITE 1   /* the new command was not finite; the held input is kept */
-#define NR_CORE_BAD_STATE 2    /* the measured state had a NaN or an infinity; nothing changed */
-#define NR_CORE_MODEL_FAILED 3 /* f, jvp or the predictor hook reported a failure */
+#define NR_CORE_NOT_FINITE 1    /* the new command was not finite; the held input is kept */
+#define NR_CORE_BAD_STATE 2     /* the measured state had a NaN or an infinity; nothing changed */
+#define NR_CORE_MODEL_FAILED 3  /* f, jvp or the predictor hook reported a failure */
+#define NR_CORE_BAD_REFERENCE 4 /* r (or rdot, when read) had a NaN or an infinity; nothing changed */
+#define NR_CORE_BAD_INPUT 5     /* set_input's u0 had a NaN or an infinity; nothing changed */
+/* A flag on NR_CORE_OK: the new command was clamped into the setup's limits. A call succeeded
+ * when (rc & ~NR_CORE_CLAMPED) == NR_CORE_OK, i.e. rc is NR_CORE_OK or NR_CORE_CLAMPED. */
+#define NR_CORE_CLAMPED 16
 /* How the rate term (dy/dx) f(x, u) is obtained (docs/nr.md, rate_term_method). */
 #define NR_CORE_RATE_OFF 0
 #define NR_CORE_RATE_END_STATE 1   /* f at the predicted end state: exact for the ODE */
@@ -103,6 +109,11 @@ typedef struct NR_CORE_NAME(setup) {
    * value at or above which only the upper bound is watched (unless both_bounds). */
   int cbf, cbf_both_bounds;
   const NRC_REAL *cbf_lower, *cbf_upper, *cbf_gamma, *cbf_switch;
+
+  /* The command's limits, nu each (+-INFINITY where none): every new command is clamped into
+   * them, and the result is flagged NR_CORE_CLAMPED when that changed it. NULL: unclamped, the
+   * paper's flow (docs/nr.md, input_clamp). */
+  const NRC_REAL *limit_lower, *limit_upper;
 } NR_CORE_NAME(setup);
 
 /* One step's workspace and, after it, its terms (for logs and tests). The caller owns it: on
@@ -123,16 +134,25 @@ typedef struct NR_CORE_NAME(work) {
   NRC_REAL rcond;  /* 1/cond_1 of the square J when LU took it, else 0 */
   int damped;      /* 1: damped least squares gave phi */
   int cbf_active;  /* 1: the barrier corrected some input */
+  int clamped;     /* 1: the limits changed the command (the step returned NR_CORE_CLAMPED) */
   int model_result;     /* after NR_CORE_MODEL_FAILED: what f, jvp or the predictor hook returned */
   int model_directions; /* ... and which call: jvp's k, 0 for f, -1 for the predictor hook */
 } NR_CORE_NAME(work);
 
 /* One tick: from the measured state x (nx), the reference r at t + T and its rate rdot (ny
  * each; rdot read only with the rate term), moves the held input u (nu, in place) one period
- * along the flow. On any result but NR_CORE_OK, u is unchanged. */
+ * along the flow, clamped into the limits. Returns NR_CORE_OK or NR_CORE_CLAMPED on success;
+ * on any other result (a non-finite x or r before anything is computed, a model failure, a
+ * non-finite command) u is unchanged. */
 NR_CORE_API int NR_CORE_NAME(step)(const NR_CORE_NAME(setup) * s, NR_CORE_NAME(work) * w,
                                    const NRC_REAL* x, const NRC_REAL* r, const NRC_REAL* rdot,
                                    NRC_REAL* u);
+
+/* The held input's start: u (nu) = u0, or NR_CORE_BAD_INPUT, u unchanged, when u0 has a NaN or
+ * an infinity (every later step would fail). Not clamped: the blimp original starts from an
+ * input outside its bounds, which its first command leaves (docs/nr.md). */
+NR_CORE_API int NR_CORE_NAME(set_input)(const NR_CORE_NAME(setup) * s, const NRC_REAL* u0,
+                                        NRC_REAL* u);
 
 /* The parts of the step, for the plugin's tests and its finite-difference predictor. */
 /* 1-2: w->y, w->J and w->rate from x with u held (the exact predictor; ignores s->predict). */
@@ -142,7 +162,7 @@ NR_CORE_API int NR_CORE_NAME(predict)(const NR_CORE_NAME(setup) * s, NR_CORE_NAM
 NR_CORE_API void NR_CORE_NAME(flow)(const NR_CORE_NAME(setup) * s, NR_CORE_NAME(work) * w,
                                     const NRC_REAL* r, const NRC_REAL* rdot, const NRC_REAL* u);
 /* 4: phi (nu) = J^-1 b for J (ny x nu, column-major); returns 1 if damped least squares was
- * used. Sets w->rcond. */
+ * used. Sets w->rcond. A non-finite J or b gives a NaN phi at once (no SVD sweeps). */
 NR_CORE_API int NR_CORE_NAME(solve)(const NR_CORE_NAME(setup) * s, NR_CORE_NAME(work) * w,
                                     const NRC_REAL* J, const NRC_REAL* b, NRC_REAL* phi);
 /* 5: v (nu) for inputs u and proposed rates phi; returns 1 if any input was corrected. */

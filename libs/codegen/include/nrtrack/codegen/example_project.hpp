@@ -21,11 +21,10 @@ GeneratedFile example_main_model(const std::vector<double>& rest_state,
 
 // CMakeLists.txt (host: the library, the example and, with the controller, its plugin) and the
 // Makefile of `target` (example, test, size; with the controller run-pil, and plugin on the
-// host), building `sources` (the generated .c files) with -lm.
-GeneratedFile cmake_lists(const std::vector<std::string>& sources, const CodeNames& names,
-                          bool controller);
-GeneratedFile makefile(const std::vector<std::string>& sources, const CodeNames& names,
-                       Target target, bool controller);
+// host), building the library among `files` (GeneratedFile::library) with -lm.
+GeneratedFile cmake_lists(const GeneratedFiles& files, const CodeNames& names, bool controller);
+GeneratedFile makefile(const GeneratedFiles& files, const CodeNames& names, Target target,
+                       bool controller);
 
 // The file `make plugin` builds: lib + "nrtrack_<prefix>nr.so", as the plugin loader expects.
 std::string plugin_file_name(const CodeNames& names);

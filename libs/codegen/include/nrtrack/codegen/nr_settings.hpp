@@ -30,6 +30,7 @@ struct NrSettings {
   std::vector<int> output_state;     // ny
   std::vector<int> output_is_angle;  // ny, 0 or 1
   std::vector<std::string> state_names, state_units, output_names, input_names, input_units;
+  std::vector<int> state_is_angle;  // nx: 1 where the state's unit is rad (the self-test's extremes)
   std::vector<double> rest_state, rest_input;  // the vehicle's equilibrium at outputs 0
 
   // Timing and prediction.
@@ -57,6 +58,8 @@ struct NrSettings {
   bool cbf_both_bounds = false;
 
   std::vector<double> initial_input;  // nu values, or empty
+  // The limits every command is clamped into (nu each, +-infinity where none); empty: unclamped.
+  std::vector<double> limit_lower, limit_upper;
 
   // What the config asked for that the C controller does differently, for a warning.
   std::vector<std::string> notes;
