@@ -33,8 +33,7 @@ gen() {
 # The number after "$2" in file $1 (first match), e.g. "stack blimp_nr_step " -> 1680.
 after() { grep -o -- "$2[0-9.]*" "$1" | head -1 | sed "s/^$2//"; }
 # 12345 -> 12,345
-commas() { printf "%'d" "$1" 2>/dev/null || echo "$1"; }
-export LC_NUMERIC=en_US.UTF-8 2>/dev/null || true
+commas() { echo "$1" | sed -e ':a' -e 's/\([0-9]\)\([0-9]\{3\}\)\($\|,\)/\1,\2\3/' -e 'ta'; }
 
 cpu=$(grep -m1 'model name' /proc/cpuinfo | sed 's/.*: //')
 echo "Measured by \`scripts/codegen-figures.sh\` on $(date -u +%F), $(uname -m) $cpu ($(nproc) cores;" \
@@ -50,6 +49,22 @@ for v in blimp quadrotor; do
   printf "| %s | %s (%s / %s / %s) | %s | %s | %s |\n" "$v" "$(wc -l < "$d/${v}_model.c")" \
     "$(fn_lines "${v}_f")" "$(fn_lines "${v}_jacobian")" "$(fn_lines "${v}_jvp")" \
     "$(wc -l < "$d/${v}_model.h")" "$(wc -l < "$d/${v}_nr.c")" "$(wc -l < "$d/${v}_nr.h")"
+done
+echo
+
+# ---- Time per step on this machine (the host self-test, cc -O2; three runs: min-max) ----
+echo "| configuration (host \`make test\`, mean per step over the closed loop, 3 runs) | double | float |"
+echo "|---|---|---|"
+host_time() {  # host_time VEHICLE PRECISION
+  local d runs=()
+  d=$(gen "time_$1_$2" --vehicle "$1" --controller nr "--$2")
+  for _ in 1 2 3; do runs+=("$(make -s -C "$d" test | grep -o 'nr step: [0-9.]* ns' | grep -o '[0-9.]*')"); done
+  printf '%s\n' "${runs[@]}" | sort -g | awk 'NR == 1 {lo = $1} {hi = $1} END {printf "%.3g-%.3g us", lo / 1000, hi / 1000}'
+}
+for v in blimp quadrotor; do
+  label="quadrotor: Euler 8 × 0.1 s"
+  [ $v = blimp ] && label="blimp paper: RK4 120 × 0.01 s, rate term"
+  printf "| %s | %s | %s |\n" "$label" "$(host_time $v double)" "$(host_time $v float)"
 done
 echo
 
@@ -74,13 +89,11 @@ echo
 if [ $m4 = 1 ]; then
   echo "| configuration | instructions per step (mean, max in the self-test) | worst case over extreme states | at 168 MHz, share of the period (worst) | \`.text\` model + nr |"
   echo "|---|---|---|---|---|"
-  m4_row() {  # m4_row LABEL NAME ARGS...
-    local label="$1" name="$2" d
+  m4_row() {  # m4_row LABEL VEHICLE ARGS...
+    local label="$1" v="$2" d
     shift 2
-    d=$(gen "m4_$name" "$@" --controller nr --float --target cortex-m4)
+    d=$(gen "m4_${v}_$#" --vehicle "$v" "$@" --controller nr --float --target cortex-m4)
     make -s -C "$d" test size > "$d/run.txt" 2>&1
-    local v=${*#--vehicle }
-    v=${v%% *}
     local mean max worst share text_model text_nr
     mean=$(after "$d/run.txt" "nr step: "); max=$(grep -o '[0-9]* at most' "$d/run.txt" | head -1 | cut -d' ' -f1)
     worst=$(after "$d/run.txt" "nr step: worst case "); share=$(grep -o 'extreme states ([0-9.e+-]* %' "$d/run.txt" | grep -o '[0-9.e+-]* %')
@@ -89,9 +102,9 @@ if [ $m4 = 1 ]; then
     printf "| %s | %s, %s | %s | %s | %s + %s B |\n" "$label" "$(commas "${mean%.*}")" "$(commas "$max")" \
       "$(commas "$worst")" "$share" "$text_model" "$text_nr"
   }
-  m4_row "quadrotor: Euler 8 × 0.1 s" quad --vehicle quadrotor
-  m4_row "blimp: RK4 12 × 0.1 s, rate term" blimp12 --vehicle blimp --set predictor_step_s=0.1
-  m4_row "blimp paper: RK4 120 × 0.01 s, rate term" blimp120 --vehicle blimp
+  m4_row "quadrotor: Euler 8 × 0.1 s" quadrotor
+  m4_row "blimp: RK4 12 × 0.1 s, rate term" blimp --set predictor_step_s=0.1
+  m4_row "blimp paper: RK4 120 × 0.01 s, rate term" blimp
   echo
 
   # ---- PIL on QEMU's Cortex-M4 at 168 MHz ----

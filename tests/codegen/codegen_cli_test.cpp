@@ -4,6 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <filesystem>
 
 namespace {
@@ -137,6 +141,37 @@ TEST(CodegenCli, ClosedLoopExampleBuildsWithTheMakefileAndRuns) {
   const auto ran = make_and_run_example(out);
   ASSERT_EQ(ran.code, 0) << ran.text;
   EXPECT_TRUE(contains(ran.text, "nr step:")) << ran.text;
+}
+
+// #21.9: one codegen at a time writes into a folder. While another holds the folder's lock, a
+// run waits (2 s), then refuses with exit 3 naming the folder and writes nothing; two runs
+// started together both succeed, one after the other, and leave one run's files, not a mix.
+TEST(CodegenCli, OneCodegenAtATimeWritesIntoAFolder) {
+  const std::string dir = fresh_folder("cli_lock");
+  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY);
+  ASSERT_GE(fd, 0);
+  ASSERT_EQ(::flock(fd, LOCK_EX), 0);  // as a codegen writing there holds it
+  const auto held = nrtrack("codegen --vehicle quadrotor --out " + dir);
+  ::close(fd);
+  EXPECT_EQ(held.code, 3) << held.text;
+  EXPECT_TRUE(contains(held.text, "--out " + dir + ": another nrtrack codegen is writing into this folder; "
+                                  "nothing was written")) << held.text;
+  EXPECT_TRUE(fs::is_empty(dir));
+
+  for (int round = 0; round < 3; ++round) {
+    const std::string both = std::string(NRTRACK_BINARY_DIR) + "/bin/nrtrack codegen --vehicle quadrotor " +
+                             "--controller nr --prefix a_ --out " + dir + " > /dev/null & " + NRTRACK_BINARY_DIR +
+                             "/bin/nrtrack codegen --vehicle blimp --prefix b_ --out " + dir +
+                             " > /dev/null; first=$?; wait $!; echo \"codes $first $?\"";
+    const auto r = run(both);
+    EXPECT_TRUE(contains(r.text, "codes 0 0")) << r.text;
+    // Whichever came last, its main.c and its Makefile: both name the same prefix.
+    const std::string makefile = read_text(dir + "/Makefile"), main_c = read_text(dir + "/main.c");
+    const std::string prefix = contains(makefile, "LIBRARY = a_model.c a_nr.c") ? "a_" : "b_";
+    EXPECT_TRUE(contains(makefile, "LIBRARY = " + prefix + "model.c")) << makefile;
+    EXPECT_TRUE(contains(main_c, "#include \"" + prefix)) << main_c;
+    EXPECT_FALSE(contains(main_c, "#include \"" + std::string(prefix == "a_" ? "b_" : "a_"))) << main_c;
+  }
 }
 
 }  // namespace

@@ -114,6 +114,30 @@ TEST(CodegenTargets, CortexM4SelfTestRunsUnderQemuAndReportsSizes) {
   EXPECT_TRUE(contains(slow.text, "times its period")) << slow.text;
 }
 
+// #21.12: the step's worst case, driven by the self-test's extreme states (values up to 1e6,
+// angles up to 1e30 rad, NaN and infinite inputs) under QEMU's exact counts, stays near its
+// in-flight cost: the blimp's was 6 times it (660,920 against 94,800 instructions: newlib's
+// sinf past 8192 rad), the quadrotor's 21 times (166,120 against 7,720: the SVD's every sweep
+// for a NaN J).
+TEST(CodegenTargets, CortexM4WorstCaseStaysNearTheFlightCost) {
+  if (const auto why = missing_tool(kCortexM4Tools); !why.empty()) GTEST_SKIP() << why;
+  if (const auto why = missing_newlib(); !why.empty()) GTEST_SKIP() << why;
+  struct Case { const char* args; double factor; };
+  for (const Case c : {Case{"--vehicle blimp --set predictor_step_s=0.1", 1.3}, Case{"--vehicle quadrotor", 1.6}}) {
+    const std::string dir = generate(std::string("target_m4_worst_") + (contains(c.args, "blimp") ? "blimp" : "quad"),
+                                     std::string(c.args) + " --controller nr --float --target cortex-m4");
+    const auto r = run("make -s -C " + dir + " test");
+    ASSERT_EQ(r.code, 0) << r.text;
+    const double flight = number_after(r.text, "instructions on average, ");  // the "at most" figure
+    const double worst = number_after(r.text, "nr step: worst case ");
+    ASSERT_GT(flight, 1000) << r.text;
+    EXPECT_LE(worst, c.factor * flight) << c.args << "\n" << r.text;
+    EXPECT_TRUE(contains(r.text, "over 34 extreme states")) << r.text;
+    if (std::getenv("NRTRACK_CODEGEN_REPORT"))
+      std::printf("cortex-m4 %s: %g instructions at most in flight, %g worst case\n", c.args, flight, worst);
+  }
+}
+
 // #21.13: the library, the self-test and pil.c build for the Cortex-M4 without one warning
 // under the strict set as errors, at -O2 and -O3, for both vehicles in float and the blimp in
 // double too (the blimp's nr.c gave four -Waggressive-loop-optimizations).
