@@ -59,8 +59,8 @@ std::string joined(const std::vector<std::string>& names) {
   return s;
 }
 
-// How long a run waits for another codegen's write into the same folder (milliseconds: only
-// the write itself is locked, not the generation before it).
+// How long a run waits for another codegen's write into the same folder (a write takes
+// milliseconds: only it is locked, not the generation before it).
 constexpr auto kLockWait = std::chrono::seconds(2);
 
 // One codegen at a time writes into a folder: flock on the folder itself (no lock file is left

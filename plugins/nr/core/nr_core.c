@@ -159,8 +159,8 @@ NR_CORE_API int NRC_FN(predict)(const NR_CORE_NAME(setup) * s, NR_CORE_NAME(work
 /* ---- 4. The Newton-Raphson direction ---------------------------------------------------- */
 
 /* Whether v (n values) has no NaN and no infinity: v - v is 0 exactly for every finite v and
- * NaN otherwise, so one comparison checks them all (a quarter of n isfinite tests' cost on the
- * Cortex-M4). */
+ * NaN otherwise, so one comparison checks them all, where n isfinite tests branch n times (on
+ * the Cortex-M4 each is a compare, a flag transfer and a branch). */
 static int NRC_FN(all_finite)(const NRC_REAL* v, int n) {
   NRC_REAL poison = NRC_K(0.0);
   int i;
@@ -356,10 +356,10 @@ NR_CORE_API int NRC_FN(solve)(const NR_CORE_NAME(setup) * s, NR_CORE_NAME(work) 
   const int m = NRC_NY(s), n = NRC_NU(s);
   NRC_REAL* a = w->a;
   int i, j;
-  w->rcond = NRC_K(0.0);
   for (i = 0; i < m * n; ++i) a[i] = J[i];
   if (s->regularization != NRC_K(0.0))
     for (i = 0; i < (m < n ? m : n); ++i) a[i + m * i] += s->regularization;
+  w->rcond = NRC_K(0.0);
   if (m == n) {
     const NRC_REAL norm1 = NRC_FN(one_norm)(a, n);
     int inverted;
@@ -480,8 +480,7 @@ static int NRC_FN(clamp)(const NR_CORE_NAME(setup) * s, NRC_REAL* u) {
 NR_CORE_API int NRC_FN(set_input)(const NR_CORE_NAME(setup) * s, const NRC_REAL* u0,
                                         NRC_REAL* u) {
   int j;
-  for (j = 0; j < NRC_NU(s); ++j)
-    if (!isfinite(u0[j])) return NR_CORE_BAD_INPUT;
+  if (!NRC_FN(all_finite)(u0, NRC_NU(s))) return NR_CORE_BAD_INPUT;
   for (j = 0; j < NRC_NU(s); ++j) u[j] = u0[j];
   return NR_CORE_OK;
 }
