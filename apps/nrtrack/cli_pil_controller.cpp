@@ -89,6 +89,7 @@ struct PilController::Link {
   std::string request;  // one R or S line; its capacity reserved for the longest numbers once
   std::vector<uint64_t> counts;  // every step's, reserved for the run
   uint64_t last_count = 0;
+  double clamped = 0;  // steps the process reported as clamped into its limits (rc 16)
 
   // "line 12: ..." for the line just read.
   std::string at_line(const std::string& what) const {
@@ -140,6 +141,7 @@ struct PilController::Link {
       error = step_failure(rc);
       return false;
     }
+    clamped += rc == kClamped ? 1 : 0;
     // A NaN command reported as a success is the PIL program's failure, not the plant's.
     for (int i = 0; i < hello.nu; ++i)
       if (!std::isfinite(u[i]))
@@ -194,7 +196,11 @@ int pil_input_limits(void* self, double* lo, double* hi) {
   }
   return 0;
 }
-int pil_counters(void*, nrtrack_counter*, int) { return 0; }
+// As the nr plugin counts them; the process's other counters stay on its side of the protocol.
+int pil_counters(void* self, nrtrack_counter* out, int max) {
+  if (max > 0) out[0] = {"clamped", static_cast<Link*>(self)->clamped};
+  return 1;
+}
 
 const nrtrack_controller_vtable kPilVtable{sizeof(nrtrack_controller_vtable), &pil_create, &pil_destroy,
                                            &pil_period, &pil_reset, &pil_step, &pil_input_limits,

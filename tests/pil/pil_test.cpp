@@ -41,7 +41,8 @@ double rmse(const Json& j) { return j["metrics"]["rmse_position_m"].get<double>(
 // A stand-in PIL program for the quadrotor: a fixed hover command and a fixed count per step.
 // Arguments: COUNT [NX] [MODE] [FILE]; MODE die ends it after 5 steps (status 3), garbage answers
 // the 6th step with a line holding an escape sequence, nan with a NaN command and rc 0, mute
-// never says hello, orphan leaves a sleeping child behind (its pid in FILE).
+// never says hello, orphan leaves a sleeping child behind (its pid in FILE), clamp answers every
+// step with rc 16 (clamped into the limits: a success).
 std::string fake_pil() {
   const std::string path = fresh_folder("pil_fake") + "/fake_pil.sh";
   write_text(path, R"(#!/bin/sh
@@ -56,6 +57,7 @@ while read -r cmd rest; do
        if [ "$mode" = die ] && [ $n -gt 5 ]; then exit 3; fi
        if [ "$mode" = garbage ] && [ $n -gt 5 ]; then printf 'U 0 oops \033[31mred\n'; continue; fi
        if [ "$mode" = nan ] && [ $n -gt 5 ]; then echo "U 0 $count 14.715 nan 0 0"; continue; fi
+       if [ "$mode" = clamp ]; then echo "U 16 $count 14.715 0 0 0"; continue; fi
        echo "U 0 $count 14.715 0 0 0" ;;
   esac
 done
@@ -186,6 +188,13 @@ TEST(ProcessorInTheLoop, ANonFiniteCommandIsTheProcessesFailure) {
   EXPECT_NE(r.text.find("pil process: line 8: the PIL process sent a non-finite command (u[1] in "
                         "'U 0 100 14.715 nan 0 0')"), std::string::npos) << r.text;
   EXPECT_EQ(r.text.find("diverge"), std::string::npos) << r.text;
+}
+
+// #21.11: a step clamped into its limits (rc 16) is a success, counted as the nr plugin counts it.
+TEST(ProcessorInTheLoop, AClampedStepIsASuccessAndCounted) {
+  const Json j = fly(kQuadFlight + " --duration 1 --pil '" + fake_pil() + " 100 9 clamp'");
+  EXPECT_EQ(j["events"]["clamped"], j["compute"]["pil"]["samples"]) << j.dump();
+  EXPECT_GT(j["events"]["clamped"].get<double>(), 50);
 }
 
 // #21.9: whatever the PIL command left running ends with the run, a successful one too.
