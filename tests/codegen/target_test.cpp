@@ -162,7 +162,7 @@ TEST(CodegenTargets, Aarch64SelfTestRunsUnderQemuUser) {
   if (const auto why = missing_aarch64_libc(); !why.empty()) GTEST_SKIP() << why;
   const std::string args = "--vehicle blimp --controller nr --set predictor_step_s=0.1";
   const std::string dir = generate("target_aarch64", args + " --target aarch64");
-  const auto r = run("make -s -C " + dir + " test size");
+  const auto r = run("make -s -C " + dir + " test size WARNINGS='" + strict_warnings(false) + "'");
   ASSERT_EQ(r.code, 0) << r.text;
   EXPECT_TRUE(contains(r.text, "self-test passed")) << r.text;
   // Static: no program interpreter, so qemu-aarch64 needs no Arm sysroot.
