@@ -27,8 +27,8 @@ const char* const kHeader = R"(/* @p@nr.h: Newton-Raphson flow tracking for the 
  *    finite angle take a bounded number of operations (float: exact reduction past 8192 rad),
  *    the damped least squares' SVD at most 60 sweeps and none for a non-finite J. `make test`
  *    measures it: the worst count over extreme states (values up to 1e6, angles up to 1e30,
- *    NaN and infinite inputs) and its share of @M@NR_PERIOD_S at @p@counter.h's clock, with
- *    a WARNING when a step takes longer than its period.
+ *    NaN and infinite inputs) and its share of the period at the clock of @p@counter.h,
+ *    with a WARNING when a step takes longer than its period.
  *  - @real@ is @type@; all arithmetic is in that precision@float_words@.
  *  - A measured state or a reference that is not finite is refused (@M@NR_BAD_STATE,
  *    @M@NR_BAD_REFERENCE) before anything changes; @p@nr.c refuses to compile under
@@ -82,8 +82,9 @@ int @p@nr_reset(@p@nr_state* s, const @real@* u0);
  *   r     the reference at now + @M@NR_REFERENCE_LEAD_S (NY values; angles continuous)
  *   rdot  its rate (NY values; read only when @M@NR_USES_REFERENCE_RATE)
  *   u     receives the new command (NU values), unless NULL; it is also s->u
- * Returns @M@NR_OK or @M@NR_CLAMPED (the new command was clamped@limits_words@), or
- * @M@NR_BAD_STATE, @M@NR_BAD_REFERENCE or @M@NR_NOT_FINITE (s is then unchanged). */
+ * Returns @M@NR_OK, or @M@NR_CLAMPED when the new command was clamped into its limits
+ *   (@limits_words@),
+ * or @M@NR_BAD_STATE, @M@NR_BAD_REFERENCE or @M@NR_NOT_FINITE (s is then unchanged). */
 int @p@nr_step(@p@nr_state* s, const @real@* x, const @real@* r, const @real@* rdot, @real@* u);
 
 #ifdef __cplusplus
@@ -118,6 +119,13 @@ std::string wrapped(const std::string& list) {
     start = end;
   }
   return out;
+}
+
+// "{0.5, -0.8}": numbers for a comment.
+std::string plain_list(const std::vector<double>& v) {
+  std::string out;
+  for (double x : v) out += (out.empty() ? "" : ", ") + plain_number(x);
+  return "{" + out + "}";
 }
 
 // One " *   line" per item, for a block comment.
@@ -181,10 +189,9 @@ GeneratedFile nr_header(const NrSettings& s, const CodeNames& n) {
       {"states", comment_safe(wrapped(joined(states)))},
       {"uses_rate", s.rate_term ? "1" : "0"},
       {"reset_rule", reset_rule},
-      {"limits_words", s.limit_lower.empty()
-                           ? ": never, input_clamp is off"
-                           : " into " + real_list(s.limit_lower, CPrecision{}) + " .. " +
-                                 real_list(s.limit_upper, CPrecision{})},
+      {"limits_words", s.limit_lower.empty() ? "none: input_clamp is off"
+                                             : "lower " + plain_list(s.limit_lower) + ", upper " +
+                                                   plain_list(s.limit_upper)},
   };
   return {n.prefix + "nr.h", fill(kHeader, subs), true};
 }
