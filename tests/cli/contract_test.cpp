@@ -168,7 +168,8 @@ TEST(Contract, EveryBadInputExitsWithItsCodeAndOneCleanErrorLine) {
       {"codegen --prefix main --out {out}", 2, "--prefix main: the file main.c, which codegen writes"},
       {"codegen --prefix m --out {out}", 2, "--prefix m: the file main.c"},
       {"codegen --prefix pi --controller nr --out {out}", 2, "--prefix pi: the file pil.c"},
-      {"codegen --prefix nrtrack_sincos --out {out}", 2, "--prefix nrtrack_sincos: the file nrtrack_sincos.h"},
+      {"codegen --prefix nrtrack_sincos --out {out}", 2,
+       "--prefix nrtrack_sincos: the file nrtrack_sincos.h"},
       {"codegen --prefix i --out {out}", 2, "--prefix i: it makes the name if (from nrtrack_probe_f)"},
   };
   for (const auto& c : cases) {

@@ -159,9 +159,9 @@ TEST(CodegenCli, OneCodegenAtATimeWritesIntoAFolder) {
   EXPECT_TRUE(fs::is_empty(dir));
 
   for (int round = 0; round < 3; ++round) {
-    const std::string both = std::string(NRTRACK_BINARY_DIR) + "/bin/nrtrack codegen --vehicle quadrotor " +
-                             "--controller nr --prefix a_ --out " + dir + " > /dev/null & " + NRTRACK_BINARY_DIR +
-                             "/bin/nrtrack codegen --vehicle blimp --prefix b_ --out " + dir +
+    const std::string bin = std::string(NRTRACK_BINARY_DIR) + "/bin/nrtrack codegen ";
+    const std::string both = bin + "--vehicle quadrotor --controller nr --prefix a_ --out " + dir +
+                             " > /dev/null & " + bin + "--vehicle blimp --prefix b_ --out " + dir +
                              " > /dev/null; first=$?; wait $!; echo \"codes $first $?\"";
     const auto r = run(both);
     EXPECT_TRUE(contains(r.text, "codes 0 0")) << r.text;

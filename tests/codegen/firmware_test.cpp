@@ -206,7 +206,8 @@ TEST(CodegenFirmware, StackIsMeasuredByMakeSize) {
 // #21.10: the counters wrap (SysTick 24 bits, DWT 32), and a cost is their difference modulo
 // the width: a reading pair across the wrap gives the small true count, not 2^64 - something.
 TEST(CodegenFirmware, CountDifferencesWrapAtTheCounterWidth) {
-  const std::string dir = generate("fw_wrap", "--vehicle quadrotor --controller nr --float --target cortex-m4");
+  const std::string dir =
+      generate("fw_wrap", "--vehicle quadrotor --controller nr --float --target cortex-m4");
   // The Cortex-M4 header's arithmetic on the host: its registers are only named, never read.
   write_text(dir + "/wrap.c", R"(#include "quadrotor_counter.h"
 #include <stdio.h>
@@ -247,11 +248,13 @@ TEST(CodegenFirmware, MakeTestFailsOnAnAbsurdCount) {
   std::string counter = read_text(dir + "/quadrotor_counter.h");
   const std::string honest = "return end - begin; }";
   ASSERT_TRUE(contains(counter, honest)) << counter;
-  counter.replace(counter.find(honest), honest.size(), "(void)end; (void)begin; return 18446744073039393456ull; }");
+  counter.replace(counter.find(honest), honest.size(),
+                  "(void)end; (void)begin; return 18446744073039393456ull; }");
   write_text(dir + "/quadrotor_counter.h", counter);
   const auto wrapped = run("make -s -B -C " + dir + " test CC=" + c_compiler());
   EXPECT_NE(wrapped.code, 0) << wrapped.text;
-  EXPECT_TRUE(contains(wrapped.text, "FAILED: a step counted 18446744073039393456 ns, over 1000 periods")) << wrapped.text;
+  EXPECT_TRUE(contains(wrapped.text, "FAILED: a step counted 18446744073039393456 ns, over 1000 periods"))
+      << wrapped.text;
 }
 
 // #21.11: the generated step clamps into the limits (QUADROTOR_NR_CLAMPED, a success), refuses a
@@ -312,7 +315,8 @@ int main(void) {
   EXPECT_TRUE(contains(header, "#define QUADROTOR_NR_CLAMPED 16")) << header;
   EXPECT_TRUE(contains(header, "#define QUADROTOR_NR_BAD_REFERENCE 4")) << header;
 
-  const std::string paper = generate("fw_limits_off", "--vehicle quadrotor --controller nr --set input_clamp=false");
+  const std::string paper =
+      generate("fw_limits_off", "--vehicle quadrotor --controller nr --set input_clamp=false");
   write_text(paper + "/limits.c", program);
   const auto unclamped = build_and_run(paper, "limits.c", {"quadrotor_model.c", "quadrotor_nr.c"}, paper);
   ASSERT_EQ(unclamped.code, 0) << unclamped.text;
@@ -325,7 +329,8 @@ int main(void) {
 // LIBRARY), nr_core.c compiled on its own says what to do instead, and the Makefile turns
 // errno off for the math functions.
 TEST(CodegenFirmware, TheLibraryIsNamedAndNrCoreCIsNotCompiledAlone) {
-  const std::string dir = generate("fw_library", "--vehicle quadrotor --controller nr --float --target cortex-m4");
+  const std::string dir =
+      generate("fw_library", "--vehicle quadrotor --controller nr --float --target cortex-m4");
   const std::string makefile = read_text(dir + "/Makefile");
   EXPECT_TRUE(contains(makefile, "\nLIBRARY = quadrotor_model.c quadrotor_nr.c\n")) << makefile;
   EXPECT_TRUE(contains(makefile, "\nLIBRARY_FILES = quadrotor_model.h quadrotor_model.c nrtrack_sincos.h "

@@ -123,9 +123,10 @@ TEST(CodegenTargets, CortexM4WorstCaseStaysNearTheFlightCost) {
   if (const auto why = missing_tool(kCortexM4Tools); !why.empty()) GTEST_SKIP() << why;
   if (const auto why = missing_newlib(); !why.empty()) GTEST_SKIP() << why;
   struct Case { const char* args; double factor; };
-  for (const Case c : {Case{"--vehicle blimp --set predictor_step_s=0.1", 1.3}, Case{"--vehicle quadrotor", 1.6}}) {
-    const std::string dir = generate(std::string("target_m4_worst_") + (contains(c.args, "blimp") ? "blimp" : "quad"),
-                                     std::string(c.args) + " --controller nr --float --target cortex-m4");
+  for (const Case c : {Case{"--vehicle blimp --set predictor_step_s=0.1", 1.3},
+                       Case{"--vehicle quadrotor", 1.6}}) {
+    const std::string name = std::string("target_m4_worst_") + (contains(c.args, "blimp") ? "blimp" : "quad");
+    const std::string dir = generate(name, std::string(c.args) + " --controller nr --float --target cortex-m4");
     const auto r = run("make -s -C " + dir + " test");
     ASSERT_EQ(r.code, 0) << r.text;
     const double flight = number_after(r.text, "instructions on average, ");  // the "at most" figure
@@ -144,7 +145,8 @@ TEST(CodegenTargets, CortexM4WorstCaseStaysNearTheFlightCost) {
 TEST(CodegenTargets, CortexM4BuildsWithoutAWarning) {
   if (const auto why = missing_tool(kCortexM4Tools); !why.empty()) GTEST_SKIP() << why;
   if (const auto why = missing_newlib(); !why.empty()) GTEST_SKIP() << why;
-  for (const char* args : {"--vehicle blimp --float", "--vehicle quadrotor --float", "--vehicle blimp --double"}) {
+  for (const char* args :
+       {"--vehicle blimp --float", "--vehicle quadrotor --float", "--vehicle blimp --double"}) {
     const bool single = contains(args, "--float");
     const std::string dir = generate(std::string("target_m4_strict") + (single ? "_f" : "_d") + args[10],
                                      std::string(args) + " --controller nr --target cortex-m4");

@@ -161,7 +161,8 @@ GeneratedFile nr_source(const NrSettings& s, const CodeNames& n) {
   } else {
     start_input = named("static const @real@ @s@rest_input[@M@NU] = ") + real_list(s.rest_input, p) +
                   "; /* the vehicle's equilibrium input, " + units + " */\n";
-    reset_body = named("  const int result = @p@nr_core_set_input(&@s@setup, u0 ? u0 : @s@rest_input, s->u);\n"
+    reset_body = named("  const int result =\n"
+                       "      @p@nr_core_set_input(&@s@setup, u0 ? u0 : @s@rest_input, s->u);\n"
                        "  if (result == NR_CORE_BAD_INPUT) /* a NaN u0 would break every later step */\n"
                        "    (void)@p@nr_core_set_input(&@s@setup, @s@rest_input, s->u);\n");
   }

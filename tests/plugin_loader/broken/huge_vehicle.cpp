@@ -6,7 +6,9 @@ namespace {
 void* create(const nrtrack_param_value*, nrtrack_error*) { return nullptr; }
 void destroy(void*) {}
 int f(void*, const double*, const double*, double*) { return 0; }
-int jvp(void*, const double*, const double*, int, const double*, const double*, double*, double*) { return 0; }
+int jvp(void*, const double*, const double*, int, const double*, const double*, double*, double*) {
+  return 0;
+}
 int jacobian(void*, const double*, const double*, double*, double*, double*) { return 0; }
 int equilibrium(void*, const double*, double*, double*) { return 0; }
 const char* const kNames[] = {"x"};

@@ -16,6 +16,7 @@ extern "C" NRTRACK_EXPORT const nrtrack_plugin* nrtrack_plugin_entry(void) {
   static const nrtrack_controller_vtable vt{sizeof(nrtrack_controller_vtable), create, destroy, period,
                                             reset, step, limits, counters};
   static const nrtrack_plugin p{NRTRACK_ABI_VERSION, sizeof(nrtrack_plugin), NRTRACK_KIND_CONTROLLER,
-                                "versionless", nullptr, "", nullptr, 0, nullptr, nullptr, "*", &vt, nullptr, 0};
+                                "versionless", nullptr, "", nullptr, 0, nullptr, nullptr, "*", &vt,
+                                nullptr, 0};
   return &p;
 }
