@@ -83,9 +83,12 @@ TEST(CodegenTargets, CortexM4SelfTestRunsUnderQemuAndReportsSizes) {
   EXPECT_TRUE(contains(makefile, "-mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16")) << makefile;
   EXPECT_TRUE(contains(makefile, "qemu-system-arm -M mps2-an386")) << makefile;
 
-  const auto r = run("make -s -C " + dir + " test size");
+  const auto r = run("make -s -C " + dir + " test size WARNINGS='" + strict_warnings(true) + "'");
   ASSERT_EQ(r.code, 0) << r.text;
   EXPECT_TRUE(contains(r.text, "self-test passed")) << r.text;
+  // The step's share of the period at the stated clock (168 MHz), and no warning at this cost.
+  EXPECT_TRUE(contains(r.text, "% of the 0.01 s period at 1.68e+08 instructions per second")) << r.text;
+  EXPECT_FALSE(contains(r.text, "WARNING")) << r.text;
   // QEMU has no DWT: the count is instructions (SysTick under -icount), and a step is thousands.
   const double per_step = number_after(r.text, "nr step: ");
   EXPECT_TRUE(contains(r.text, " instructions on average")) << r.text;
@@ -102,6 +105,58 @@ TEST(CodegenTargets, CortexM4SelfTestRunsUnderQemuAndReportsSizes) {
   EXPECT_FALSE(contains(symbols.text, "__aeabi_d")) << symbols.text;
 
   expect_same_response(response(r.text), host_response("target_m4", args));
+
+  // #21.12: at a clock where the step (about 7,700 instructions) outlasts the 10 ms period, a
+  // WARNING says so; the counts under -icount are exact, so this is no timing.
+  const auto slow = run("make -s -B -C " + dir + " test OPT='-O2 -DQUADROTOR_COUNT_HZ=5e5'");
+  EXPECT_EQ(slow.code, 0) << slow.text;
+  EXPECT_TRUE(contains(slow.text, "WARNING: the step takes ")) << slow.text;
+  EXPECT_TRUE(contains(slow.text, "times its period")) << slow.text;
+}
+
+// #21.12: the step's worst case, driven by the self-test's extreme states (values up to 1e6,
+// angles up to 1e30 rad, NaN and infinite inputs) under QEMU's exact counts, stays near its
+// in-flight cost: the blimp's was 6 times it (660,920 against 94,800 instructions: newlib's
+// sinf past 8192 rad), the quadrotor's 21 times (166,120 against 7,720: the SVD's every sweep
+// for a NaN J).
+TEST(CodegenTargets, CortexM4WorstCaseStaysNearTheFlightCost) {
+  if (const auto why = missing_tool(kCortexM4Tools); !why.empty()) GTEST_SKIP() << why;
+  if (const auto why = missing_newlib(); !why.empty()) GTEST_SKIP() << why;
+  struct Case { const char* args; double factor; };
+  for (const Case c : {Case{"--vehicle blimp --set predictor_step_s=0.1", 1.3},
+                       Case{"--vehicle quadrotor", 1.6}}) {
+    const std::string name = std::string("target_m4_worst_") + (contains(c.args, "blimp") ? "blimp" : "quad");
+    const std::string dir = generate(name, std::string(c.args) + " --controller nr --float --target cortex-m4");
+    const auto r = run("make -s -C " + dir + " test");
+    ASSERT_EQ(r.code, 0) << r.text;
+    const double flight = number_after(r.text, "instructions on average, ");  // the "at most" figure
+    const double worst = number_after(r.text, "nr step: worst case ");
+    ASSERT_GT(flight, 1000) << r.text;
+    EXPECT_LE(worst, c.factor * flight) << c.args << "\n" << r.text;
+    EXPECT_TRUE(contains(r.text, "over 34 extreme states")) << r.text;
+    if (std::getenv("NRTRACK_CODEGEN_REPORT"))
+      std::printf("cortex-m4 %s: %g instructions at most in flight, %g worst case\n", c.args, flight, worst);
+  }
+}
+
+// #21.13: the library, the self-test and pil.c build for the Cortex-M4 without one warning
+// under the strict set as errors, at -O2 and -O3, for both vehicles in float and the blimp in
+// double too (the blimp's nr.c gave four -Waggressive-loop-optimizations).
+TEST(CodegenTargets, CortexM4BuildsWithoutAWarning) {
+  if (const auto why = missing_tool(kCortexM4Tools); !why.empty()) GTEST_SKIP() << why;
+  if (const auto why = missing_newlib(); !why.empty()) GTEST_SKIP() << why;
+  for (const char* args :
+       {"--vehicle blimp --float", "--vehicle quadrotor --float", "--vehicle blimp --double"}) {
+    const bool single = contains(args, "--float");
+    const std::string dir = generate(std::string("target_m4_strict") + (single ? "_f" : "_d") + args[10],
+                                     std::string(args) + " --controller nr --target cortex-m4");
+    for (const char* opt : {"-O2", "-O3"}) {
+      const auto r = run("make -s -B -C " + dir + " example.elf pil.elf OPT=" + opt + " WARNINGS='" +
+                         strict_warnings(single) + "'");
+      EXPECT_EQ(r.code, 0) << args << " " << opt << "\n" << r.text;
+      EXPECT_FALSE(contains(r.text, "warning")) << args << " " << opt << "\n" << r.text;
+    }
+  }
 }
 
 TEST(CodegenTargets, Aarch64SelfTestRunsUnderQemuUser) {
@@ -109,7 +164,7 @@ TEST(CodegenTargets, Aarch64SelfTestRunsUnderQemuUser) {
   if (const auto why = missing_aarch64_libc(); !why.empty()) GTEST_SKIP() << why;
   const std::string args = "--vehicle blimp --controller nr --set predictor_step_s=0.1";
   const std::string dir = generate("target_aarch64", args + " --target aarch64");
-  const auto r = run("make -s -C " + dir + " test size");
+  const auto r = run("make -s -C " + dir + " test size WARNINGS='" + strict_warnings(false) + "'");
   ASSERT_EQ(r.code, 0) << r.text;
   EXPECT_TRUE(contains(r.text, "self-test passed")) << r.text;
   // Static: no program interpreter, so qemu-aarch64 needs no Arm sysroot.
