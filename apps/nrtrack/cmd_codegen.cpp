@@ -221,10 +221,9 @@ const Registration reg{"codegen", 60, [](CLI::App& parent, Globals& g) {
   auto* dbl = cmd->add_flag("--double", o->double_precision, "Compute in double (the default)");
   single->excludes(dbl);
   cmd->add_option("--prefix", o->prefix,
-                                 "Prefix of every generated symbol and library file name (default: "
-                                 "'<vehicle>_'); one that would clash with a fixed name (main.c, "
-                                 "pil.c, nrtrack_sincos, ...) is refused")
-                      ->type_name("P");
+                  "Prefix of every generated symbol and library file name (default: '<vehicle>_'); "
+                  "one that would clash with a fixed name (main.c, pil.c, nrtrack_sincos, ...) is refused")
+      ->type_name("P");
   cmd->add_option("--target", o->target,
                   "Where the folder builds and runs: host (cc, plus the controller as an nrtrack "
                   "plugin), cortex-m4 (arm-none-eabi-gcc, QEMU mps2-an386) or aarch64 "
