@@ -1,7 +1,8 @@
 // cli_replay_twin.cpp — `replay LOG --twin`: the flight's twin. What the flight flew (its own
-// reference, start, controller and compute times) and the conditions it flew in (the mean
-// world-frame force its commands held against, the measurement noise), estimated from the log
-// and flown through the same run as `simulate` (docs/replay.md#flight-twin---twin).
+// reference, start, controller and compute times) and the conditions it flew in (the world force
+// the model leaves unexplained, as a steady wind and a gust level; the measurement noise),
+// estimated from the log and flown through the same run as `simulate`
+// (docs/replay.md#flight-twin---twin).
 #include "replay.hpp"
 
 #include "platform.hpp"
@@ -32,7 +33,7 @@ namespace {
 // gust_level's calibration, on simulated blimp flights (NR, nr-blimp-hardware, plant blimp_flown;
 // circle_horz, fig8_horz, helix_spin; gusts 0 to 0.02 N): its band keeps half of an
 // Ornstein-Uhlenbeck force's standard deviation (tau 2 s), on top of 0.001 N that the commands
-// show without any gust (tracking and noise), which is removed in quadrature.
+// shows without any gust (tracking and noise), which is removed in quadrature.
 constexpr double kGustBandShare = 0.5;
 constexpr double kGustFreeBandN = 0.001;
 
@@ -95,7 +96,7 @@ struct Disturbance {
 // for the logged state and command (J f(x, u), averaged alike), as a world force through
 // (J B)^-1. Its mean is the steady force (net weight, an air current); its fluctuation the gusts.
 Disturbance unexplained_force(const flightlog::FlightLog& log, const plugins::Vehicle& v, const ModelIo& io,
-                            size_t begin) {
+                              size_t begin) {
   constexpr double W = 1.0;
   const size_t nx = v.nx(), nu = v.nu();
   constexpr int kDirections = 4;
@@ -141,7 +142,7 @@ Disturbance unexplained_force(const flightlog::FlightLog& log, const plugins::Ve
     if (it == rows.end()) return rows.back().p[axis];
     const Row& b = *it;
     const Row& a = *(it - 1);
-    return a.p[axis] + (b.p[axis] - a.p[axis]) * (t - a.t) / (b.t - a.t);
+    return b.t > a.t ? a.p[axis] + (b.p[axis] - a.p[axis]) * (t - a.t) / (b.t - a.t) : b.p[axis];
   };
   size_t lo_i = 0;
   for (size_t i = 0; i < rows.size(); ++i) {
@@ -161,13 +162,14 @@ Disturbance unexplained_force(const flightlog::FlightLog& log, const plugins::Ve
     const double det = det3(rows[i].a);
     if (!(std::fabs(det) > 0) || !std::isfinite(det)) continue;
     std::array<double, 3> F{};
-    for (int c = 0; c < 3; ++c) {
+    for (int c = 0; c < 3; ++c) {  // Cramer's rule
       double m[3][3];
       for (int p = 0; p < 3; ++p)
         for (int q = 0; q < 3; ++q) m[p][q] = q == c ? res[p] : rows[i].a[p][q];
       F[c] = det3(m) / det;
-      out.mean[c] += F[c];
     }
+    if (!std::isfinite(F[0]) || !std::isfinite(F[1]) || !std::isfinite(F[2])) continue;
+    for (int c = 0; c < 3; ++c) out.mean[c] += F[c];
     out.t.push_back(t);
     out.f.push_back(F);
   }
@@ -189,10 +191,10 @@ std::vector<double> moving_average(const std::vector<double>& t, const std::vect
   return out;
 }
 
-// The gust level: the pushed force's fluctuation at the gusts' time scale (the band between a
-// 2 s and a 10 s average, which leaves out the commands' noise and the trajectory's own slow
-// accelerations), per axis, less what it shows without gusts, scaled by the band's share of an
-// Ornstein-Uhlenbeck force of correlation time tau = 2 s (calibrated below; tests/replay).
+// The gust level: the unexplained force's fluctuation at the gusts' time scale (the band between
+// a 2 s and a 10 s average, which leaves out the noise and the trajectory's own slow motion), per
+// axis, less what it shows without gusts, scaled by the band's share of an Ornstein-Uhlenbeck
+// force of correlation time tau = 2 s (the calibration at the top of this file; tests/replay).
 double gust_level(const Disturbance& h) {
   if (h.t.size() < 3 || h.t.back() - h.t.front() < 20.0) return kTwinGustN;  // too short to tell
   double var = 0;

@@ -4,3 +4,7 @@
 add_test(NAME docs_citations
          COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/citations.cmake)
 set_tests_properties(docs_citations PROPERTIES LABELS docs TIMEOUT 60)
+# The licence: LICENSE at the root, an SPDX line in every source file.
+add_test(NAME source_licence
+         COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/licence.cmake)
+set_tests_properties(source_licence PROPERTIES LABELS docs TIMEOUT 60)

@@ -257,12 +257,19 @@ TEST(QuadrotorSet, ContinuousDuringTheFlight) {
   }
 }
 
-TEST(QuadrotorSet, StartPoseIsIgnored) {
+TEST(QuadrotorSet, AStartPoseIsRefused) {
+  // The quadrotor paths are fixed in space: a start pose cannot move them, and is said so rather
+  // than ignored.
   Options o;
   o.start = Vec4{2.0, 2.0, -3.0, 1.0};
   for (const std::string& name : all_names()) {
-    const auto a = make("quadrotor", name, o), b = make("quadrotor", name);
-    for (double t : {0.0, 9.0, 20.0, 40.0}) expect_vec_near(at(*a, t).r, at(*b, t).r, 0.0, name);
+    try {
+      make("quadrotor", name, o);
+      ADD_FAILURE() << name << ": a start pose was accepted";
+    } catch (const TrajectoryError& e) {
+      EXPECT_NE(std::string(e.what()).find("the quadrotor trajectories are fixed in space"), std::string::npos)
+          << e.what();
+    }
   }
 }
 

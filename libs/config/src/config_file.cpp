@@ -20,6 +20,7 @@ std::string at(const std::string& file, const YAML::Mark& mark) {
 }  // namespace
 
 ConfigFile ConfigFile::load(const std::string& path) {
+  if (!std::ifstream(path, std::ios::binary)) throw ConfigError(path + ": cannot open config file");
   std::string text;
   try {
     text = runlog::read_file_text(path, runlog::kMaxSettingsBytes);

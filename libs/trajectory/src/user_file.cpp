@@ -88,6 +88,7 @@ std::unique_ptr<Trajectory> load_file(const std::string& path) {
   is_yaml_file(path);  // a wrong extension is reported before the file is opened
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) fail(path, 0, "is a directory, not a trajectory file");
+  if (!std::ifstream(path, std::ios::binary)) fail(path, 0, "cannot open trajectory file");
   std::string text;
   try {
     text = runlog::read_file_text(path, is_yaml_file(path) ? kMaxWaypointFileBytes : runlog::kMaxDataBytes);
