@@ -5,8 +5,6 @@
 #include <atomic>
 #include <charconv>
 #include <filesystem>
-#include <fstream>
-#include <map>
 #include <mutex>
 #include <optional>
 #include <thread>
@@ -62,61 +60,6 @@ Shard parse_shard(const std::string& text) {
       !whole(text.substr(slash + 1), s.count) || s.count < 1 || s.index < 1 || s.index > s.count)
     throw Failure("--shard '" + text + "': expected I/N with 1 <= I <= N, e.g. --shard 2/4");
   return s;
-}
-
-Json shard_part(const Json& header, const Shard& shard, size_t entries,
-                const std::vector<size_t>& indices, const std::vector<Json>& results) {
-  Json part;
-  part["header"] = header;
-  part["shard"] = shard.text();
-  part["entries"] = entries;
-  part["results"] = Json::array();
-  for (size_t k = 0; k < indices.size(); ++k)
-    part["results"].push_back({{"index", indices[k]}, {"result", results[k]}});
-  return part;
-}
-
-Merged merge_shard_parts(const std::vector<std::string>& paths) {
-  Merged m;
-  size_t total = 0;
-  std::map<size_t, Json> by_index;
-  for (const auto& p : paths) {
-    std::ifstream in(p, std::ios::binary);
-    if (!in) throw Failure(p + ": cannot open");
-    Json part;
-    try {
-      part = Json::parse(in);
-    } catch (const Json::exception&) {
-      throw Failure(p + ": not a part file written by --shard ... --out (not JSON)");
-    }
-    if (!part.is_object() || !part.contains("header") || !part["entries"].is_number_unsigned() ||
-        !part["results"].is_array())
-      throw Failure(p + ": not a part file written by --shard ... --out");
-    if (m.header.is_null()) {
-      m.header = part["header"];
-      total = part["entries"].get<size_t>();
-    } else if (part["header"] != m.header || part["entries"].get<size_t>() != total) {
-      throw Failure(p + ": from another job (other suite, grid, platform or options) than " + paths[0]);
-    }
-    for (auto& r : part["results"]) {
-      if (!r.contains("index") || !r["index"].is_number_unsigned() || !r.contains("result"))
-        throw Failure(p + ": a result without its index");
-      const size_t i = r["index"].get<size_t>();
-      if (i >= total) throw Failure(p + ": entry " + std::to_string(i) + " beyond the " +
-                                    std::to_string(total) + " of the job");
-      if (by_index.count(i)) throw Failure(p + ": entry " + std::to_string(i) + " is in two parts");
-      by_index[i] = r["result"];
-    }
-  }
-  std::string missing;
-  size_t shown = 0;
-  for (size_t i = 0; i < total; ++i)
-    if (!by_index.count(i) && shown++ < 20) missing += (missing.empty() ? "" : ", ") + std::to_string(i);
-  if (!missing.empty())
-    throw Failure("--merge: the parts lack entries " + missing + (shown > 20 ? ", ..." : "") +
-                  " of " + std::to_string(total) + " (a shard missing?)");
-  for (auto& [i, r] : by_index) m.results.push_back(std::move(r));
-  return m;
 }
 
 void check_output_path(const std::string& path, const std::string& option,

@@ -1,9 +1,11 @@
 // cli_suite.cpp — suite files, the parallel runner, shards and merge (see suite.hpp).
 #include "suite.hpp"
 
+#include "option_numbers.hpp"
 #include "parallel_runs.hpp"
 #include "replay.hpp"
 #include "resolve.hpp"
+#include "shard_file.hpp"
 #include "suite_output.hpp"
 #include "yaml_file.hpp"
 
@@ -15,6 +17,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <tuple>
 
 namespace nrtrack::cli {
 
@@ -98,6 +101,21 @@ Suite load_suite(const std::string& spec, const SimulateOptions& cli,
     if (std::find(s.controllers.begin(), s.controllers.end(), c) == s.controllers.end())
       s.controllers.push_back(c);
   };
+  // The tables have one cell per (controller, trajectory, speed) of the runs, and of the flights:
+  // a second entry for a cell would run and be lost, so it is refused, naming both entries.
+  std::map<std::tuple<bool, std::string, std::string, double>, std::string> cells;
+  auto add_entry = [&](SuiteEntry e, const YAML::Node& node) {
+    const bool flight = e.kind == SuiteEntry::Kind::kFlight;
+    const auto [it, fresh] = cells.emplace(
+        std::make_tuple(flight, e.options.controller, e.options.trajectory, e.options.speed), f.where(node));
+    if (!fresh)
+      throw Failure(f.where(node) + ": a second " + (flight ? "flight log" : "run") + " of " + e.options.controller +
+                    " on " + e.options.trajectory + " at speed " + exact_number(e.options.speed) +
+                    " (the first: " + it->second + "); the tables have one cell for each: drop one, or give "
+                    "it another trajectory or speed");
+    add_controller(e.options.controller);
+    s.entries.push_back(std::move(e));
+  };
   const YAML::Node runs = f.root["runs"];
   if (!runs || !runs.IsSequence() || runs.size() == 0)
     throw Failure(f.where(runs ? runs : f.root) + ": key 'runs': expected a list of run entries");
@@ -136,8 +154,7 @@ Suite load_suite(const std::string& spec, const SimulateOptions& cli,
           e.options.trajectory = looks_like_path(t) ? relative_to(f.path, t) : t;
           e.options.speed = sp;
           if (auto it = configs.find(c); it != configs.end()) e.options.config = it->second;
-          add_controller(c);
-          s.entries.push_back(std::move(e));
+          add_entry(std::move(e), r);
         }
   }
   if (const auto logs = f.root["logs"]) {
@@ -153,8 +170,7 @@ Suite load_suite(const std::string& spec, const SimulateOptions& cli,
       e.options.trajectory = f.text(l["trajectory"], "trajectory");
       if (l["speed"]) e.options.speed = f.number(l["speed"], "speed");
       e.log_path = relative_to(f.path, f.text(l["file"], "file"));
-      add_controller(e.options.controller);
-      s.entries.push_back(std::move(e));
+      add_entry(std::move(e), l);
     }
   }
   // Options given on the command line apply to every run, over the file's values.
@@ -241,15 +257,27 @@ Json suite_header(const Suite& suite, const std::string& platform) {
   return j;
 }
 
-// The result as one run prints it: the header, then runs and flights in entry order.
-Json suite_result(Json header, const std::vector<Json>& entries) {
-  header["runs"] = Json::array();
-  header["flights"] = Json::array();
-  for (const auto& e : entries) {
-    if (e.contains("run")) header["runs"].push_back(e["run"]);
-    else header["flights"].push_back(e["flight"]);
+// What makes two parts one job besides the header: every entry's options (paths relative to the
+// suite's folder, so the same suite merges from machines that installed it elsewhere).
+Json job_of(const Suite& suite) {
+  const fs::path folder = fs::path(suite.path).parent_path();
+  auto relative = [&](const std::string& p) { return fs::path(p).lexically_relative(folder).string(); };
+  Json entries = Json::array();
+  for (const auto& e : suite.entries) {
+    Json j = Json::object();
+    if (e.kind == SuiteEntry::Kind::kFlight) {
+      j = {{"flight", relative(e.log_path)}, {"controller", e.options.controller},
+           {"trajectory", e.options.trajectory}, {"speed", e.options.speed}};
+    } else {
+      SimulateOptions o = e.options;
+      for (const auto& key : simulate_option_keys()) {
+        if (std::string* p = path_option(o, key); p && looks_like_path(*p)) *p = relative(*p);
+        if (const auto values = simulate_option_values(o, key); !values.empty()) j[key] = values;
+      }
+    }
+    entries.push_back(std::move(j));
   }
-  return header;
+  return {{"entries", entries}};
 }
 
 }  // namespace
@@ -260,7 +288,7 @@ void run_suite_command(const SuiteCommand& c, const plugins::Registry* registry)
       throw Failure("--report needs the runs' time series: run the suite itself, not --merge");
     if (!c.out.empty() || !c.shard.empty())
       throw Failure("--merge prints the merged result; --out and --shard do not apply");
-    const Merged m = merge_shard_parts(c.merge);
+    const Merged m = merge_shard_parts(c.merge, ShardKind::kSuite);
     const Json merged = suite_result(m.header, m.results);
     if (c.json) std::printf("%s\n", merged.dump().c_str());
     else print_suite_tables(merged);
@@ -293,7 +321,8 @@ void run_suite_command(const SuiteCommand& c, const plugins::Registry* registry)
 
   const Json header = suite_header(suite, platform ? platform->name : "");
   if (!c.out.empty()) {
-    write_file_atomically(c.out, shard_part(header, shard, suite.entries.size(), todo, entries).dump() + "\n");
+    write_file_atomically(c.out, shard_part(header, job_of(suite), shard, suite.entries.size(), todo, entries)
+                                     .dump(-1, ' ', false, Json::error_handler_t::replace) + "\n");
     if (!c.json)
       std::printf("%s: entries %zu of %zu (shard %s) written to %s\n", suite.name.c_str(),
                   todo.size(), suite.entries.size(), shard.text().c_str(), c.out.c_str());

@@ -287,6 +287,16 @@ size_t width(const std::string& s) {
 
 }  // namespace
 
+Json suite_result(Json header, const std::vector<Json>& entries) {
+  header["runs"] = Json::array();
+  header["flights"] = Json::array();
+  for (const auto& e : entries) {
+    if (e.contains("run")) header["runs"].push_back(e["run"]);
+    else header["flights"].push_back(e["flight"]);
+  }
+  return header;
+}
+
 std::vector<plot::ReportTable> suite_tables(const Json& result) { return build(result).tables; }
 
 void print_suite_tables(const Json& result) {

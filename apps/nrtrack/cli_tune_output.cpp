@@ -100,7 +100,9 @@ void print_table(const Json& r) {
     std::printf("  %8.4g  %-24s %8.4g  %-9s", p["scale"].get<double>(), numbers(p["alpha"]).c_str(),
                 p["lookahead_s"].get<double>(), p["status"].get<std::string>().c_str());
     if (p["status"] == "stable") {
-      for (const char* f : kFigures) std::printf(" %10.5f", p[f].get<double>());
+      for (const char* f : kFigures)  // a figure a run lacked (see evaluate) is n/a
+        if (p[f].is_number()) std::printf(" %10.5f", p[f].get<double>());
+        else std::printf(" %10s", "n/a");
     } else {
       std::string why = p["reason"].is_string() ? p["reason"].get<std::string>() : "";
       if (why.size() > 90) why = why.substr(0, 87) + "...";

@@ -79,6 +79,14 @@ void run_suite(CommandOptions& o, const Globals& g) {
   c.progress = !o.json && !g.quiet && isatty(STDERR_FILENO);
   if (!c.merge.empty()) {
     if (!c.suite.empty()) throw Failure("--merge takes the parts' results; give no --suite");
+    // The merged runs were flown already: an option that would shape them cannot act.
+    std::vector<std::string> given;
+    for (const auto& k : c.cli_keys) given.push_back("--" + k);
+    if (!c.platform.empty()) given.push_back("--platform");
+    if (c.jobs) given.push_back("--jobs");
+    if (!given.empty())
+      throw Failure(given[0] + " does not go with --merge: the parts were run with their own options "
+                    "(give them to each --shard run)");
     return run_suite_command(c, nullptr);
   }
   auto registry = open_registry(g);

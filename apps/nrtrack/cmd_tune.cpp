@@ -4,6 +4,7 @@
 // write the configuration found (docs/tune.md).
 #include "option_numbers.hpp"
 #include "resolve.hpp"
+#include "shard_file.hpp"
 #include "tune.hpp"
 #include "tune_output.hpp"
 
@@ -349,7 +350,7 @@ void run(Command& c, const Globals& g) {
   if (!c.merge.empty()) {
     check_output_path(c.outputs.csv, "--csv", c.merge);
     check_output_path(c.outputs.plot, "--plot", c.merge);
-    const Merged m = merge_shard_parts(c.merge);
+    const Merged m = merge_shard_parts(c.merge, ShardKind::kTune);
     return print_outputs(m.header, m.results, Json(), c.outputs);
   }
   check_output_path(c.out, "--out", {c.run.config});
@@ -406,7 +407,8 @@ void run(Command& c, const Globals& g) {
   const Json h = header(c, base, pts);
   auto results = evaluate(job, todo, *registry, c.jobs, progress);
   if (!c.out.empty()) {
-    write_file_atomically(c.out, shard_part(h, shard, pts.size(), mine, results).dump() + "\n");
+    write_file_atomically(c.out, shard_part(h, Json::object(), shard, pts.size(), mine, results)
+                                     .dump(-1, ' ', false, Json::error_handler_t::replace) + "\n");
     if (!c.outputs.json)
       std::printf("tune %s: points %zu of %zu (shard %s) written to %s\n", c.kind.c_str(),
                   mine.size(), pts.size(), shard.text().c_str(), c.out.c_str());

@@ -32,18 +32,6 @@ struct Shard {
 // "" is the whole list; throws Failure for anything but I/N with 1 <= I <= N.
 Shard parse_shard(const std::string& text);
 
-// A shard's file: `header` (what every part of one job shares) plus its results by entry index.
-Json shard_part(const Json& header, const Shard& shard, size_t entries,
-                const std::vector<size_t>& indices, const std::vector<Json>& results);
-
-// Reads part files and returns their shared header and every entry's result in index order;
-// refuses parts of different jobs, overlaps and missing entries (naming them).
-struct Merged {
-  Json header;
-  std::vector<Json> results;
-};
-Merged merge_shard_parts(const std::vector<std::string>& paths);
-
 // Checks an output path before any work: its folder must be writable (else exit 3) and it must
 // not be one of `inputs` (exit 2: nrtrack never overwrites an input).
 void check_output_path(const std::string& path, const std::string& option,

@@ -14,6 +14,11 @@ namespace nrtrack::cli {
 
 using Json = nlohmann::ordered_json;
 
+// The result as one unsharded run prints it: `header` (the suite's name, platform, figures,
+// controllers, notes) with "runs" and "flights" from the entries ({"run": ...} or {"flight": ...})
+// in entry order.
+Json suite_result(Json header, const std::vector<Json>& entries);
+
 // The tables of a suite result: per figure the simulated runs, then the flights when there are
 // any, then compute per step; cells formatted, the best of each row marked.
 std::vector<plot::ReportTable> suite_tables(const Json& result);

@@ -44,9 +44,4 @@ struct Verdict {
 };
 Verdict classify(const RunOutput& run);
 
-// The summary of a 1-D sweep: {"stable_interval", "plateau", "best_scale" (alpha) or
-// "best_lookahead_s"}; of a map, per lookahead row. Null fields (with "reason") when no point is
-// stable.
-Json summarize(const std::vector<Json>& points, const std::string& kind);
-
 }  // namespace nrtrack::cli::tune

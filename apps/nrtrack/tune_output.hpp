@@ -14,6 +14,11 @@ struct Outputs {
   std::string csv, plot;
 };
 
+// The summary of a 1-D sweep: {"stable_interval", "plateau", "best_scale" (alpha) or
+// "best_lookahead_s"}; of a map, per lookahead row. Null fields (with "reason") when no point is
+// stable.
+Json summarize(const std::vector<Json>& points, const std::string& kind);
+
 // Prints (and writes) the result; throws Failure(kRunFailed) after printing when a sweep found
 // no stable point.
 void print_outputs(const Json& header, const std::vector<Json>& points, const Json& optimized,

@@ -5,9 +5,12 @@
 
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include <sys/stat.h>
 
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <set>
 #include <vector>
@@ -45,6 +48,44 @@ std::string expand(std::string s, const Placeholders& values) {
   return s;
 }
 
+// Shard files for the merge rows: real parts of a two-run suite and of a two-point tune sweep,
+// and copies with one field damaged each. Returns their folder.
+std::string make_shard_files() {
+  using Json = nlohmann::ordered_json;
+  const std::string dir = scratch_path("contract_shards");
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  write_text(dir + "/suite.yaml", "name: two\ndefaults: {duration: 1}\nruns:\n  - controllers: [nr, fbl]\n"
+                                  "    trajectories: [circle_horz]\n");
+  const std::string suite = "simulate --suite " + dir + "/suite.yaml --out " + dir;
+  for (const auto& args : {suite + "/part1.json --shard 1/2", suite + "/part2.json --shard 2/2",
+                           suite + "/noisy2.json --shard 2/2 --noise 0.05 --seed 7",
+                           "tune alpha --vehicle quadrotor --duration 1 --points 2 --out " + dir + "/tune.json --shard 1/1"})
+    EXPECT_EQ(nrtrack(args).code, 0) << args;
+  auto damaged = [&](const std::string& from, const std::string& name, const std::function<void(Json&)>& edit) {
+    Json j = Json::parse(slurp(dir + "/" + from));
+    edit(j);
+    write_text(dir + "/" + name, j.dump());
+  };
+  damaged("part1.json", "empty-result.json", [](Json& j) { j["results"][0]["result"] = Json::object(); });
+  damaged("part1.json", "run-5.json", [](Json& j) { j["results"][0]["result"]["run"] = 5; });
+  damaged("part1.json", "negative-rmse.json",
+          [](Json& j) { j["results"][0]["result"]["run"]["metrics"]["rmse_position_m"] = -1; });
+  damaged("part1.json", "renamed.json", [](Json& j) { j["results"][0]["result"]["run"]["controller"] = "bogus"; });
+  damaged("part1.json", "huge-entries.json", [](Json& j) { j["entries"] = 1000000000000000ull; });
+  damaged("part1.json", "old-version.json", [](Json& j) { j["nrtrack_version"] = "0.0.1"; });
+  damaged("tune.json", "tune-empty-result.json", [](Json& j) { j["results"][0]["result"] = Json::object(); });
+  damaged("tune.json", "tune-off-grid.json", [](Json& j) { j["results"][0]["result"]["scale"] = 3.5; });
+  damaged("tune.json", "tune-huge-entries.json", [](Json& j) { j["entries"] = 1000000000000000ull; });
+  damaged("tune.json", "tune-negative.json",
+          [](Json& j) { j["results"][0]["result"]["runs"][0]["duration_s"] = -1; });
+  write_text(dir + "/not-json.json", "{\"header\": ");
+  write_text(dir + "/twice.yaml", "name: twice\ndefaults: {duration: 1}\nruns:\n  - controllers: [nr]\n"
+                                  "    trajectories: [circle_horz]\n  - controllers: [nr]\n"
+                                  "    trajectories: [circle_horz]\n    noise: 0.01\n");
+  return dir;
+}
+
 TEST(Contract, EveryBadInputExitsWithItsCodeAndOneCleanErrorLine) {
   const std::string in = scratch_path("contract_in.csv");
   write_text(in, "t,x,y,z,yaw\n0,0,0,-1,0\n5,1,0,-1,0\n");
@@ -59,6 +100,7 @@ TEST(Contract, EveryBadInputExitsWithItsCodeAndOneCleanErrorLine) {
   fs::create_directories(foreign);
   write_text(foreign + "/main.c", "int main(void) { return 0; }\n");
   write_text(foreign + "/Makefile", "all:\n");
+  const std::string shards = make_shard_files();
   const std::vector<BadInput> cases = {
       // parse errors: exit 2, never CLI11's own codes
       {"simulate --speed abc", 2, "--speed"},
@@ -163,13 +205,43 @@ TEST(Contract, EveryBadInputExitsWithItsCodeAndOneCleanErrorLine) {
       {"simulate --vehicle-set bogus=1 --log {out}", 2, "--vehicle-set: key 'bogus'"},
       // hostile bytes are escaped
       {"simulate -t \"$(printf 'bad\\033]0;title\\007.csv')\"", 2, "bad\\x1B]0;title\\x07.csv"},
+      // #21.4: merged inputs are inputs (every field of a shard file checked, one job only)
+      {"simulate --merge {shards}/empty-result.json", 2,
+       "{shards}/empty-result.json: results[0].result: expected {\"run\": {...}} or {\"flight\": {...}} (got an object)"},
+      {"simulate --merge {shards}/run-5.json", 2, "{shards}/run-5.json: results[0].result.run: expected an object (got 5)"},
+      {"simulate --merge {shards}/negative-rmse.json", 2,
+       "{shards}/negative-rmse.json: results[0].result.run.metrics.rmse_position_m: expected a number >= 0 or null (got -1)"},
+      {"simulate --merge {shards}/renamed.json {shards}/part2.json", 2,
+       "{shards}/renamed.json: results[0].result.run.controller: expected one of header.controllers [\"nr\",\"fbl\"] (got \"bogus\")"},
+      {"simulate --merge {shards}/huge-entries.json", 2,
+       "{shards}/huge-entries.json: entries: expected 2, the job's entries (got 1000000000000000)"},
+      {"simulate --merge {shards}/part1.json {shards}/noisy2.json", 2,
+       "{shards}/noisy2.json: job.entries[0].seed[0] differs: from another job"},
+      {"simulate --merge {shards}/old-version.json {shards}/part2.json", 2,
+       "{shards}/old-version.json: nrtrack_version: written by nrtrack 0.0.1; this is nrtrack "},
+      {"simulate --merge {shards}/not-json.json", 2, "{shards}/not-json.json: not a part file written by --shard"},
+      {"tune merge {shards}/tune-empty-result.json", 2, "{shards}/tune-empty-result.json: results[0].result: missing 'scale'"},
+      {"tune merge {shards}/tune-off-grid.json", 2,
+       "{shards}/tune-off-grid.json: results[0].result.scale: expected header.grid[0][0]"},
+      {"tune merge {shards}/tune-huge-entries.json", 2,
+       "{shards}/tune-huge-entries.json: entries: expected 2, the job's entries (got 1000000000000000)"},
+      {"tune merge {shards}/tune-negative.json", 2,
+       "{shards}/tune-negative.json: results[0].result.runs[0].duration_s: expected a number >= 0 (got -1)"},
+      {"tune merge {shards}/part1.json", 2, "{shards}/part1.json: header.suite: not a field"},
+      // #21.8: options that cannot act are refused; a suite's second entry for one cell is refused
+      {"simulate --merge {shards}/part1.json {shards}/part2.json --noise 5", 2, "--noise does not go with --merge"},
+      {"simulate --merge {shards}/part1.json {shards}/part2.json --platform paper-blimp-laptop", 2,
+       "--platform does not go with --merge"},
+      {"simulate --suite {shards}/twice.yaml --out {out}", 2,
+       "{shards}/twice.yaml:6: a second run of nr on circle_horz at speed 1 (the first: {shards}/twice.yaml:4)"},
   };
   for (const auto& c : cases) {
     const std::string out = scratch_path("contract_out.csv");
     fs::remove(out);
     const std::string before = slurp(in), log_before = slurp(log);
     const Placeholders values{{"{out}", out}, {"{in}", in}, {"{log}", log}, {"{empty}", empty},
-                              {"{dir}", dir}, {"{cfg}", cfg}, {"{foreign}", foreign}};
+                              {"{dir}", dir}, {"{cfg}", cfg}, {"{foreign}", foreign},
+                              {"{shards}", shards}};
     const std::string args = expand(c.args, values);
     const auto r = nrtrack(args);
     EXPECT_EQ(r.code, c.code) << args << "\n" << r.err;

@@ -12,12 +12,20 @@ add_library(nrtrack_fuzz_inputs STATIC
   flight_checks.cpp
   schemas.cpp
   # The blimp's real schema, through its own plugin entry point (nothing is loaded at run time).
-  ${PROJECT_SOURCE_DIR}/plugins/blimp/blimp_plugin.cpp)
+  ${PROJECT_SOURCE_DIR}/plugins/blimp/blimp_plugin.cpp
+  # The merge commands' shard reader and what prints a merge (suite tables, tune summary).
+  ${PROJECT_SOURCE_DIR}/apps/nrtrack/cli_shard_file.cpp
+  ${PROJECT_SOURCE_DIR}/apps/nrtrack/cli_json_fields.cpp
+  ${PROJECT_SOURCE_DIR}/apps/nrtrack/cli_parallel_runs.cpp
+  ${PROJECT_SOURCE_DIR}/apps/nrtrack/cli_suite_output.cpp
+  ${PROJECT_SOURCE_DIR}/apps/nrtrack/cli_tune_summary.cpp)
 target_include_directories(nrtrack_fuzz_inputs
-  PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+  PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/apps/nrtrack
   PRIVATE ${PROJECT_SOURCE_DIR}/plugins/nr)  # nr_schema.hpp, header-only (schemas.cpp)
+target_compile_definitions(nrtrack_fuzz_inputs PRIVATE NRTRACK_VERSION="${PROJECT_VERSION}")
 target_link_libraries(nrtrack_fuzz_inputs PUBLIC
-  nrtrack::flightlog nrtrack::ulog nrtrack::config nrtrack::trajectory nrtrack_sdk)
+  nrtrack::flightlog nrtrack::ulog nrtrack::config nrtrack::trajectory nrtrack::plot nrtrack_sdk
+  CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
 
 if(NRTRACK_FUZZ_ENABLED)
   add_custom_target(nrtrack_fuzzers)

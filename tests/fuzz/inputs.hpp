@@ -29,6 +29,8 @@ void mapped_csv_input(Bytes input);  // a column mapping, kSeparator, the CSV it
 void ulog_input(Bytes input);        // a PX4 ULog: the container's queries, then the FlightLog
 void config_input(Bytes input);      // a config file, kSeparator, one --set assignment a line
 void trajectory_input(Bytes input);  // a trajectory file, tried as YAML and as CSV
+void suite_shard_input(Bytes input); // `simulate --merge`: one or two suite part files (kSeparator)
+void tune_shard_input(Bytes input);  // `tune merge`: one or two tune part files (kSeparator)
 
 struct Target {
   const char* name;  // the folder of its seeds and regressions, and fuzz_<name> the executable

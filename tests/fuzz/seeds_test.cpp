@@ -3,6 +3,7 @@
 #include "fuzz_files.hpp"
 #include "inputs.hpp"
 #include "schemas.hpp"
+#include "shard_inputs.hpp"
 
 #include <nrtrack/config/param_set.hpp>
 #include <nrtrack/flightlog/column_mapping.hpp>
@@ -67,6 +68,14 @@ TEST(FuzzSeeds, ConfigsAndTheirSetsApplyToTheirPlugin) {
 TEST(FuzzSeeds, TrajectoriesAreRead) {
   for (const auto& path : seeds("trajectory"))
     EXPECT_NO_THROW(trajectory::parse_file(path.string(), testing::file_bytes(path))) << path;
+}
+
+// Each shard seed is a whole job (its parts merge), so the fuzzer starts past every check.
+TEST(FuzzSeeds, ShardPartsMerge) {
+  for (const auto& [target, kind] : {std::pair{"suite_shard", cli::ShardKind::kSuite},
+                                     std::pair{"tune_shard", cli::ShardKind::kTune}})
+    for (const auto& path : seeds(target))
+      EXPECT_NO_THROW(cli::merge_shard_texts(shard_parts(bytes_of(testing::file_bytes(path))), kind)) << path;
 }
 
 }  // namespace

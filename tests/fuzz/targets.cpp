@@ -7,12 +7,14 @@
 namespace nrtrack::fuzz {
 
 std::span<const Target> targets() {
-  static constexpr std::array<Target, 5> kTargets = {{
+  static constexpr std::array<Target, 7> kTargets = {{
       {"flightlog", flightlog_input},
       {"mapped_csv", mapped_csv_input},
       {"ulog", ulog_input},
       {"config", config_input},
       {"trajectory", trajectory_input},
+      {"suite_shard", suite_shard_input},
+      {"tune_shard", tune_shard_input},
   }};
   return kTargets;
 }

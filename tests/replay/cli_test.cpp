@@ -315,5 +315,35 @@ TEST_F(ReplayCli, CounterfactualNrOnTheNmpcFlight) {
   EXPECT_EQ(std::count(commands.begin(), commands.end(), '\n'), 1314);
 }
 
+// The mapping example of docs/replay.md, taken from the page itself so the two cannot drift: a
+// log in centimetres whose reference (plain column names, so in its states' units) is 1 cm off
+// in x reads as 0.0100 m of position RMSE.
+TEST_F(ReplayCli, TheDocsMappingExampleReadsAsDocumented) {
+  const std::string page = slurp(std::string(NRTRACK_SOURCE_DIR) + "/docs/replay.md");
+  const size_t section = page.find("### Column mapping (`mapped-csv`)");
+  ASSERT_NE(section, std::string::npos);
+  const size_t begin = page.find("```yaml\n", section) + 8, end = page.find("```", begin);
+  ASSERT_LT(begin, end);
+  const std::string mapping = page.substr(begin, end - begin);
+  ASSERT_NE(mapping.find("unit: cm"), std::string::npos) << mapping;
+  TempDir dir;
+  std::string csv = "t_us,px,py,pz,heading,T,px_sp,py_sp,pz_sp,heading_sp,solve_ms,notes\n";
+  for (int k = 0; k <= 100; ++k) {
+    const int east = 100 + k;  // cm
+    csv += std::to_string(k * 10000) + "," + std::to_string(east) + ",200,150,90,10," +
+           std::to_string(east + 1) + ",200,150,90,1.5,ok\n";
+  }
+  const std::string log = dir.write("flight.csv", csv), map = dir.write("mapping.yaml", mapping);
+  const auto r = nrtrack("replay " + quoted(log) + " --mapping " + quoted(map) + " --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  expect_contains(r.out, "\"format\":\"mapped-csv\"");
+  const size_t at = r.out.find("\"rmse_position_m\":");
+  ASSERT_NE(at, std::string::npos) << r.out;
+  EXPECT_NEAR(std::stod(r.out.substr(at + 18)), 0.0100, 1e-9) << r.out;
+  const size_t yaw = r.out.find("\"rmse_yaw_rad\":");
+  ASSERT_NE(yaw, std::string::npos);
+  EXPECT_NEAR(std::stod(r.out.substr(yaw + 15)), 0.0, 1e-12) << r.out;
+}
+
 }  // namespace
 }  // namespace nrtrack

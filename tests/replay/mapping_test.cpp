@@ -99,6 +99,47 @@ TEST(MappedCsv, Errors) {
   EXPECT_NE(mapping_error("- a\n- b\n").find("a YAML map"), std::string::npos);
 }
 
+// A value that cannot mean anything is refused with the line and key, never read as a number.
+TEST(MappedCsv, ValuesThatCannotMeanAnythingAreRefused) {
+  auto with = [](const std::string& from, const std::string& to) {
+    std::string m = kMapping;
+    m.replace(m.find(from), from.size(), to);
+    return mapping_error(m);
+  };
+  EXPECT_NE(with("unit: N, lo: 0", "unit: N, scale: 0, lo: 0").find("line 13: key 'scale': must be a finite "
+                                                                    "factor other than 0"),
+            std::string::npos) << with("unit: N, lo: 0", "unit: N, scale: 0, lo: 0");
+  EXPECT_NE(with("lo: 0, hi: 27", "lo: 27, hi: 0").find("line 13: keys 'lo' and 'hi': lo 27 is above hi 0"),
+            std::string::npos) << with("lo: 0, hi: 27", "lo: 27, hi: 0");
+  EXPECT_NE(with("period_s: 0.01", "period_s: 0").find("line 20: key 'period_s': must be a positive"),
+            std::string::npos) << with("period_s: 0.01", "period_s: 0");
+  EXPECT_NE(with("period_s: 0.01", "reference_lead_s: -0.5").find("line 20: key 'reference_lead_s': must be "
+                                                                  "a finite time >= 0"),
+            std::string::npos) << with("period_s: 0.01", "reference_lead_s: -0.5");
+  EXPECT_NE(with("lo: 0,", "lo: .nan,").find("line 13: key 'lo': must be a number, not NaN"), std::string::npos);
+}
+
+// A reference given as a plain column name is in the unit of the state it is compared with.
+TEST(MappedCsv, APlainReferenceColumnTakesItsStatesUnit) {
+  std::string m = kMapping;
+  const std::string own = "  x: {column: e_sp, unit: cm}\n  y: {column: n_sp, unit: cm}\n  z: {column: u_sp, unit: cm}\n"
+                          "  yaw: {column: h_sp, unit: deg}\n";
+  m.replace(m.find(own), own.size(), "  x: e_sp\n  y: n_sp\n  z: {column: u_sp}\n  yaw: h_sp\n");
+  TempDir dir;
+  const FlightLog f = read_flight_log(dir.write("log.csv", kCsv), testing::with_mapping(dir.write("map.yaml", m)));
+  // The same reference as with the units written out: (1.10, 2.10, 1.60) m ENU, yaw 0 -> pi/2 NED.
+  EXPECT_DOUBLE_EQ(f.log.ref[0], 2.1);
+  EXPECT_DOUBLE_EQ(f.log.ref[1], 1.1);
+  EXPECT_DOUBLE_EQ(f.log.ref[2], -1.6);
+  EXPECT_NEAR(f.log.ref[3], std::numbers::pi / 2, 1e-15);
+  EXPECT_NEAR(f.log.ref[7], std::numbers::pi / 2 - 30 * std::numbers::pi / 180, 1e-15);
+  // A reference entry with its own unit keeps it.
+  std::string metres = kMapping;
+  metres.replace(metres.find("{column: e_sp, unit: cm}"), 24, "{column: e_sp, unit: m}");
+  const FlightLog g = read_flight_log(dir.write("log.csv", kCsv), testing::with_mapping(dir.write("m2.yaml", metres)));
+  EXPECT_DOUBLE_EQ(g.log.ref[1], 110.0);  // ENU x (east) is NED y
+}
+
 TEST(MappedCsv, FormatWithoutMappingIsAnError) {
   TempDir dir;
   const std::string csv = dir.write("log.csv", kCsv);

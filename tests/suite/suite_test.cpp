@@ -63,7 +63,7 @@ TEST(Suite, JobsAndShardsGiveIdenticalResults) {
   // A part alone is refused with the entries it lacks.
   const auto partial = nrtrack("simulate --merge " + p1);
   EXPECT_EQ(partial.code, 2);
-  EXPECT_CONTAINS(partial.err, "error: --merge: the parts lack entries 1, 3");
+  EXPECT_CONTAINS(partial.err, "error: the parts lack entries 1, 3");
   const auto twice = nrtrack("simulate --merge " + p1 + " " + p1);
   EXPECT_EQ(twice.code, 2);
   EXPECT_CONTAINS(twice.err, "is in two parts");

@@ -6,6 +6,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <utility>
 
@@ -54,14 +55,33 @@ class MappingParser {
       for (const auto& node : list(required(root, "states"), "states")) m.states.push_back(column(node, ""));
       if (root["inputs"])
         for (const auto& node : list(root["inputs"], "inputs")) m.inputs.push_back(column(node, ""));
+      outputs(root, m);
       const YAML::Node ref = required(root, "reference");
       if (!ref.IsMap()) fail(ref.Mark(), "reference is a map with x, y, z and yaw");
       const char* axes[] = {"x", "y", "z", "yaw"};
-      for (int i = 0; i < 4; ++i) m.reference[i] = column(required(ref, axes[i]), axes[i]);
-      outputs(root, m);
+      for (int i = 0; i < 4; ++i) {
+        const YAML::Node node = required(ref, axes[i]);
+        m.reference[i] = column(node, axes[i]);
+        // A reference is in its state's unit unless its entry gives one: `x: px_sp` beside
+        // `{name: x, column: px, unit: cm}` is centimetres too.
+        if (node.IsScalar() || (!node["unit"] && !node["scale"])) {
+          const MappedColumn& state = m.states[m.outputs[i]];
+          m.reference[i].unit = state.unit;
+          m.reference[i].scale = state.scale;
+        }
+      }
       if (root["compute"]) m.compute = column(root["compute"], "compute");
-      m.reference_lead_s = optional_number(root, "reference_lead_s");
-      m.period_s = optional_number(root, "period_s");
+      if (root["reference_lead_s"]) {
+        m.reference_lead_s = number(root["reference_lead_s"], "reference_lead_s");
+        if (!(m.reference_lead_s >= 0) || !std::isfinite(m.reference_lead_s))
+          fail(root["reference_lead_s"].Mark(), "key 'reference_lead_s': must be a finite time >= 0 in s "
+                                                "(the logged reference is r(t + lead))");
+      }
+      if (root["period_s"]) {
+        m.period_s = number(root["period_s"], "period_s");
+        if (!(m.period_s > 0) || !std::isfinite(m.period_s))
+          fail(root["period_s"].Mark(), "key 'period_s': must be a positive, finite time in s (or left out)");
+      }
     } catch (const YAML::Exception& e) {
       fail(e.mark, e.msg);
     }
@@ -104,18 +124,16 @@ class MappingParser {
     return node.as<std::string>();
   }
 
-  double optional_number(const YAML::Node& map, const char* key) const {
-    const YAML::Node node = map[key];
-    if (!node) return 0.0;
-    return number(node, key);
-  }
-
+  // A number, never NaN (a NaN limit or scale would make every comparison false).
   double number(const YAML::Node& node, const char* key) const {
+    double v = 0;
     try {
-      return node.as<double>();
+      v = node.as<double>();
     } catch (const YAML::Exception&) {
       fail(node.Mark(), std::string(key) + " must be a number");
     }
+    if (std::isnan(v)) fail(node.Mark(), "key '" + std::string(key) + "': must be a number, not NaN");
+    return v;
   }
 
   // A column: "name" or {column, name, unit, scale, lo, hi}.
@@ -144,9 +162,21 @@ class MappingParser {
       fail(node["unit"].Mark(), "unknown unit '" + c.unit +
                                     "' (known: m cm mm rad deg s ms us ns m/s rad/s deg/s N N*m; or give scale)");
     c.scale = *scale;
-    if (node["scale"]) c.scale = number(node["scale"], "scale");
-    if (node["lo"]) c.lo = number(node["lo"], "lo") * c.scale;
-    if (node["hi"]) c.hi = number(node["hi"], "hi") * c.scale;
+    if (node["scale"]) {
+      c.scale = number(node["scale"], "scale");
+      if (c.scale == 0 || !std::isfinite(c.scale))
+        fail(node["scale"].Mark(), "key 'scale': must be a finite factor other than 0 (it multiplies "
+                                   "every cell of '" + c.column + "')");
+    }
+    const double lo = node["lo"] ? number(node["lo"], "lo") : -std::numeric_limits<double>::infinity();
+    const double hi = node["hi"] ? number(node["hi"], "hi") : std::numeric_limits<double>::infinity();
+    if (lo > hi)
+      fail(node["lo"].Mark(), "keys 'lo' and 'hi': lo " + node["lo"].Scalar() + " is above hi " +
+                                  node["hi"].Scalar() + " for column '" + c.column + "'");
+    // In SI units; a negative scale turns the interval over.
+    c.lo = lo * c.scale;
+    c.hi = hi * c.scale;
+    if (c.scale < 0) std::swap(c.lo, c.hi);
     return c;
   }
 
