@@ -58,9 +58,11 @@ JsonField JsonField::at(const char* key) const {
 
 void JsonField::only_keys(std::initializer_list<const char*> keys) const {
   object();
-  for (const auto& [k, v] : value_->items())
+  for (const auto& member : value_->items()) {
+    const std::string& k = member.key();
     if (std::none_of(keys.begin(), keys.end(), [&](const char* known) { return k == known; }))
-      JsonField(*file_, v, child(k)).fail("not a field nrtrack " NRTRACK_VERSION " writes here");
+      JsonField(*file_, member.value(), child(k)).fail("not a field nrtrack " NRTRACK_VERSION " writes here");
+  }
 }
 
 size_t JsonField::list(size_t max) const {

@@ -291,45 +291,47 @@ std::map<std::string, CLI::Option*> add_run_options(CLI::App* cmd, SimulateOptio
   add("trajectory", r.trajectory,
       "Reference: a name of the vehicle's set (see --list), set/name, or a YAML/CSV file", ",-t")
       ->capture_default_str();
-  add("speed", r.speed, "Trajectory speed factor (2 = the papers' 2x variants)")
+  add("speed", r.speed, "Trajectory speed factor, > 0 (2 = the papers' 2x variants)")
       ->capture_default_str();
-  add("cushion", r.cushion, "Hover before and after the quadrotor trajectories (default: the "
+  add("cushion", r.cushion, "Hover before and after the quadrotor trajectories, >= 0 (default: the "
       "set's, 8 s)");
-  add("duration", r.duration, "Simulated time (default: the trajectory's length)");
-  add("plant-step", r.plant_step_ms, "Plant RK4 step")->capture_default_str();
-  add("seed", r.seed, "Seed for noise, gusts and platform compute times (same seed, same run)")
+  add("duration", r.duration, "Simulated time, > 0 (default: the trajectory's length)");
+  add("plant-step", r.plant_step_ms, "Plant RK4 step, > 0")->capture_default_str();
+  add("seed", r.seed, "Seed for noise, gusts and platform compute times, a whole number >= 0 (same "
+      "seed, same run)")
       ->capture_default_str();
   add("noise", r.noise,
-      "Measurement noise standard deviation, one value for all states or one per state, in the "
-      "states' units")->type_name("SIGMA[,...]");
-  add("wind", r.wind, "Constant wind force on the vehicle, world frame (NED), N")
+      "Measurement noise standard deviation, each >= 0: one value for all states or one per state, "
+      "in the states' units")->type_name("SIGMA[,...]");
+  add("wind", r.wind, "Constant wind force on the vehicle, world frame (NED), N, each any finite value")
       ->type_name("FX,FY,FZ");
-  add("gust", r.gust, "Gust force standard deviation per axis, N (Ornstein-Uhlenbeck)")
+  add("gust", r.gust, "Gust force standard deviation per axis, N, >= 0 (Ornstein-Uhlenbeck)")
       ->capture_default_str();
-  add("gust-tau", r.gust_tau, "Gust correlation time")->capture_default_str();
-  add("input-delay", r.input_delay_ms, "Transport delay of every command")
+  add("gust-tau", r.gust_tau, "Gust correlation time, > 0")->capture_default_str();
+  add("input-delay", r.input_delay_ms, "Transport delay of every command, >= 0")
       ->capture_default_str();
   add("latency", r.latency,
-      time_help("Real-time emulation: a TIME applies each command that long after its tick; "
+      time_help("Real-time emulation: a TIME >= 0 applies each command that long after its tick; "
                 "'measured' uses the controller's measured compute time (times --cpu-scale). "
                 "A controller still busy at a tick misses it and the last command stays.",
                 TimeUnit::kMilliseconds))
       ->type_name("TIME|measured");
   add("cpu-scale", r.cpu_scale,
-      "With --latency measured: how many times slower the target CPU is than this one")
+      "With --latency measured: how many times slower the target CPU is than this one, > 0")
       ->capture_default_str();
-  add("x0", r.x0, "Initial state (default: at rest on the reference's first point)")
+  add("x0", r.x0, "Initial state, each any finite value (default: at rest on the reference's first point)")
       ->type_name("X1,...");
-  add("u0", r.u0, "Initial input (default: the vehicle's equilibrium input)")->type_name("U1,...");
+  add("u0", r.u0, "Initial input, each any finite value (default: the vehicle's equilibrium input)")
+      ->type_name("U1,...");
   add("pil", r.pil,
       "Processor in the loop: COMMAND (run by /bin/sh) is the controller, speaking the PIL line "
       "protocol on its stdin/stdout (docs/codegen.md), e.g. \"make -s -C gen run-pil\"; not with "
       "--controller, --config, --set")->type_name("COMMAND");
   add("mcu-hz", r.mcu_hz,
-      "With --pil: the clock of the processor, Hz; each step's count / HZ is its compute time "
+      "With --pil: the clock of the processor, Hz, > 0; each step's count / HZ is its compute time "
       "(blocking: a step longer than the period misses ticks). Without: the round trip's wall time")
       ->type_name("HZ");
-  add("pil-timeout", r.pil_timeout, "With --pil: how long to wait for each line of the process "
+  add("pil-timeout", r.pil_timeout, "With --pil: how long to wait for each line of the process, > 0 "
       "(default: 10 s)");
   // The time options take a unit suffix; their help says which unit a bare number is.
   for (auto& [key, opt] : options)

@@ -208,7 +208,8 @@ const Registration reg{"simulate", 10, [](CLI::App& parent, Globals& g) {
                   "Run every entry of a suite: an installed suite (paper-blimp, paper-quadrotor) or "
                   "a YAML file (docs/suites.md); the options above apply to every run")
       ->type_name("NAME|FILE");
-  as_count_option(cmd->add_option("--jobs,-j", su.jobs, "Suite runs in parallel (default or 0: all cores)")
+  as_count_option(cmd->add_option("--jobs,-j", su.jobs,
+                                  "Suite runs in parallel, 0 to " + std::to_string(kMaxJobs) + " (default or 0: all cores)")
                       ->type_name("N"), 0, kMaxJobs);
   cmd->add_option("--shard", su.shard,
                   "Run only entries I, I+N, I+2N, ... (1-based) of the suite; needs --out")

@@ -430,7 +430,8 @@ void add_sweep_options(CLI::App* cmd, Command& c) {
       ->check(CLI::IsMember({"rmse_position_clipped_m", "rmse_position_m", "rmse_yaw_rad", "rmse_combined"}));
   as_count_option(cmd->add_option("--seeds", c.seeds, "Runs per trajectory with seeds --seed, --seed+1, "
                                   "... (noise, gusts), 1 to 1000")->capture_default_str(), 1, 1000);
-  as_count_option(cmd->add_option("--jobs,-j", c.jobs, "Runs in parallel (default or 0: all cores)")
+  as_count_option(cmd->add_option("--jobs,-j", c.jobs,
+                                  "Runs in parallel, 0 to " + std::to_string(kMaxJobs) + " (default or 0: all cores)")
                       ->type_name("N"), 0, kMaxJobs);
   cmd->add_option("--shard", c.shard, "Run only points I, I+N, ... (1-based); needs --out")->type_name("I/N");
   cmd->add_option("--out", c.out, "Write this shard's points for `tune merge`")->type_name("FILE.json");
@@ -445,9 +446,9 @@ void add_sweep_options(CLI::App* cmd, Command& c) {
 // The lookahead grid's ends: --from/--to of `lookahead`, --t-from/--t-to of `map`.
 void add_lookahead_bounds(CLI::App* cmd, std::optional<double>& from, std::optional<double>& to,
                           const std::string& prefix) {
-  as_time_option(cmd->add_option(prefix + "from", from, "Shortest T (default: the config's T / 4)"),
+  as_time_option(cmd->add_option(prefix + "from", from, "Shortest T, > 0 (default: the config's T / 4)"),
                  TimeUnit::kSeconds);
-  as_time_option(cmd->add_option(prefix + "to", to, "Longest T (default: 4 x the config's T)"),
+  as_time_option(cmd->add_option(prefix + "to", to, "Longest T, > " + prefix + "from (default: 4 x the config's T)"),
                  TimeUnit::kSeconds);
 }
 
@@ -466,9 +467,9 @@ const Registration reg{"tune", 20, [](CLI::App& parent, Globals& g) {
     auto [cmd, c] = make("alpha", "Sweep the speed-up alpha (scale x the config's; all channels or "
                                   "--channel) and classify each point, or --optimize it");
     add_sweep_options(cmd, *c);
-    cmd->add_option("--from", c->from, "Smallest scale of the config's alpha (default 0.25; "
+    cmd->add_option("--from", c->from, "Smallest scale of the config's alpha, > 0 (default 0.25; "
                     "--optimize: lower bound, default 0.1)")->type_name("SCALE");
-    cmd->add_option("--to", c->to, "Largest scale (default 4; --optimize: upper bound, default 10)")
+    cmd->add_option("--to", c->to, "Largest scale, > --from (default 4; --optimize: upper bound, default 10)")
         ->type_name("SCALE");
     as_count_option(cmd->add_option("--points", c->points, "Grid points, 2 to 10000 (default 9)")
                         ->type_name("N"), 2, 10000);
@@ -478,8 +479,8 @@ const Registration reg{"tune", 20, [](CLI::App& parent, Globals& g) {
     cmd->add_option("--algorithm", c->algorithm, "bobyqa, cobyla, neldermead or sbplx")->capture_default_str();
     cmd->add_flag("--with-lookahead", c->with_lookahead, "Also search the lookahead T (bounds "
                   "--t-from, --t-to; default T/4 to 4T)");
-    as_time_option(cmd->add_option("--t-from", c->t_from, "Lower bound of T"), TimeUnit::kSeconds);
-    as_time_option(cmd->add_option("--t-to", c->t_to, "Upper bound of T"), TimeUnit::kSeconds);
+    as_time_option(cmd->add_option("--t-from", c->t_from, "Lower bound of T, > 0"), TimeUnit::kSeconds);
+    as_time_option(cmd->add_option("--t-to", c->t_to, "Upper bound of T, > --t-from"), TimeUnit::kSeconds);
     cmd->add_flag("--matrix", c->matrix, "Search a full alpha_matrix (diagonal start from the config)");
     as_count_option(cmd->add_option("--max-evals", c->max_evals, "Evaluation budget of --optimize, 2 to 100000")
                         ->capture_default_str(), 2, 100000);
@@ -498,8 +499,8 @@ const Registration reg{"tune", 20, [](CLI::App& parent, Globals& g) {
   {
     auto [cmd, c] = make("map", "Sweep alpha x T on a grid: the stability map (a heat map with --plot)");
     add_sweep_options(cmd, *c);
-    cmd->add_option("--from", c->from, "Smallest alpha scale (default 0.25)")->type_name("SCALE");
-    cmd->add_option("--to", c->to, "Largest alpha scale (default 4)")->type_name("SCALE");
+    cmd->add_option("--from", c->from, "Smallest alpha scale, > 0 (default 0.25)")->type_name("SCALE");
+    cmd->add_option("--to", c->to, "Largest alpha scale, > --from (default 4)")->type_name("SCALE");
     as_count_option(cmd->add_option("--points", c->points, "Alpha grid points, 2 to 10000 (default 9)")
                         ->type_name("N"), 2, 10000);
     add_lookahead_bounds(cmd, c->t_from, c->t_to, "--t-");

@@ -12,7 +12,9 @@
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <regex>
 #include <set>
+#include <sstream>
 #include <vector>
 
 namespace {
@@ -261,6 +263,35 @@ TEST(Contract, HelpStillExitsZero) {
     const auto r = nrtrack(args);
     EXPECT_EQ(r.code, 0) << args;
     EXPECT_EQ(r.err, "") << args;
+  }
+}
+
+// README: "each numeric option has a range stated in --help". An option is numeric by its type
+// name; its help names a range when it says "> 0", ">= 0", "> --from", "1 to 1000" or "any finite".
+TEST(Contract, EveryNumericOptionsHelpNamesItsRange) {
+  const std::set<std::string> numeric = {"FLOAT", "INT", "UINT", "N", "TIME", "HZ", "SCALE", "SIGMA[,...]",
+                                         "FX,FY,FZ", "X1,...", "U1,...", "TIME|measured"};
+  const std::regex range(R"((>=?|<=?) (-?[0-9]|--[a-z])|[0-9] to [0-9]|any finite)");
+  for (const char* command : {"simulate --help", "tune alpha --help"}) {
+    const auto r = nrtrack(command);
+    ASSERT_EQ(r.code, 0) << command;
+    // One entry per option: its line ("  --speed FLOAT=1  Trajectory ...") and any continuation.
+    std::vector<std::string> entries;
+    std::istringstream lines(r.out);
+    for (std::string line; std::getline(lines, line);) {
+      if (line.rfind("  -", 0) == 0) entries.push_back(line);
+      else if (!entries.empty() && line.rfind("      ", 0) == 0) entries.back() += " " + line;
+    }
+    size_t checked = 0;
+    for (const auto& e : entries) {
+      std::istringstream words(e);
+      std::string names, type;
+      words >> names >> type;
+      if (!numeric.count(type.substr(0, type.find('=')))) continue;
+      ++checked;
+      EXPECT_TRUE(std::regex_search(e, range)) << command << ": no range in the help of " << names << ":\n" << e;
+    }
+    EXPECT_GE(checked, 15u) << command << ": the numeric options were not found in\n" << r.out;
   }
 }
 
