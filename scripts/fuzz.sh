@@ -88,6 +88,7 @@ write_dict() {  # write_dict TARGET FILE
     mapped_csv | trajectory) parts="yaml csv numbers" ;;
     config) parts="yaml numbers" ;;
     ulog) parts="ulog" ;;
+    suite_shard | tune_shard) parts="json numbers" ;;
     *) parts="" ;;
   esac
   : > "$2"

@@ -133,7 +133,8 @@ std::string first_difference(const Json& a, const Json& b, const std::string& pa
   }
   if (a.is_array() && b.is_array()) {
     for (size_t i = 0; i < std::min(a.size(), b.size()); ++i)
-      if (const std::string d = first_difference(a[i], b[i], path + "[" + std::to_string(i) + "]"); !d.empty())
+      if (const std::string d = first_difference(a[i], b[i], path + "[" + std::to_string(i) + "]");
+          !d.empty())
         return d;
   }
   return here;

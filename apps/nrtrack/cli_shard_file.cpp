@@ -44,10 +44,13 @@ size_t suite_job(const JsonField& job) {
   job.only_keys({"entries"});
   const JsonField entries = job.at("entries");
   const size_t n = entries.list();
+  if (n == 0) entries.expected("a list of the suite's entries (a suite has at least one)");
   for (size_t i = 0; i < n; ++i)
     entries.item(i).each_member([](const std::string&, const JsonField& v) {
-      if (v.json().is_array()) text_list(v);
-      else if (!v.json().is_number()) v.text();
+      if (v.json().is_array())
+        text_list(v);
+      else if (!v.json().is_number())
+        v.text();
     });
   return n;
 }
@@ -66,10 +69,11 @@ void run_metrics(const JsonField& m) {
 }
 
 void run_compute(const JsonField& c) {
-  c.only_keys({"samples", "mean_us", "std_us", "median_us", "p99_us", "max_us", "deadline_misses",
-               "source", "model", "pil"});
+  c.only_keys({"samples", "mean_us", "std_us", "median_us", "p99_us", "max_us", "deadline_misses", "source",
+               "model", "pil"});
   c.at("samples").count();
-  for (const char* k : {"mean_us", "std_us", "median_us", "p99_us", "max_us"}) c.at(k).number_or_null(kNonNegative);
+  for (const char* k : {"mean_us", "std_us", "median_us", "p99_us", "max_us"})
+    c.at(k).number_or_null(kNonNegative);
   c.at("deadline_misses").count();
   c.at("source").one_of({"measured", "emulated"});
   c.at("model").text();
@@ -97,7 +101,8 @@ void run_energy(const JsonField& e) {
 void suite_controller(const JsonField& controller, const Json& controllers) {
   controller.text();
   if (std::find(controllers.begin(), controllers.end(), controller.json()) == controllers.end())
-    controller.expected("one of header.controllers " + controllers.dump(-1, ' ', false, Json::error_handler_t::replace));
+    controller.expected("one of header.controllers " +
+                        controllers.dump(-1, ' ', false, Json::error_handler_t::replace));
 }
 
 // A run: what `simulate --json` prints for it alone.
@@ -126,10 +131,7 @@ void suite_flight(const JsonField& f, const Json& header, const Json& controller
   f.at("trajectory").text();
   f.at("speed").number(kPositive);
   f.at("file").text();
-  const JsonField replay = f.at("replay");
-  replay.object();
-  if (!replay.has("paper")) return;
-  const JsonField paper = replay.at("paper");
+  const JsonField paper = f.at("replay").at("paper");
   paper.object();
   if (paper.has("reason")) paper.at("reason").text();
   for (const auto& fig : header["figures"]) {
@@ -144,13 +146,16 @@ void suite_result(const JsonField& result, const Json& header) {
   result.object();
   if (result.json().size() != 1 || !(result.has("run") || result.has("flight")))
     result.expected("{\"run\": {...}} or {\"flight\": {...}}");
-  if (result.has("run")) suite_run(result.at("run"), header["controllers"]);
-  else suite_flight(result.at("flight"), header, header["controllers"]);
+  if (result.has("run"))
+    suite_run(result.at("run"), header["controllers"]);
+  else
+    suite_flight(result.at("flight"), header, header["controllers"]);
 }
 
 // ---- tune parts (cmd_tune.cpp writes them; cli_tune_output.cpp prints the merge) ----
 
-const std::initializer_list<const char*> kStatuses = {"stable", "saturated", "unstable", "diverged", "invalid"};
+const std::initializer_list<const char*> kStatuses = {"stable", "saturated", "unstable", "diverged",
+                                                      "invalid"};
 
 void numbers(const JsonField& f, size_t size, const Range& range) {
   if (f.list() != size) f.expected("a list of " + std::to_string(size) + " numbers");
@@ -178,6 +183,7 @@ void tune_header(const JsonField& h) {
   h.at("channel").text();
   h.at("options").each_member([](const std::string&, const JsonField& v) { text_list(v); });
   const JsonField grid = h.at("grid");
+  if (grid.list() < 2) grid.expected("a list of the sweep's grid points (at least 2)");
   for (size_t i = 0, n = grid.list(); i < n; ++i) numbers(grid.item(i), 2, kPositive);
 }
 
@@ -207,7 +213,8 @@ void tune_point(const JsonField& p, const Json& header, size_t index) {
   if (p.at("lookahead_s").number(kPositive) != at_grid[1].get<double>())
     p.at("lookahead_s").expected("header.grid[" + std::to_string(index) + "][1], " + at_grid[1].dump());
   numbers(p.at("alpha"), header["base_alpha"].size(), kAnyNumber);
-  if (p.has("alpha_matrix")) p.at("alpha_matrix").expected("no alpha_matrix (a sweep scales the alpha vector)");
+  if (p.has("alpha_matrix"))
+    p.at("alpha_matrix").expected("no alpha_matrix (a sweep scales the alpha vector)");
   const bool stable = p.at("status").one_of(kStatuses) == "stable";
   p.at("reason").text_or_null();
   // Only a stable point has figures (a run shorter than its cushions may still lack one).
@@ -242,8 +249,9 @@ Part read_part(const std::string& name, const std::string& text, ShardKind kind)
   // The version first: another version's part has another schema.
   const std::string version = root.at("nrtrack_version").text();
   if (version != NRTRACK_VERSION)
-    root.at("nrtrack_version").fail("written by nrtrack " + version + "; this is nrtrack " NRTRACK_VERSION
-                                    ": run the shards and the merge with one version");
+    root.at("nrtrack_version")
+        .fail("written by nrtrack " + version +
+              "; this is nrtrack " NRTRACK_VERSION ": run the shards and the merge with one version");
   root.only_keys({"nrtrack_version", "header", "job", "shard", "entries", "results"});
   const JsonField header = root.at("header"), job = root.at("job");
   size_t entries = 0;
@@ -273,8 +281,10 @@ Part read_part(const std::string& name, const std::string& text, ShardKind kind)
     const size_t i = index.count();
     if (i >= entries) index.expected("an entry index below the job's " + std::to_string(entries));
     if (!shard.covers(i)) index.expected("an entry of shard " + shard.text());
-    if (kind == ShardKind::kSuite) suite_result(r.at("result"), part.doc["header"]);
-    else tune_point(r.at("result"), part.doc["header"], i);
+    if (kind == ShardKind::kSuite)
+      suite_result(r.at("result"), part.doc["header"]);
+    else
+      tune_point(r.at("result"), part.doc["header"], i);
     part.results.emplace_back(i, k);
   }
   return part;
@@ -290,8 +300,8 @@ void check_suite_cells(const std::vector<std::pair<std::string, std::string>>& p
       const Json& result = read[p].doc["results"][k]["result"];
       const std::string kind = result.contains("run") ? "run" : "flight";
       const Json& e = result[kind];
-      const auto key = std::make_tuple(kind, e["controller"].get<std::string>(), e["trajectory"].get<std::string>(),
-                                       e["speed"].get<double>());
+      const auto key = std::make_tuple(kind, e["controller"].get<std::string>(),
+                                       e["trajectory"].get<std::string>(), e["speed"].get<double>());
       const std::string where = parts[p].first + ": results[" + std::to_string(k) + "]";
       const auto [it, fresh] = cells.emplace(key, where);
       if (!fresh)
@@ -327,8 +337,10 @@ Merged merge_shard_texts(const std::vector<std::pair<std::string, std::string>>&
   for (size_t p = 0; p < read.size(); ++p) {
     for (const char* k : {"header", "job"})
       if (const std::string d = first_difference(read[p].doc[k], first.doc[k], k); !d.empty())
-        throw Failure(parts[p].first + ": " + d + " differs: from another job (other suite, grid, "
-                      "platform or options) than " + parts[0].first);
+        throw Failure(parts[p].first + ": " + d +
+                      " differs: from another job (other suite, grid, "
+                      "platform or options) than " +
+                      parts[0].first);
     for (const auto& [i, k] : read[p].results)
       if (const auto [it, fresh] = by_index.emplace(i, std::make_pair(p, k)); !fresh)
         throw Failure(parts[p].first + ": results[" + std::to_string(k) + "]: entry " + std::to_string(i) +
@@ -343,7 +355,8 @@ Merged merge_shard_texts(const std::vector<std::pair<std::string, std::string>>&
                   std::to_string(first.entries) + " (a shard missing?)");
   if (kind == ShardKind::kSuite) check_suite_cells(parts, read);
   m.header = first.doc["header"];
-  for (auto& [i, at] : by_index) m.results.push_back(std::move(read[at.first].doc["results"][at.second]["result"]));
+  for (auto& [i, at] : by_index)
+    m.results.push_back(std::move(read[at.first].doc["results"][at.second]["result"]));
   return m;
 }
 

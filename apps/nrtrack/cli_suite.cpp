@@ -106,13 +106,13 @@ Suite load_suite(const std::string& spec, const SimulateOptions& cli,
   std::map<std::tuple<bool, std::string, std::string, double>, std::string> cells;
   auto add_entry = [&](SuiteEntry e, const YAML::Node& node) {
     const bool flight = e.kind == SuiteEntry::Kind::kFlight;
-    const auto [it, fresh] = cells.emplace(
-        std::make_tuple(flight, e.options.controller, e.options.trajectory, e.options.speed), f.where(node));
-    if (!fresh)
-      throw Failure(f.where(node) + ": a second " + (flight ? "flight log" : "run") + " of " + e.options.controller +
-                    " on " + e.options.trajectory + " at speed " + exact_number(e.options.speed) +
-                    " (the first: " + it->second + "); the tables have one cell for each: drop one, or give "
-                    "it another trajectory or speed");
+    const auto& o = e.options;
+    const auto cell = std::make_tuple(flight, o.controller, o.trajectory, o.speed);
+    if (const auto [it, fresh] = cells.emplace(cell, f.where(node)); !fresh)
+      throw Failure(f.where(node) + ": a second " + (flight ? "flight log" : "run") + " of " + o.controller +
+                    " on " + o.trajectory + " at speed " + exact_number(o.speed) + " (the first: " +
+                    it->second + "); the tables have one cell for each: drop one, or give it another "
+                    "trajectory or speed");
     add_controller(e.options.controller);
     s.entries.push_back(std::move(e));
   };

@@ -80,12 +80,12 @@ void run_suite(CommandOptions& o, const Globals& g) {
   if (!c.merge.empty()) {
     if (!c.suite.empty()) throw Failure("--merge takes the parts' results; give no --suite");
     // The merged runs were flown already: an option that would shape them cannot act.
-    std::vector<std::string> given;
-    for (const auto& k : c.cli_keys) given.push_back("--" + k);
-    if (!c.platform.empty()) given.push_back("--platform");
-    if (c.jobs) given.push_back("--jobs");
+    const std::string given = !c.cli_keys.empty()    ? "--" + c.cli_keys[0]
+                              : !c.platform.empty() ? "--platform"
+                              : c.jobs              ? "--jobs"
+                                                    : "";
     if (!given.empty())
-      throw Failure(given[0] + " does not go with --merge: the parts were run with their own options "
+      throw Failure(given + " does not go with --merge: the parts were run with their own options "
                     "(give them to each --shard run)");
     return run_suite_command(c, nullptr);
   }
@@ -208,8 +208,8 @@ const Registration reg{"simulate", 10, [](CLI::App& parent, Globals& g) {
                   "Run every entry of a suite: an installed suite (paper-blimp, paper-quadrotor) or "
                   "a YAML file (docs/suites.md); the options above apply to every run")
       ->type_name("NAME|FILE");
-  as_count_option(cmd->add_option("--jobs,-j", su.jobs,
-                                  "Suite runs in parallel, 0 to " + std::to_string(kMaxJobs) + " (default or 0: all cores)")
+  as_count_option(cmd->add_option("--jobs,-j", su.jobs, "Suite runs in parallel, 0 to " +
+                                  std::to_string(kMaxJobs) + " (default or 0: all cores)")
                       ->type_name("N"), 0, kMaxJobs);
   cmd->add_option("--shard", su.shard,
                   "Run only entries I, I+N, I+2N, ... (1-based) of the suite; needs --out")

@@ -430,8 +430,8 @@ void add_sweep_options(CLI::App* cmd, Command& c) {
       ->check(CLI::IsMember({"rmse_position_clipped_m", "rmse_position_m", "rmse_yaw_rad", "rmse_combined"}));
   as_count_option(cmd->add_option("--seeds", c.seeds, "Runs per trajectory with seeds --seed, --seed+1, "
                                   "... (noise, gusts), 1 to 1000")->capture_default_str(), 1, 1000);
-  as_count_option(cmd->add_option("--jobs,-j", c.jobs,
-                                  "Runs in parallel, 0 to " + std::to_string(kMaxJobs) + " (default or 0: all cores)")
+  as_count_option(cmd->add_option("--jobs,-j", c.jobs, "Runs in parallel, 0 to " +
+                                  std::to_string(kMaxJobs) + " (default or 0: all cores)")
                       ->type_name("N"), 0, kMaxJobs);
   cmd->add_option("--shard", c.shard, "Run only points I, I+N, ... (1-based); needs --out")->type_name("I/N");
   cmd->add_option("--out", c.out, "Write this shard's points for `tune merge`")->type_name("FILE.json");
@@ -448,7 +448,8 @@ void add_lookahead_bounds(CLI::App* cmd, std::optional<double>& from, std::optio
                           const std::string& prefix) {
   as_time_option(cmd->add_option(prefix + "from", from, "Shortest T, > 0 (default: the config's T / 4)"),
                  TimeUnit::kSeconds);
-  as_time_option(cmd->add_option(prefix + "to", to, "Longest T, > " + prefix + "from (default: 4 x the config's T)"),
+  as_time_option(cmd->add_option(prefix + "to", to,
+                                 "Longest T, > " + prefix + "from (default: 4 x the config's T)"),
                  TimeUnit::kSeconds);
 }
 

@@ -45,14 +45,17 @@ class JsonField {
   // Refuses a member not in `keys` (a field this nrtrack does not write is no part file of its).
   void only_keys(std::initializer_list<const char*> keys) const;
   // An object's members, in file order, walked by `f(name, field)`.
-  template <class F> void each_member(F&& f) const {
+  template <class F>
+  void each_member(F&& f) const {
     object();
     for (const auto& [k, v] : value_->items()) f(k, JsonField(*file_, v, child(k)));
   }
 
   // A list: its size (at most `max`), then its items.
   size_t list(size_t max = std::numeric_limits<size_t>::max()) const;
-  JsonField item(size_t i) const { return JsonField(*file_, (*value_)[i], path_ + "[" + std::to_string(i) + "]"); }
+  JsonField item(size_t i) const {
+    return JsonField(*file_, (*value_)[i], path_ + "[" + std::to_string(i) + "]");
+  }
 
   void object() const;
   std::string text() const;

@@ -2,6 +2,7 @@
 // bug is fixed: the error users see, or the warning, instead of undefined behaviour or an
 // exception nobody catches. regression_test.cpp replays the same files through the fuzz targets.
 #include "fuzz_files.hpp"
+#include "shard_inputs.hpp"
 
 #include <nrtrack/config/param_set.hpp>
 #include <nrtrack/flightlog/readers.hpp>
@@ -21,6 +22,17 @@ std::string config_error(const std::string& name) {
   try {
     config::ConfigFile::parse(regression("config", name), name);
   } catch (const config::ConfigError& e) {
+    return e.what();
+  }
+  return "(accepted)";
+}
+
+// The error line of a shard regression, or "(accepted)".
+std::string shard_error(const std::string& target, const std::string& name, cli::ShardKind kind) {
+  const std::string bytes = regression(target, name);
+  try {
+    cli::merge_shard_texts(shard_parts({reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size()}), kind);
+  } catch (const cli::Failure& e) {
     return e.what();
   }
   return "(accepted)";
@@ -75,6 +87,13 @@ TEST(FuzzFixes, TrajectoryPiecesBeyondDoublesAreRefused) {
   EXPECT_EQ(trajectory_error("cubic_underflow.yaml"),
             "cubic_underflow.yaml:3: waypoint 2: the path from the previous point (line 2) is not finite in "
             "double precision: times 1e-160 s apart, or values too large");
+}
+
+// A flight whose replay block lacks "paper" passed the reader and the tables read it with a
+// const operator[]: a heap overflow (nlohmann asserts only in debug builds).
+TEST(FuzzFixes, SuiteFlightWithoutItsPaperBlockIsRefused) {
+  EXPECT_EQ(shard_error("suite_shard", "flight_replay_without_paper.json", cli::ShardKind::kSuite),
+            "part1.json: results[2].result.flight.replay: missing 'paper'");
 }
 
 }  // namespace

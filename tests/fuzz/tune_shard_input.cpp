@@ -12,7 +12,9 @@ void tune_shard_input(Bytes input) {
   const std::string kind = merged->header["kind"].get<std::string>();
   const cli::Json summary = cli::tune::summarize(merged->results, kind);
   // A summary's best point is a stable point of the grid.
-  const cli::Json& best = summary[kind == "map" ? "best" : kind == "alpha" ? "best_scale" : "best_lookahead_s"];
+  const cli::Json& best = summary[kind == "map"     ? "best"
+                                  : kind == "alpha" ? "best_scale"
+                                                    : "best_lookahead_s"];
   if (!best.is_null() && !best.is_object() && !best.is_number())
     throw InvariantBroken("the best point is neither null nor a point: " + best.dump());
 }
