@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <utility>
+#include <vector>
 
 namespace nrtrack::cli {
 
@@ -35,7 +37,7 @@ std::string Range::text() const {
 }
 
 void JsonField::fail(const std::string& what) const {
-  throw Failure(*file_ + ": " + (path_.empty() ? "the file" : path_) + ": " + what);
+  throw Failure(*file_ + ": " + (path_.empty() ? "" : path_ + ": ") + what);
 }
 
 void JsonField::expected(const std::string& expected) const {
@@ -116,6 +118,17 @@ uint64_t JsonField::count(uint64_t max) const {
   const uint64_t v = value_->get<uint64_t>();
   if (v > max) expected(range);
   return v;
+}
+
+void JsonField::depth_at_most(size_t max) const {
+  std::vector<std::pair<const Json*, size_t>> todo{{value_, 0}};
+  while (!todo.empty()) {
+    const auto [v, depth] = todo.back();
+    todo.pop_back();
+    if (!v->is_structured()) continue;
+    if (depth >= max) fail("nested deeper than " + std::to_string(max) + " levels");
+    for (const auto& child : *v) todo.emplace_back(&child, depth + 1);
+  }
 }
 
 std::string first_difference(const Json& a, const Json& b, const std::string& path) {

@@ -231,6 +231,9 @@ void tune_point(const JsonField& p, const Json& header, size_t index) {
 
 // ---- the part file ----
 
+// A part nests 7 levels deep (a flight's replay block); room for more, never a stack's worth.
+constexpr size_t kMaxDepth = 20;
+
 struct Part {
   Json doc;
   size_t entries = 0;
@@ -246,6 +249,7 @@ Part read_part(const std::string& name, const std::string& text, ShardKind kind)
   }
   const JsonField root(name, part.doc);
   if (!part.doc.is_object()) root.expected("a part file written by --shard ... --out (an object)");
+  root.depth_at_most(kMaxDepth);
   // The version first: another version's part has another schema.
   const std::string version = root.at("nrtrack_version").text();
   if (version != NRTRACK_VERSION)

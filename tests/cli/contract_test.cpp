@@ -82,6 +82,10 @@ std::string make_shard_files() {
   damaged("tune.json", "tune-negative.json",
           [](Json& j) { j["results"][0]["result"]["runs"][0]["duration_s"] = -1; });
   write_text(dir + "/not-json.json", "{\"header\": ");
+  // Deep enough to overflow any recursive printer (written as text: dumping it would, here).
+  std::string deep = slurp(dir + "/part1.json");
+  deep.replace(deep.find("\"notes\":[]"), 10, "\"notes\":" + std::string(100000, '[') + std::string(100000, ']'));
+  write_text(dir + "/deep.json", deep);
   write_text(dir + "/twice.yaml", "name: twice\ndefaults: {duration: 1}\nruns:\n  - controllers: [nr]\n"
                                   "    trajectories: [circle_horz]\n  - controllers: [nr]\n"
                                   "    trajectories: [circle_horz]\n    noise: 0.01\n");
@@ -222,6 +226,8 @@ TEST(Contract, EveryBadInputExitsWithItsCodeAndOneCleanErrorLine) {
       {"simulate --merge {shards}/old-version.json {shards}/part2.json", 2,
        "{shards}/old-version.json: nrtrack_version: written by nrtrack 0.0.1; this is nrtrack "},
       {"simulate --merge {shards}/not-json.json", 2, "{shards}/not-json.json: not a part file written by --shard"},
+      {"simulate --merge {shards}/deep.json {shards}/part2.json --json", 2,
+       "{shards}/deep.json: nested deeper than 20 levels"},
       {"tune merge {shards}/tune-empty-result.json", 2, "{shards}/tune-empty-result.json: results[0].result: missing 'scale'"},
       {"tune merge {shards}/tune-off-grid.json", 2,
        "{shards}/tune-off-grid.json: results[0].result.scale: expected header.grid[0][0]"},

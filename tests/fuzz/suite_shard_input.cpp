@@ -10,6 +10,7 @@ void suite_shard_input(Bytes input) {
   const auto merged = merged_parts(input, cli::ShardKind::kSuite);
   if (!merged) return;
   const cli::Json result = cli::suite_result(merged->header, merged->results);
+  (void)result.dump();  // --json
   // Accepted parts print: the tables read every field they need without a type error.
   for (const auto& table : cli::suite_tables(result))
     for (const auto& row : table.cells)
