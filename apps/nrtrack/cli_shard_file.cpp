@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <map>
+#include <set>
 #include <tuple>
 
 namespace nrtrack::cli {
@@ -162,6 +163,8 @@ void numbers(const JsonField& f, size_t size, const Range& range) {
   for (size_t i = 0; i < size; ++i) f.item(i).number(range);
 }
 
+constexpr size_t kMaxGridAxis = 10000;  // tune's --points and --t-points range
+
 void tune_header(const JsonField& h) {
   h.only_keys({"kind", "vehicle", "controller", "config", "trajectories", "seeds", "seed", "objective",
                "platform", "base_alpha", "base_lookahead_s", "alpha_channels", "channel", "options", "grid"});
@@ -182,9 +185,18 @@ void tune_header(const JsonField& h) {
   h.at("base_lookahead_s").number(kPositive);
   h.at("channel").text();
   h.at("options").each_member([](const std::string&, const JsonField& v) { text_list(v); });
+  // The grid as tune builds it: at most 10000 values on each axis (the summary's work is the
+  // points times the lookaheads).
   const JsonField grid = h.at("grid");
-  if (grid.list() < 2) grid.expected("a list of the sweep's grid points (at least 2)");
-  for (size_t i = 0, n = grid.list(); i < n; ++i) numbers(grid.item(i), 2, kPositive);
+  std::set<double> scales, lookaheads;
+  for (size_t i = 0, n = grid.list(); i < n; ++i) {
+    numbers(grid.item(i), 2, kPositive);
+    scales.insert(grid.json()[i][0].get<double>());
+    lookaheads.insert(grid.json()[i][1].get<double>());
+  }
+  if (grid.list() < 2 || scales.size() > kMaxGridAxis || lookaheads.size() > kMaxGridAxis)
+    grid.expected("a sweep's grid: at least 2 points, at most " + std::to_string(kMaxGridAxis) +
+                  " alpha scales and lookaheads");
 }
 
 size_t tune_entries(const JsonField& header) { return header.at("grid").list(); }

@@ -15,6 +15,7 @@
 //   inputs:
 //     - {name: thrust, column: T, unit: N, lo: 0, hi: 27}
 //   reference: {x: px_sp, y: py_sp, z: pz_sp, yaw: {column: heading_sp, unit: deg}}
+//                                 # an entry without unit/scale is in its state's unit
 //   reference_lead_s: 0           # the logged reference is r(t + lead)
 //   compute: {column: solve_ms, unit: ms}
 //   period_s: 0.01
