@@ -98,20 +98,27 @@ void run_energy(const JsonField& e) {
   if (e.has("power_w")) e.at("power_w").number(kNonNegative);
 }
 
-// A result's controller: one of the table's columns (another would vanish from the tables).
-void suite_controller(const JsonField& controller, const Json& controllers) {
+// A result's controller: one of the table's columns (another would vanish from the tables), and
+// the one its entry of the job runs.
+void suite_controller(const JsonField& controller, const Json& controllers, const Json& entry,
+                      size_t index) {
   controller.text();
   if (std::find(controllers.begin(), controllers.end(), controller.json()) == controllers.end())
     controller.expected("one of header.controllers " +
                         controllers.dump(-1, ' ', false, Json::error_handler_t::replace));
+  const Json* own = entry.contains("controller") ? &entry["controller"] : nullptr;
+  if (own && own->is_array()) own = own->size() == 1 ? &(*own)[0] : nullptr;
+  if (own && *own != controller.json())
+    controller.expected(own->dump(-1, ' ', false, Json::error_handler_t::replace) +
+                        ", the controller of job.entries[" + std::to_string(index) + "]");
 }
 
 // A run: what `simulate --json` prints for it alone.
-void suite_run(const JsonField& r, const Json& controllers) {
+void suite_run(const JsonField& r, const Json& controllers, const Json& entry, size_t index) {
   r.only_keys({"vehicle", "plant", "controller", "trajectory", "speed", "seed", "period_s", "duration_s",
                "diverged", "message", "metrics", "compute", "platform", "energy", "events"});
   for (const char* k : {"vehicle", "plant", "trajectory"}) r.at(k).text();
-  suite_controller(r.at("controller"), controllers);
+  suite_controller(r.at("controller"), controllers, entry, index);
   r.at("speed").number(kPositive);
   r.at("seed").count();
   r.at("period_s").number(kPositive);
@@ -126,9 +133,9 @@ void suite_run(const JsonField& r, const Json& controllers) {
 
 // A flight: replay --json of the log (its own schema; the merge reads the figures of the
 // header's flight keys and the paper block's reason).
-void suite_flight(const JsonField& f, const Json& header, const Json& controllers) {
+void suite_flight(const JsonField& f, const Json& header, const Json& entry, size_t index) {
   f.only_keys({"controller", "trajectory", "speed", "file", "replay"});
-  suite_controller(f.at("controller"), controllers);
+  suite_controller(f.at("controller"), header["controllers"], entry, index);
   f.at("trajectory").text();
   f.at("speed").number(kPositive);
   f.at("file").text();
@@ -143,14 +150,19 @@ void suite_flight(const JsonField& f, const Json& header, const Json& controller
     if (paper.has(k)) paper.at(k).number_or_null(kNonNegative);
 }
 
-void suite_result(const JsonField& result, const Json& header) {
+// Entry `index`'s result: a run, or a flight where job.entries[index] is a flight log.
+void suite_result(const JsonField& result, const Json& header, const Json& job, size_t index) {
   result.object();
   if (result.json().size() != 1 || !(result.has("run") || result.has("flight")))
     result.expected("{\"run\": {...}} or {\"flight\": {...}}");
+  const Json& entry = job["entries"][index];
+  if (result.has("flight") != entry.contains("flight"))
+    result.expected(std::string(entry.contains("flight") ? "a flight" : "a run") + ", as job.entries[" +
+                    std::to_string(index) + "]");
   if (result.has("run"))
-    suite_run(result.at("run"), header["controllers"]);
+    suite_run(result.at("run"), header["controllers"], entry, index);
   else
-    suite_flight(result.at("flight"), header, header["controllers"]);
+    suite_flight(result.at("flight"), header, entry, index);
 }
 
 // ---- tune parts (cmd_tune.cpp writes them; cli_tune_output.cpp prints the merge) ----
@@ -298,7 +310,7 @@ Part read_part(const std::string& name, const std::string& text, ShardKind kind)
     if (i >= entries) index.expected("an entry index below the job's " + std::to_string(entries));
     if (!shard.covers(i)) index.expected("an entry of shard " + shard.text());
     if (kind == ShardKind::kSuite)
-      suite_result(r.at("result"), part.doc["header"]);
+      suite_result(r.at("result"), part.doc["header"], part.doc["job"], i);
     else
       tune_point(r.at("result"), part.doc["header"], i);
     part.results.emplace_back(i, k);

@@ -74,6 +74,7 @@ std::string make_shard_files() {
   damaged("part1.json", "negative-rmse.json",
           [](Json& j) { j["results"][0]["result"]["run"]["metrics"]["rmse_position_m"] = -1; });
   damaged("part1.json", "renamed.json", [](Json& j) { j["results"][0]["result"]["run"]["controller"] = "bogus"; });
+  damaged("part1.json", "swapped.json", [](Json& j) { j["results"][0]["result"]["run"]["controller"] = "fbl"; });
   damaged("part1.json", "huge-entries.json", [](Json& j) { j["entries"] = 1000000000000000ull; });
   damaged("part1.json", "old-version.json", [](Json& j) { j["nrtrack_version"] = "0.0.1"; });
   damaged("tune.json", "tune-empty-result.json", [](Json& j) { j["results"][0]["result"] = Json::object(); });
@@ -219,6 +220,8 @@ TEST(Contract, EveryBadInputExitsWithItsCodeAndOneCleanErrorLine) {
        "{shards}/negative-rmse.json: results[0].result.run.metrics.rmse_position_m: expected a number >= 0 or null (got -1)"},
       {"simulate --merge {shards}/renamed.json {shards}/part2.json", 2,
        "{shards}/renamed.json: results[0].result.run.controller: expected one of header.controllers [\"nr\",\"fbl\"] (got \"bogus\")"},
+      {"simulate --merge {shards}/swapped.json {shards}/part2.json", 2,
+       "{shards}/swapped.json: results[0].result.run.controller: expected \"nr\", the controller of job.entries[0]"},
       {"simulate --merge {shards}/huge-entries.json", 2,
        "{shards}/huge-entries.json: entries: expected 2, the job's entries (got 1000000000000000)"},
       {"simulate --merge {shards}/part1.json {shards}/noisy2.json", 2,
