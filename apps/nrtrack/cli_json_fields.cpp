@@ -98,22 +98,20 @@ bool JsonField::boolean() const {
 }
 
 double JsonField::number(const Range& r) const {
-  if (!value_->is_number()) expected(r.text());
-  const double v = value_->get<double>();
-  if (!(r.lo_open ? v > r.lo : v >= r.lo) || !(v <= r.hi)) expected(r.text());
-  return v;
+  if (!value_->is_number() || !r.contains(value_->get<double>())) expected(r.text());
+  return value_->get<double>();
 }
 
 bool JsonField::number_or_null(const Range& r) const {
   if (value_->is_null()) return false;
-  if (!value_->is_number()) expected(r.text() + " or null");
-  const double v = value_->get<double>();
-  if (!(r.lo_open ? v > r.lo : v >= r.lo) || !(v <= r.hi)) expected(r.text() + " or null");
+  if (!value_->is_number() || !r.contains(value_->get<double>())) expected(r.text() + " or null");
   return true;
 }
 
 uint64_t JsonField::count(uint64_t max) const {
-  const std::string range = "a whole number from 0 to " + std::to_string(max);
+  const std::string range = max == std::numeric_limits<uint64_t>::max()
+                                ? std::string("a whole number >= 0")
+                                : "a whole number from 0 to " + std::to_string(max);
   if (!value_->is_number_unsigned()) expected(range);
   const uint64_t v = value_->get<uint64_t>();
   if (v > max) expected(range);
@@ -133,7 +131,7 @@ void JsonField::depth_at_most(size_t max) const {
 
 std::string first_difference(const Json& a, const Json& b, const std::string& path) {
   if (a == b) return "";
-  const std::string here = path.empty() ? "the whole" : path;
+  const std::string here = path.empty() ? "the document" : path;
   if (a.is_object() && b.is_object()) {
     for (const auto& [k, v] : a.items()) {
       const std::string p = path.empty() ? k : path + "." + k;

@@ -23,6 +23,7 @@ struct Range {
   double lo = -std::numeric_limits<double>::infinity();
   double hi = std::numeric_limits<double>::infinity();
   bool lo_open = false;
+  bool contains(double v) const { return (lo_open ? v > lo : v >= lo) && v <= hi; }
   std::string text() const;
 };
 inline constexpr Range kAnyNumber{};
