@@ -275,6 +275,9 @@ Part read_part(const std::string& name, const std::string& text, ShardKind kind)
   if (!part.doc.is_object()) root.expected("a part file written by --shard ... --out (an object)");
   root.depth_at_most(kMaxDepth);
   // The version first: another version's part has another schema.
+  if (!root.has("nrtrack_version"))
+    root.fail("no nrtrack_version: written by an nrtrack older than " NRTRACK_VERSION
+              " (or not by --shard ... --out); run the shards again with this one");
   const std::string version = root.at("nrtrack_version").text();
   if (version != NRTRACK_VERSION)
     root.at("nrtrack_version")

@@ -77,6 +77,7 @@ std::string make_shard_files() {
   damaged("part1.json", "swapped.json", [](Json& j) { j["results"][0]["result"]["run"]["controller"] = "fbl"; });
   damaged("part1.json", "huge-entries.json", [](Json& j) { j["entries"] = 1000000000000000ull; });
   damaged("part1.json", "old-version.json", [](Json& j) { j["nrtrack_version"] = "0.0.1"; });
+  damaged("part1.json", "unversioned.json", [](Json& j) { j.erase("nrtrack_version"); });
   damaged("tune.json", "tune-empty-result.json", [](Json& j) { j["results"][0]["result"] = Json::object(); });
   damaged("tune.json", "tune-off-grid.json", [](Json& j) { j["results"][0]["result"]["scale"] = 3.5; });
   damaged("tune.json", "tune-huge-entries.json", [](Json& j) { j["entries"] = 1000000000000000ull; });
@@ -228,6 +229,8 @@ TEST(Contract, EveryBadInputExitsWithItsCodeAndOneCleanErrorLine) {
        "{shards}/noisy2.json: job.entries[0].seed[0] differs: from another job"},
       {"simulate --merge {shards}/old-version.json {shards}/part2.json", 2,
        "{shards}/old-version.json: nrtrack_version: written by nrtrack 0.0.1; this is nrtrack "},
+      {"tune merge {shards}/unversioned.json", 2,
+       "{shards}/unversioned.json: no nrtrack_version: written by an nrtrack older than "},
       {"simulate --merge {shards}/not-json.json", 2, "{shards}/not-json.json: not a part file written by --shard"},
       {"simulate --merge {shards}/deep.json {shards}/part2.json --json", 2,
        "{shards}/deep.json: nested deeper than 20 levels"},
