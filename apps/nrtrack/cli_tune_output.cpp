@@ -101,7 +101,8 @@ void print_table(const Json& r) {
     std::printf("  %8.4g  %-24s %8.4g  %-9s", p["scale"].get<double>(), numbers(p["alpha"]).c_str(),
                 p["lookahead_s"].get<double>(), p["status"].get<std::string>().c_str());
     if (p["status"] == "stable") {
-      for (const char* f : kFigures) std::printf(" %10s", figure_text(p[f].get<double>()).c_str());
+      for (const char* f : kFigures)  // a figure a run lacked (see evaluate) is n/a
+        std::printf(" %10s", p[f].is_number() ? figure_text(p[f].get<double>()).c_str() : "n/a");
     } else {
       std::string why = p["reason"].is_string() ? p["reason"].get<std::string>() : "";
       if (why.size() > 90) why = why.substr(0, 87) + "...";

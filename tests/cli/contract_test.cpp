@@ -5,11 +5,16 @@
 
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include <sys/stat.h>
 
 #include <filesystem>
+#include <functional>
 #include <map>
+#include <regex>
 #include <set>
+#include <sstream>
 #include <vector>
 
 namespace {
@@ -43,6 +48,50 @@ std::string expand(std::string s, const Placeholders& values) {
   for (const auto& [key, value] : values)
     for (size_t p; (p = s.find(key)) != std::string::npos;) s.replace(p, key.size(), value);
   return s;
+}
+
+// Shard files for the merge rows: real parts of a two-run suite and of a two-point tune sweep,
+// and copies with one field damaged each. Returns their folder.
+std::string make_shard_files() {
+  using Json = nlohmann::ordered_json;
+  const std::string dir = scratch_path("contract_shards");
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  write_text(dir + "/suite.yaml", "name: two\ndefaults: {duration: 1}\nruns:\n  - controllers: [nr, fbl]\n"
+                                  "    trajectories: [circle_horz]\n");
+  const std::string suite = "simulate --suite " + dir + "/suite.yaml --out " + dir;
+  for (const auto& args : {suite + "/part1.json --shard 1/2", suite + "/part2.json --shard 2/2",
+                           suite + "/noisy2.json --shard 2/2 --noise 0.05 --seed 7",
+                           "tune alpha --vehicle quadrotor --duration 1 --points 2 --out " + dir + "/tune.json --shard 1/1"})
+    EXPECT_EQ(nrtrack(args).code, 0) << args;
+  auto damaged = [&](const std::string& from, const std::string& name, const std::function<void(Json&)>& edit) {
+    Json j = Json::parse(slurp(dir + "/" + from));
+    edit(j);
+    write_text(dir + "/" + name, j.dump());
+  };
+  damaged("part1.json", "empty-result.json", [](Json& j) { j["results"][0]["result"] = Json::object(); });
+  damaged("part1.json", "run-5.json", [](Json& j) { j["results"][0]["result"]["run"] = 5; });
+  damaged("part1.json", "negative-rmse.json",
+          [](Json& j) { j["results"][0]["result"]["run"]["metrics"]["rmse_position_m"] = -1; });
+  damaged("part1.json", "renamed.json", [](Json& j) { j["results"][0]["result"]["run"]["controller"] = "bogus"; });
+  damaged("part1.json", "swapped.json", [](Json& j) { j["results"][0]["result"]["run"]["controller"] = "fbl"; });
+  damaged("part1.json", "huge-entries.json", [](Json& j) { j["entries"] = 1000000000000000ull; });
+  damaged("part1.json", "old-version.json", [](Json& j) { j["nrtrack_version"] = "0.0.1"; });
+  damaged("part1.json", "unversioned.json", [](Json& j) { j.erase("nrtrack_version"); });
+  damaged("tune.json", "tune-empty-result.json", [](Json& j) { j["results"][0]["result"] = Json::object(); });
+  damaged("tune.json", "tune-off-grid.json", [](Json& j) { j["results"][0]["result"]["scale"] = 3.5; });
+  damaged("tune.json", "tune-huge-entries.json", [](Json& j) { j["entries"] = 1000000000000000ull; });
+  damaged("tune.json", "tune-negative.json",
+          [](Json& j) { j["results"][0]["result"]["runs"][0]["duration_s"] = -1; });
+  write_text(dir + "/not-json.json", "{\"header\": ");
+  // Deep enough to overflow any recursive printer (written as text: dumping it would, here).
+  std::string deep = slurp(dir + "/part1.json");
+  deep.replace(deep.find("\"notes\":[]"), 10, "\"notes\":" + std::string(100000, '[') + std::string(100000, ']'));
+  write_text(dir + "/deep.json", deep);
+  write_text(dir + "/twice.yaml", "name: twice\ndefaults: {duration: 1}\nruns:\n  - controllers: [nr]\n"
+                                  "    trajectories: [circle_horz]\n  - controllers: [nr]\n"
+                                  "    trajectories: [circle_horz]\n    noise: 0.01\n");
+  return dir;
 }
 
 TEST(Contract, EveryBadInputExitsWithItsCodeAndOneCleanErrorLine) {
@@ -83,6 +132,7 @@ TEST(Contract, EveryBadInputExitsWithItsCodeAndOneCleanErrorLine) {
   fs::create_directories(foreign);
   write_text(foreign + "/main.c", "int main(void) { return 0; }\n");
   write_text(foreign + "/Makefile", "all:\n");
+  const std::string shards = make_shard_files();
   const std::vector<BadInput> cases = {
       // parse errors: exit 2, never CLI11's own codes
       {"simulate --speed abc", 2, "--speed"},
@@ -235,6 +285,41 @@ TEST(Contract, EveryBadInputExitsWithItsCodeAndOneCleanErrorLine) {
       {"codegen --prefix nrtrack_sincos --out {out}", 2,
        "--prefix nrtrack_sincos: the file nrtrack_sincos.h"},
       {"codegen --prefix i --out {out}", 2, "--prefix i: it makes the name if (from nrtrack_probe_f)"},
+      // #21.4: merged inputs are inputs (every field of a shard file checked, one job only)
+      {"simulate --merge {shards}/empty-result.json", 2,
+       "{shards}/empty-result.json: results[0].result: expected {\"run\": {...}} or {\"flight\": {...}} (got an object)"},
+      {"simulate --merge {shards}/run-5.json", 2, "{shards}/run-5.json: results[0].result.run: expected an object (got 5)"},
+      {"simulate --merge {shards}/negative-rmse.json", 2,
+       "{shards}/negative-rmse.json: results[0].result.run.metrics.rmse_position_m: expected a number >= 0 or null (got -1)"},
+      {"simulate --merge {shards}/renamed.json {shards}/part2.json", 2,
+       "{shards}/renamed.json: results[0].result.run.controller: expected one of header.controllers [\"nr\",\"fbl\"] (got \"bogus\")"},
+      {"simulate --merge {shards}/swapped.json {shards}/part2.json", 2,
+       "{shards}/swapped.json: results[0].result.run.controller: expected \"nr\", the controller of job.entries[0]"},
+      {"simulate --merge {shards}/huge-entries.json", 2,
+       "{shards}/huge-entries.json: entries: expected 2, the job's entries (got 1000000000000000)"},
+      {"simulate --merge {shards}/part1.json {shards}/noisy2.json", 2,
+       "{shards}/noisy2.json: job.entries[0].seed[0] differs: from another job"},
+      {"simulate --merge {shards}/old-version.json {shards}/part2.json", 2,
+       "{shards}/old-version.json: nrtrack_version: written by nrtrack 0.0.1; this is nrtrack "},
+      {"tune merge {shards}/unversioned.json", 2,
+       "{shards}/unversioned.json: no nrtrack_version: written by an nrtrack older than "},
+      {"simulate --merge {shards}/not-json.json", 2, "{shards}/not-json.json: not a part file written by --shard"},
+      {"simulate --merge {shards}/deep.json {shards}/part2.json --json", 2,
+       "{shards}/deep.json: nested deeper than 20 levels"},
+      {"tune merge {shards}/tune-empty-result.json", 2, "{shards}/tune-empty-result.json: results[0].result: missing 'scale'"},
+      {"tune merge {shards}/tune-off-grid.json", 2,
+       "{shards}/tune-off-grid.json: results[0].result.scale: expected header.grid[0][0]"},
+      {"tune merge {shards}/tune-huge-entries.json", 2,
+       "{shards}/tune-huge-entries.json: entries: expected 2, the job's entries (got 1000000000000000)"},
+      {"tune merge {shards}/tune-negative.json", 2,
+       "{shards}/tune-negative.json: results[0].result.runs[0].duration_s: expected a number >= 0 (got -1)"},
+      {"tune merge {shards}/part1.json", 2, "{shards}/part1.json: header.suite: not a field"},
+      // #21.8: options that cannot act are refused; a suite's second entry for one cell is refused
+      {"simulate --merge {shards}/part1.json {shards}/part2.json --noise 5", 2, "--noise does not go with --merge"},
+      {"simulate --merge {shards}/part1.json {shards}/part2.json --platform paper-blimp-laptop", 2,
+       "--platform does not go with --merge"},
+      {"simulate --suite {shards}/twice.yaml --out {out}", 2,
+       "{shards}/twice.yaml:6: a second run of nr on circle_horz at speed 1 (the first: {shards}/twice.yaml:4)"},
   };
   for (const auto& c : cases) {
     const std::string out = scratch_path("contract_out.csv");
@@ -248,7 +333,7 @@ TEST(Contract, EveryBadInputExitsWithItsCodeAndOneCleanErrorLine) {
                               {"{nl_suite}", nl_suite}, {"{label_suite}", label_suite},
                               {"{huge_suite}", huge_suite}, {"{big_cfg}", big_cfg},
                               {"{platform_huge}", platform_huge},
-                              {"{qlog}", std::string(NRTRACK_TEST_DATA_DIR) + "/quad/mpc_CH.log"}};
+                              {"{qlog}", std::string(NRTRACK_TEST_DATA_DIR) + "/quad/mpc_CH.log"}, {"{shards}", shards}};
     const std::string args = expand(c.args, values);
     const auto r = nrtrack(args);
     EXPECT_EQ(r.code, c.code) << args << "\n" << r.err;
@@ -268,6 +353,35 @@ TEST(Contract, HelpStillExitsZero) {
     const auto r = nrtrack(args);
     EXPECT_EQ(r.code, 0) << args;
     EXPECT_EQ(r.err, "") << args;
+  }
+}
+
+// README: "each numeric option has a range stated in --help". An option is numeric by its type
+// name; its help names a range when it says "> 0", ">= 0", "> --from", "1 to 1000" or "any finite".
+TEST(Contract, EveryNumericOptionsHelpNamesItsRange) {
+  const std::set<std::string> numeric = {"FLOAT", "INT", "UINT", "N", "TIME", "HZ", "SCALE", "SIGMA[,...]",
+                                         "FX,FY,FZ", "X1,...", "U1,...", "TIME|measured"};
+  const std::regex range(R"((>=?|<=?) (-?[0-9]|--[a-z])|[0-9] to [0-9]|any finite)");
+  for (const char* command : {"simulate --help", "tune alpha --help"}) {
+    const auto r = nrtrack(command);
+    ASSERT_EQ(r.code, 0) << command;
+    // One entry per option: its line ("  --speed FLOAT=1  Trajectory ...") and any continuation.
+    std::vector<std::string> entries;
+    std::istringstream lines(r.out);
+    for (std::string line; std::getline(lines, line);) {
+      if (line.rfind("  -", 0) == 0) entries.push_back(line);
+      else if (!entries.empty() && line.rfind("      ", 0) == 0) entries.back() += " " + line;
+    }
+    size_t checked = 0;
+    for (const auto& e : entries) {
+      std::istringstream words(e);
+      std::string names, type;
+      words >> names >> type;
+      if (!numeric.count(type.substr(0, type.find('=')))) continue;
+      ++checked;
+      EXPECT_TRUE(std::regex_search(e, range)) << command << ": no range in the help of " << names << ":\n" << e;
+    }
+    EXPECT_GE(checked, 15u) << command << ": the numeric options were not found in\n" << r.out;
   }
 }
 
