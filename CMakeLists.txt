@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 cmake_minimum_required(VERSION 3.22)
 project(nrtrack VERSION 0.1.0 DESCRIPTION "Newton-Raphson flow trajectory tracking for aerial vehicles"
         LANGUAGES C CXX)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # NRTRACK_FUZZ: instrument the whole build for libFuzzer, with AddressSanitizer and
 # UndefinedBehaviorSanitizer (docs/fuzzing.md). The libraries need the coverage instrumentation
 # too, not only the fuzz targets: it is their branches the fuzzer steers by. tests/fuzz then

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # nrtrack_add_plugin(<name> SOURCES <files...> [LIBRARIES <targets...>] [FILES <files...>])
 # Builds lib<name>.so as a run-time plugin: a MODULE library that exports only
 # nrtrack_plugin_entry. In the nrtrack tree it lands in build/lib/nrtrack/plugins and installs to

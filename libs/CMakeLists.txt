@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # The SDK every plugin builds against: the C ABI, dual numbers and the C++ adapters.
 add_library(nrtrack_sdk INTERFACE)
 add_library(nrtrack::sdk ALIAS nrtrack_sdk)

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Measures the figures docs/codegen.md states about generated code and prints them as that
 # page's markdown tables, with when, where and with what they were measured: paste the output
 # into the page instead of editing numbers by hand. Needs a built tree (scripts/setup.sh);

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Builds the libFuzzer targets of tests/fuzz with clang in their own folder (build-fuzz) and runs
 # each for SECONDS (default 10) on a scratch copy of its seed corpus; data/ is only read.
 # Exit 1 when any target crashes (the reproducer's path is printed), 0 when all ran clean.

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Installs nrtrack's Debian packages, then configures and builds it in ./build (Release).
 # Safe to run again: it only rebuilds what changed.
 #   scripts/setup.sh                 # dependencies + nrtrack and its plugins

@@ -1,4 +1,5 @@
 #!/bin/bash
+# SPDX-License-Identifier: BSD-3-Clause
 # A tune map spread over a Slurm job array, one shard per task (docs/tune.md):
 #   sbatch scripts/tune-slurm.sbatch
 #   sbatch --dependency=afterok:<array job id> --wrap "nrtrack tune merge part*.json --plot map.html"

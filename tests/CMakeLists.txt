@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 include(GoogleTest)
 # nrtrack_add_test(<name> SOURCES ... [LIBRARIES ...]): one GoogleTest executable, registered
 # with ctest test by test.

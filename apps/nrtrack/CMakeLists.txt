@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # The nrtrack binary: main.cpp plus one cmd_*.cpp per subcommand (each registers itself).
 file(GLOB _commands CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cli_*.cpp)
 add_executable(nrtrack main.cpp ${_commands})

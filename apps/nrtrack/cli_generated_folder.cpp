@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // cli_generated_folder.cpp — generated files written all or nothing (see generated_folder.hpp).
 #include "generated_folder.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // cli_json_fields.cpp — see json_fields.hpp.
 #include "json_fields.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // cli_option_numbers.cpp — times with or without a unit, counts in range (see option_numbers.hpp).
 #include "option_numbers.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // cli_parallel_runs.cpp — see parallel_runs.hpp.
 #include "parallel_runs.hpp"
 

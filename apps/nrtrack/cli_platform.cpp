@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // cli_platform.cpp — platform files (see platform.hpp, docs/platforms.md).
 #include "platform.hpp"
 

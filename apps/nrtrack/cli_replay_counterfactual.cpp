@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // cli_replay_counterfactual.cpp — what another controller would have commanded.
 //
 // The controller sees each logged state and the logged reference, in order, and its commands

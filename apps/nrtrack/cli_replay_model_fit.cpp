@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // cli_replay_model_fit.cpp — how well the vehicle model predicts the logged flight.
 //
 // From each logged state (every `stride`-th row), integrate the model with the logged inputs

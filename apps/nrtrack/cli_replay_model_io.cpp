@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // cli_replay_model_io.cpp — mapping a log's states and inputs onto a vehicle plugin's.
 //
 // Logs and plugins agree on ordering where both come from the papers (the blimp's simulator

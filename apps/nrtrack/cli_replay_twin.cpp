@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // cli_replay_twin.cpp — `replay LOG --twin`: the flight's twin. What the flight flew (its own
 // reference, start, controller and compute times) and the conditions it flew in (the world force
 // the model leaves unexplained, as a steady wind and a gust level; the measurement noise),

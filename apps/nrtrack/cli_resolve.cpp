@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // cli_resolve.cpp — names and files to instances (see resolve.hpp).
 #include "resolve.hpp"
 

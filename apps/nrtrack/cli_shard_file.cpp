@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // cli_shard_file.cpp — shard part files: the writer, the schemas of suite and tune parts, the
 // merge (see shard_file.hpp).
 #include "shard_file.hpp"
@@ -71,13 +72,14 @@ void run_metrics(const JsonField& m) {
 
 void run_compute(const JsonField& c) {
   c.only_keys({"samples", "mean_us", "std_us", "median_us", "p99_us", "max_us", "deadline_misses", "source",
-               "model", "pil"});
+               "model", "platform_entry", "pil"});
   c.at("samples").count();
   for (const char* k : {"mean_us", "std_us", "median_us", "p99_us", "max_us"})
     c.at(k).number_or_null(kNonNegative);
   c.at("deadline_misses").count();
   c.at("source").one_of({"measured", "emulated"});
   c.at("model").text();
+  if (c.has("platform_entry")) c.at("platform_entry").text();
   if (c.has("pil")) {
     const JsonField p = c.at("pil");
     p.only_keys({"command", "unit", "samples", "median", "mean", "max", "mcu_hz"});
@@ -116,7 +118,7 @@ void suite_controller(const JsonField& controller, const Json& controllers, cons
 // A run: what `simulate --json` prints for it alone.
 void suite_run(const JsonField& r, const Json& controllers, const Json& entry, size_t index) {
   r.only_keys({"vehicle", "plant", "controller", "trajectory", "speed", "seed", "period_s", "duration_s",
-               "diverged", "message", "metrics", "compute", "platform", "energy", "events"});
+               "diverged", "message", "configs", "metrics", "compute", "platform", "energy", "events"});
   for (const char* k : {"vehicle", "plant", "trajectory"}) r.at(k).text();
   suite_controller(r.at("controller"), controllers, entry, index);
   r.at("speed").number(kPositive);
@@ -124,6 +126,11 @@ void suite_run(const JsonField& r, const Json& controllers, const Json& entry, s
   r.at("period_s").number(kPositive);
   r.at("duration_s").number(kNonNegative);
   if (r.at("diverged").boolean() || r.has("message")) r.at("message").text();
+  if (r.has("configs")) {  // the configs that flew, by file (parts written before them lack it)
+    const JsonField configs = r.at("configs");
+    configs.only_keys({"vehicle", "plant", "controller"});
+    for (const char* k : {"vehicle", "plant", "controller"}) configs.at(k).text();
+  }
   run_metrics(r.at("metrics"));
   run_compute(r.at("compute"));
   r.at("platform").text_or_null();

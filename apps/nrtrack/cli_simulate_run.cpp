@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // cli_simulate_run.cpp — one simulate run: options to instances, the closed loop, statistics and
 // the JSON summary (see simulate_run.hpp).
 #include "simulate_run.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // cli_suite.cpp — suite files, the parallel runner, shards and merge (see suite.hpp).
 #include "suite.hpp"
 

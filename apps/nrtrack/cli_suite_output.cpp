@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // cli_suite_output.cpp — the paper's tables and the report of a suite result (suite_output.hpp).
 #include "suite_output.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // cli_terminal_text.cpp — see terminal_text.hpp.
 #include "terminal_text.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // cli_tune_eval.cpp — flying and judging tune points (see tune.hpp, docs/tune.md).
 #include "tune.hpp"
 

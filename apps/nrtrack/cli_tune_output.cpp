@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // cli_tune_output.cpp — tune results as table, JSON, CSV and plot (see tune_output.hpp).
 #include "tune.hpp"
 #include "tune_output.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // cli_tune_summary.cpp — what a sweep found: the stable interval, the plateau and the best
 // point (see tune_output.hpp).
 #include "tune_output.hpp"

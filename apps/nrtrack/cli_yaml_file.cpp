@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // cli_yaml_file.cpp — see yaml_file.hpp.
 #include "yaml_file.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // cmd_bench.cpp — `nrtrack bench`: time each controller's step on states of a real closed-loop
 // run, and compare with NR.
 #include "json_writer.hpp"

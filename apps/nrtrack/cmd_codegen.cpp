@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // cmd_codegen.cpp — `nrtrack codegen`: self-contained C99 of a vehicle model (and the NR
 // controller) for fixed-size embedded targets, generated from the model's one templated
 // definition (docs/codegen.md).

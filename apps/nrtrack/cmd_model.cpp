@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // cmd_model.cpp — `nrtrack model eval`: the vehicle model and its exact Jacobians at a point.
 #include "json_writer.hpp"
 #include "resolve.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // cmd_plugins.cpp — `nrtrack plugins`: what was found on the search path, and each plugin's
 // parameters.
 #include "json_writer.hpp"

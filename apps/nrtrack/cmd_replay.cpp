@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // cmd_replay.cpp — `nrtrack replay LOG`: a flight log turned into the numbers and pictures a
 // user needs (docs/replay.md): how well it tracked, how long the controller took, how well the
 // model predicts the vehicle, and what another controller would have commanded.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // cmd_simulate.cpp — `nrtrack simulate`: fly a controller on a vehicle along a trajectory and
 // report tracking and compute statistics.
 #include "option_numbers.hpp"

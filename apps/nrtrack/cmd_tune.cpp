@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // cmd_tune.cpp — `nrtrack tune alpha|lookahead|map|merge`: sweep NR's speed-up alpha (all
 // channels or one), its lookahead T, or both on a grid; classify every point; find the stable
 // interval, the plateau and the best point; or search alpha (and T) with NLopt (--optimize) and

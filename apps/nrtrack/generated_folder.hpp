@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // generated_folder.hpp — a folder of generated files written all or nothing, never over a file
 // the generator did not write (codegen --out).
 //

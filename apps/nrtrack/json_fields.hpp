@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // json_fields.hpp — a typed walk over a JSON document read from a file: each field is checked
 // once for its type and range where it is read, and a field that is not what it should be is one
 // Failure naming the file and the field's JSON path, e.g.

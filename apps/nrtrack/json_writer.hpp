@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // json_writer.hpp — a minimal streaming JSON writer for the CLI's --json outputs (objects,
 // arrays, numbers, strings; non-finite numbers become null, as JSON has no NaN).
 #pragma once

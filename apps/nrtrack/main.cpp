@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // main.cpp — the `nrtrack` binary: global options, the registered subcommands, and the one place
 // where failures become messages and exit codes.
 #include "subcommand.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // metrics_json.hpp — the tracking and compute statistics as JSON fields, written the same way by
 // `simulate --json` and `replay --json` (docs/simulate.md and docs/replay.md list the keys).
 #pragma once

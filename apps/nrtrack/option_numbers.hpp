@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // option_numbers.hpp — numbers as a user writes them, checked in one place. Times: "5ms",
 // "5 ms", "0.005s", "500us", or a bare number in the option's documented unit (so every existing
 // command line and file keeps its meaning); one parser for every time the CLI reads (options,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // parallel_runs.hpp — many independent runs on a pool of threads (suites, tune sweeps), and the
 // shards that spread them over machines. Results come back in task order whatever the thread
 // count, so a result never depends on --jobs.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // pil_controller.hpp — `simulate --pil COMMAND`: any process speaking the processor-in-the-loop
 // line protocol (docs/codegen.md) is a run's controller. It is presented to the simulator as a
 // plugin controller (an in-process controller vtable), so the closed loop has no special case.

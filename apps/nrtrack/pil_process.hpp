@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // pil_process.hpp — a child process spoken to in lines: `/bin/sh -c COMMAND` with its stdin and
 // stdout on one socket of ours and its stderr on ours. For `simulate --pil` (pil_controller.hpp).
 #pragma once

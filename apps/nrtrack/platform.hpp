@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // platform.hpp — `--platform NAME|FILE.yaml`: the computer the controllers run on
 // (configs/platforms/, docs/platforms.md). Per controller, vehicle and trajectory: a compute-time
 // model, the control architecture and a power figure for an energy estimate.

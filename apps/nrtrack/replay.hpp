@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // replay.hpp — the pieces of `nrtrack replay` (cmd_replay.cpp wires them together):
 // reading and analysing a log (libs/flightlog), the model-fit and counterfactual runs on vehicle
 // and controller plugins, the ULog topic listing, and the table / JSON output.

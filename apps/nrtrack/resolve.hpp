@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // resolve.hpp — turn what a user typed (names, files, overrides) into plugin instances and
 // trajectories, with errors that say what is available and where a bad value was written.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // shard_file.hpp — the part files that `simulate --suite ... --shard I/N --out FILE.json` and
 // `tune ... --shard I/N --out FILE.json` write, and the one reader both merge commands use.
 //

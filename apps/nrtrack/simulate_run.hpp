@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // simulate_run.hpp — one `nrtrack simulate` run from its options: the piece that the single
 // command, the suites (suite.hpp) and `tune` share, so a suite's run is exactly the single run.
 #pragma once

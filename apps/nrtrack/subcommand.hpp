@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // subcommand.hpp — how each `nrtrack <command>` plugs into the binary.
 //
 // Every cmd_*.cpp file defines one subcommand and registers it with a static Registration:

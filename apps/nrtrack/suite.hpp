@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // suite.hpp — `simulate --suite NAME|FILE.yaml`: every (vehicle, controller, trajectory, speed)
 // of a suite file flown in parallel, the named flight logs replayed beside them, the paper's
 // tables printed and an HTML report (docs/suites.md). `--shard I/N --out FILE` runs a slice and

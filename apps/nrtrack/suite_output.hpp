@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // suite_output.hpp — a suite's result (the JSON that --json prints and --merge rebuilds) as the
 // paper's tables on the terminal, and as the HTML report.
 #pragma once

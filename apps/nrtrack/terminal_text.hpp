@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // terminal_text.hpp — text from files and arguments made safe to print: control bytes (ESC,
 // BEL, ...) and invalid UTF-8 never reach the terminal, and a runaway line is cut.
 #pragma once

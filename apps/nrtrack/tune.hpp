@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // tune.hpp — `nrtrack tune`: NR's speed-up alpha and lookahead T swept (1-D, or the alpha x T map)
 // or optimised, every point a set of full closed-loop runs classified stable / saturated /
 // unstable / diverged / invalid (docs/tune.md).

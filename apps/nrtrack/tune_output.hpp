@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // tune_output.hpp — a tune result (the header every shard shares, the points, the optimiser's
 // search) as a table, JSON, CSV and a plot; the same for a sweep and for `tune merge`.
 #pragma once

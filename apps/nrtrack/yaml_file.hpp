@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // yaml_file.hpp — the nested YAML files of the CLI (suites, platforms): loading with file:line
 // errors, and typed reads that name the key and line of a bad value.
 #pragma once

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # The generated plugin adapter is written against nrtrack/abi.h; its text is compiled in here
 # (rewritten only when the header changes) and copied into every generated folder.
 set(_abi_header ${PROJECT_SOURCE_DIR}/libs/abi/include/nrtrack/abi.h)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 add_library(nrtrack_config STATIC src/config_file.cpp src/param_set.cpp src/config_search.cpp)
 add_library(nrtrack::config ALIAS nrtrack_config)
 target_include_directories(nrtrack_config PUBLIC include)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Flight-log readers for `replay`: the paper's blimp and quadrotor CSVs, nrtrack logs and any CSV
 # through a YAML column mapping, all into a FlightLog (a RunLog plus the producer's details).
 add_library(nrtrack_flightlog STATIC

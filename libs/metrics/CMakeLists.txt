@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Tracking and compute statistics of a RunLog, shared by simulate, bench and replay.
 add_library(nrtrack_metrics STATIC
   src/tracking.cpp

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Run figures (SVG, or HTML with inline SVG) for simulate --plot and replay --plot, and the suite
 # report page (simulate --suite --report) and the tune figures (tune --plot).
 add_library(nrtrack_plot STATIC

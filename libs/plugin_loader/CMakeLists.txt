@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 add_library(nrtrack_plugin_loader STATIC src/registry.cpp src/instances.cpp)
 add_library(nrtrack::plugin_loader ALIAS nrtrack_plugin_loader)
 target_include_directories(nrtrack_plugin_loader PUBLIC include)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # nrtrack's own run log: the in-memory RunLog and its CSV format (docs/log-format.md).
 add_library(nrtrack_runlog STATIC
   src/run_log.cpp

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 add_library(nrtrack_sim STATIC src/simulator.cpp src/reference_adapter.cpp)
 add_library(nrtrack::sim ALIAS nrtrack_sim)
 target_include_directories(nrtrack_sim PUBLIC include)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # nrtrack::trajectory — reference trajectories r(t): the papers' blimp and quadrotor sets and
 # user files (YAML waypoints, CSV samples). Host-side only; controllers sample it every tick.
 add_library(nrtrack_trajectory STATIC

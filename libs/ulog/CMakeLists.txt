@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # nrtrack::ulog — a reader for PX4 ULog files (docs/ulog.md), written from the public format
 # specification. Standard library only: the replay command and the tests are its only users.
 add_library(nrtrack_ulog STATIC

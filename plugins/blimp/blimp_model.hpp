@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // blimp_model.hpp — the miniature blimp of the paper, written once (docs/models.md#blimp-model).
 //
 // State  x = [vx vy vz wx wy wz x y z phi theta psi]: body velocity and rate at the centre of

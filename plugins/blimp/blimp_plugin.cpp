@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // blimp_plugin.cpp — exports BlimpModel as the `blimp` vehicle plugin: its parameter schema
 // (paper values as defaults) and the state/input description.
 #include "blimp_model.hpp"

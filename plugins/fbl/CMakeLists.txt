@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # fbl: feedback linearisation of [x y z psi] with high-order CBFs on roll and pitch, solved as a
 # small QP every tick (docs/fbl.md; the original: docs/original-code.md#blimp-fbl).
 #

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // attitude_barrier.cpp — HOCBF row for one angle state from the model's Jacobian.
 #include "attitude_barrier.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // attitude_barrier.hpp — the high-order CBF that keeps one angle state (roll or pitch) within
 // |angle| <= limit (docs/original-code.md#fbl-barriers), as one linear QP row in the input.
 //

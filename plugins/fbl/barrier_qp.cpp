@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // barrier_qp.cpp — exact CBF-QP with a penalised-slack fallback, both as projections.
 #include "barrier_qp.hpp"
 

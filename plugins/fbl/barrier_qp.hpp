@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // barrier_qp.hpp — the CBF filter: the input closest to the FBL input that satisfies the
 // barrier rows and, optionally, an input box,
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // fbl_config.cpp — typed view of the fbl parameters, plus the checks the schema cannot express.
 #include "fbl_config.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // fbl_config.hpp — the fbl controller's settings as typed values, read once from the validated
 // parameters (fbl_schema.hpp) so step() never looks anything up by name.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // fbl_controller.cpp — one FBL + HOCBF tick from the model's Jacobian.
 #include "fbl_controller.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // fbl_controller.hpp — feedback linearisation of sigma = [x y z psi] with a roll/pitch HOCBF QP
 // (docs/fbl.md; paper eqs. (17)-(19)). One tick:
 //   1. one model Jacobian at (x, u = 0): f0, df/dx, G = df/du;

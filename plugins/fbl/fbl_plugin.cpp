@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // fbl_plugin.cpp — exports FblController as the `fbl` controller plugin. The blimp is the only
 // vehicle advertised; FblController itself accepts any vehicle with the same structure
 // (vehicle_structure.hpp) and refuses others with a message saying why.

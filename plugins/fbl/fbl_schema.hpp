@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // fbl_schema.hpp — the fbl controller's parameter schema (what `nrtrack plugins --params fbl`
 // prints and what configs/controllers/fbl-*.yaml may set): each key bound once to its FblConfig
 // member, whose initializer (fbl_config.hpp) is the key's default.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // model_derivatives.hpp — one vehicle `jacobian` call at (x, u = 0), viewed as the pieces of the
 // affine split x' = f0(x) + G(x) u that the decoupling and the barriers are built from.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // output_decoupling.cpp — A and B of the decoupled outputs from one model Jacobian.
 #include "output_decoupling.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // output_decoupling.hpp — sigma-double-dot = A(x) + B(x) u for outputs of relative degree 2.
 //
 // sigma = C x, and the output rows of f do not depend on u, so sigma-dot = C f0(x) and

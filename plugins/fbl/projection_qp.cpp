@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // projection_qp.cpp — Goldfarb-Idnani dual active set for min 1/2 |x - x0|^2, A x >= b.
 //
 // With the Hessian the identity, the method's factor J (J^T J = H^-1) starts as the identity and

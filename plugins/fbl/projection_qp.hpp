@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // projection_qp.hpp — exact solver for the Euclidean projection onto a polyhedron,
 //
 //   minimise  1/2 |x - x0|^2   subject to   a_i . x >= b_i,  i < m,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // vehicle_structure.cpp — structural checks of a vehicle for feedback linearisation, done with
 // the model's own derivatives at its equilibrium and at a nearby non-symmetric state (so that a
 // dependence hidden by symmetry at rest still shows).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // vehicle_structure.hpp — what fbl needs to know about a vehicle, found and checked once.
 //
 // Feedback linearisation of sigma = C x needs: as many inputs as outputs, every output of

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # The nmpc controller. The core is a static library so tests and benchmarks link the same code
 # the plugin runs, in-process.
 add_library(nrtrack_nmpc_core STATIC

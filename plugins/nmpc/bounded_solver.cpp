@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // bounded_solver.cpp — NLopt set-up, best-point bookkeeping and outcome classification.
 #include "bounded_solver.hpp"
 

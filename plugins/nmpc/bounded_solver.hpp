@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // bounded_solver.hpp — one NLopt local optimiser over a box, set up once and re-run every tick.
 //
 // Uses NLopt's C interface: it reports failures as return codes (the C++ wrapper throws, and an

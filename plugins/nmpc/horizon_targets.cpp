@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // horizon_targets.cpp — sampling the reference on the horizon.
 //
 // The blimp code indexed a reference array sampled at the controller period, which equals the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // horizon_targets.hpp — what each shooting node is compared with: r, rdot, the equilibrium
 // state x_eq(r) and the input reference, sampled from the trajectory once per solve.
 #pragma once

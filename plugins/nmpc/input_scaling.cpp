@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // input_scaling.cpp — Gauss-Newton diagonal of the linearised shooting problem.
 #include "input_scaling.hpp"
 

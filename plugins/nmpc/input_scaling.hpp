@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // input_scaling.hpp — the affine map U = center + scale * z between the inputs and NLopt's
 // decision variables, chosen so the optimiser sees a well-conditioned problem.
 //

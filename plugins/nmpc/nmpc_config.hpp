@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nmpc_config.hpp — everything that defines one NMPC formulation and its solver, as plain data.
 //
 // Built from the plugin parameters by read_config() (nmpc_schema.hpp) or directly by tests. All

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nmpc_controller.cpp — the tick: warm start, targets, solve, fall back, apply.
 #include "nmpc_controller.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nmpc_controller.hpp — nonlinear MPC by single shooting on NLopt, as an nrtrack controller.
 //
 // Each tick: shift the previous plan by the elapsed time (warm start), sample the reference on

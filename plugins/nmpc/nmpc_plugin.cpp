@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nmpc_plugin.cpp — exports NmpcController as the `nmpc` controller plugin (any vehicle).
 #include "nmpc_controller.hpp"
 #include "nmpc_schema.hpp"

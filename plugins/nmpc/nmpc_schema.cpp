@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nmpc_schema.cpp — parameter schema of the nmpc plugin. Defaults describe a neutral problem
 // (unit output weights, no bounds); the paper formulations live in configs/controllers/.
 #include "nmpc_schema.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nmpc_schema.hpp — the nmpc plugin's parameter schema and its translation into NmpcConfig.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // plan_shift.cpp — linear read-out of a node plan at fractional node positions.
 #include "plan_shift.hpp"
 

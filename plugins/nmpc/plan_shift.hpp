@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // plan_shift.hpp — the warm start: last tick's input plan moved forward by the time that passed.
 #pragma once
 

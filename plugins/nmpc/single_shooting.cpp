@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // single_shooting.cpp — rollout, node costs and the adjoint pass (see the header for J).
 #include "single_shooting.hpp"
 

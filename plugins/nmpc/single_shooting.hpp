@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // single_shooting.hpp — the NMPC objective J(U) over the input sequence alone, and its exact
 // gradient by the adjoint (backward) pass through the same integrator.
 //

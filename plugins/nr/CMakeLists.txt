@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # nr: Newton-Raphson flow tracking (docs/nr.md; paper Sec. II-A, eq. (12)).
 #
 # The controller lives in a static core so tests and benchmarks link the code the plugin runs,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // core_setup.cpp — see core_setup.hpp.
 #include "core_setup.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // core_setup.hpp — the C core's setup (core/nr_core.h) built from the plugin's C++ settings.
 //
 // The C struct points at arrays; this class owns them, so a setup and what it points to live and

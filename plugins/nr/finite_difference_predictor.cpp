@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // finite_difference_predictor.cpp — see finite_difference_predictor.hpp.
 #include "finite_difference_predictor.hpp"
 

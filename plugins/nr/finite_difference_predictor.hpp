@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // finite_difference_predictor.hpp — the `jacobian: finite_difference` option: the same lookahead
 // integration, differentiated by central differences of whole predictions instead of forward
 // mode. Slower (2 nu + 1 predictions, + 2 for the rate term by sensitivity) and only accurate to about

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // forward_sensitivity.cpp — see forward_sensitivity.hpp.
 #include "forward_sensitivity.hpp"
 

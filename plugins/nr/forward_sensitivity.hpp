@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // forward_sensitivity.hpp — the exact predictor: the lookahead integration and its derivatives in
 // one forward-mode sweep (the C core's steps 1-2, core/nr_core.c predict, for C++ callers).
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // integral_cbf.cpp — see integral_cbf.hpp.
 #include "integral_cbf.hpp"
 

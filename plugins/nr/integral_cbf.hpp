@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // integral_cbf.hpp — the integral control barrier function that keeps each input in [lo, hi]:
 // the C core's barrier (core/nr_core.c) for C++ callers (paper eq. (21); the originals: docs/original-code.md#blimp-nr-tick step 9,
 // docs/original-code.md#quadrotor-i-cbf).

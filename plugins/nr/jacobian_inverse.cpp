@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // jacobian_inverse.cpp — see jacobian_inverse.hpp.
 #include "jacobian_inverse.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // jacobian_inverse.hpp — phi = J^-1 b for the Newton-Raphson direction, robust near singularity:
 // the C core's solve (core/nr_core.c) for C++ callers.
 //

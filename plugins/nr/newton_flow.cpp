@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // newton_flow.cpp — see newton_flow.hpp.
 #include "newton_flow.hpp"
 

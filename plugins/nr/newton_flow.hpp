@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // newton_flow.hpp — the Newton-Raphson flow update: from a prediction of the outputs at t + T and
 // the reference there, move the held input u one control period along
 //   alpha on outputs (blimp):  u' = phi + v,           phi = J^-1 (alpha . e + edot)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nr_config.cpp — see nr_config.hpp.
 #include "nr_config.hpp"
 

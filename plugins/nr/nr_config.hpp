@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nr_config.hpp — the nr controller's configuration as the user wrote it (NrConfig, one field per
 // schema key), and its resolution against a vehicle into checked per-channel settings (NrSetup).
 #pragma once

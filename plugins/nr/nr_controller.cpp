@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nr_controller.cpp — construction, reset, limits and counters of NrController. The tick itself
 // is in nr_step.cpp.
 #include "nr_controller.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nr_controller.hpp — the Newton-Raphson flow tracking controller (docs/nr.md; paper eq. (12)).
 //
 // Each tick: predict the outputs at t + T from the measured state with the last command held,

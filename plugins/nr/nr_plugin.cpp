@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nr_plugin.cpp — exports NrController as the `nr` controller plugin.
 #include "nr_controller.hpp"
 #include "nr_schema.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nr_schema.hpp — the nr controller's parameters: each key bound once to its NrConfig member,
 // with its range, unit and one line of help (`nrtrack plugins --params nr` prints them). The
 // table gives the schema the host validates YAML against and the reader config_from_params()

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nr_step.cpp — one tick of the Newton-Raphson flow controller: the reference at the lookahead,
 // then the C core's step (core/nr_core.c), whose results become the plugin's errors.
 #include "nr_controller.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // prediction.hpp — what the NR flow needs from a predictor, and the fixed-capacity types that
 // keep every tick free of heap allocation.
 //

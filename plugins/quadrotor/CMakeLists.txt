@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # The controllers' defaults for this vehicle ship inside the plugin (docs/plugins.md).
 nrtrack_add_plugin(quadrotor SOURCES quadrotor_plugin.cpp
   FILES controllers/nr.yaml controllers/nmpc.yaml)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // quadrotor_model.hpp — the quadrotor of the paper, written once (docs/models.md#quadrotor-model; paper eq. (23)).
 //
 // State  x = [px py pz vx vy vz phi theta psi]: NED position and velocity, ZYX Euler angles

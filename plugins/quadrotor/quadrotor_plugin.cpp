@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // quadrotor_plugin.cpp — exports QuadrotorModel as the `quadrotor` vehicle plugin.
 #include "quadrotor_model.hpp"
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # The allocation counter of the no-allocation tests. An OBJECT library, so its replacement
 # operator new is always linked into the test that uses it (a static archive member that only
 # defines operator new would not be pulled in).

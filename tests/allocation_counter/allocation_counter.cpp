@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // allocation_counter.cpp — see allocation_counter.hpp.
 #include "allocation_counter.hpp"
 

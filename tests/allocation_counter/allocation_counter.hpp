@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // allocation_counter.hpp — counts heap allocations inside a window, for the tests that check a
 // control-loop function (a controller's step, a trajectory's sample) never allocates.
 //

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Google Benchmark micro-benchmarks. Run Release builds on a quiet machine, e.g.
 #   build/bin/nr_bench --benchmark_repetitions=10 --benchmark_report_aggregates_only=true
 if(NRTRACK_BUILD_BENCHMARKS)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // fbl_bench.cpp — how long one fbl tick takes, on the states of a real closed-loop flight.
 //
 // A paper-config flight of Circle A (local_loop, 53 s, 2121 ticks) is recorded first; every

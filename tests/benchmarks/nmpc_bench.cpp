@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nmpc_bench.cpp — NMPC solve times per NLopt algorithm on both paper configs, measured where
 // they matter: every tick of a closed-loop flight of the paper trajectory (warm starts, the
 // hover-to-trajectory step, saturation), through the real plugins and simulator.

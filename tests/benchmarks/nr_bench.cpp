@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nr_bench.cpp — what one NR tick costs, and where: the vehicle model (f and jvp through the C
 // vtable, as the controller calls it), the Jacobian inverse and whole steps on the paper configs.
 #include "in_process_vehicle.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The CLI end to end: plugin listing, model evaluation and every kind of bad input failing
 // cleanly with a message and a non-zero exit.
 #include "run_command.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // contract_test.cpp — the CLI contract of the README, table-driven: every bad input exits with its
 // code and one `error:` line free of control bytes, writes no output file, and leaves its inputs
 // as they were; figures computed from nothing are null/n/a, never 0.

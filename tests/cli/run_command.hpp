@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // run_command.hpp — run the built nrtrack binary and capture exit code, stdout and stderr.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // `nrtrack simulate` end to end: the summary schema, determinism, logs, and failures.
 #include "run_command.hpp"
 

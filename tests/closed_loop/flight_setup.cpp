@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // flight_setup.cpp — see flight_setup.hpp.
 #include "flight_setup.hpp"
 

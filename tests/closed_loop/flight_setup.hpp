@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // flight_setup.hpp — a vehicle, a controller from the repository's paper configs and a
 // trajectory, wired the way `nrtrack simulate` wires them, for closed-loop tests.
 #pragma once

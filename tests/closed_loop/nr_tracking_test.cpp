@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // NR flies every paper trajectory of both vehicles (quadrotor at 1x and 2x) in closed loop with
 // the paper configs, and a few properties of the loop that follow from the algorithm.
 //

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Code generation: the tracer against the models, and the generated C compiled with the system
 # C compiler, run, and compared with the plugins (docs/codegen.md).
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Every operation a model may use, printed as C by the SDK emitter, compiled and run in both
 // precisions: the C agrees with f<double> and the Dual Jacobian.
 #include "c_toolchain.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // c_toolchain.cpp — see c_toolchain.hpp.
 #include "c_toolchain.hpp"
 

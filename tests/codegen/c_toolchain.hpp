@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // c_toolchain.hpp — compile and run generated C from a test: the system C compiler, shell
 // commands with their output, and a scratch folder per case.
 #pragma once

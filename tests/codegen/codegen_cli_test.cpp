@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // `nrtrack codegen` as a user meets it: help, clear refusals, the model-only output, and the
 // generated folder building and running with its own Makefile and CMakeLists.txt.
 #include "c_toolchain.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Symbolic derivatives of every operation a model may use equal nrtrack::Dual's.
 #include <nrtrack/dual.hpp>
 #include <nrtrack/sdk/codegen_derivative.hpp>

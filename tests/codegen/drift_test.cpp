@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The generated C against the nr plugin, step by step along a closed-loop run, for every shipped
 // configs/controllers/nr-*.yaml and every branch the generator can emit (Euler/RK4, rate term
 // off and by both methods, barrier off/one bound/both, regularised, damped pseudo-inverse).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // What a firmware engineer asks of the generated C before putting it on a flight controller:
 // it refuses -ffast-math, refuses a non-finite state, computes float in float, keeps every
 // internal name to its prefix (two controllers in one unity build), records where its numbers

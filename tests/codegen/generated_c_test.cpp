@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // End to end: `nrtrack codegen` for both vehicles in double and float, the generated C compiled
 // strictly (warnings are errors, no heap, no writable globals), run on fixed inputs, and
 // compared with the C++ side: the vehicle plugins' f and Jacobians, and the nr plugin's steps

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // no_emit_vehicle.cpp — a vehicle plugin built before emit_c joined the vtable: its
 // struct_size ends before that field. `nrtrack codegen` must refuse it with a clear message, and
 // the host must not read the bytes beyond the declared size (here a trap that would abort).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Software in the loop: the generated controller built as a plugin (`make plugin`) flies
 // `nrtrack simulate` exactly like the C++ nr plugin with the same configuration: double to
 // 1e-9 m of RMSE, float (single-precision arithmetic against double) to 1e-4 m.

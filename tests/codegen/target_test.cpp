@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // `codegen --target cortex-m4|aarch64`: the folder's own Makefile builds the self-test with the
 // cross compiler and runs it under QEMU (`make test`), and `make size` reports the sections and
 // the deepest stack. Each test is skipped, naming the Debian package, where a tool is missing.

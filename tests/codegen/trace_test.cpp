@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The traced graph of each model evaluates to f<double>, and its symbolic Jacobian to the SDK
 // adapter's Dual-based one, on random states; and the graph is simplified as promised.
 #include <blimp_model.hpp>

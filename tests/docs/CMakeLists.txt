@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # The project's references point into the project: no file cites the research notes the code was
 # first written from (only docs/ and the paper's own numbering), and every docs/<page>.md#<anchor>
 # cited anywhere names a heading that exists.

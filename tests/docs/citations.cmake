@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # cmake -DSOURCE=<repository> -P citations.cmake
 # Fails when a text file of the repository names the external research notes (written here as
 # a pattern, so this file does not match itself) or a path outside the repository, or cites a

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # cmake -DSOURCE=<repository> -P licence.cmake
 # Fails unless the repository carries its licence (LICENSE, BSD-3-Clause) and every source file
 # names it in an SPDX line within its first three lines (after a #! line for scripts).

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # fbl controller: decoupling and barrier terms against finite differences, the QP against NLopt,
 # closed-loop behaviour on the paper's eight blimp trajectories, and the plugin's ABI surface.
 add_library(nrtrack_fbl_testbed STATIC paper_trajectories.cpp local_loop.cpp)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // abi_param_values.hpp — nrtrack_param_value arrays for a plugin's schema from a YAML config,
 // as the host would hand them to create(): the file's value where it sets a key, else the
 // schema default. Only what the fbl tests and benchmark need (no validation: the host does it).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // attitude_barrier_test.cpp — the HOCBF row's Lie derivatives against a finite difference of
 // psi1 along the closed flow, for pitch and for roll; and the original's roll term (docs/original-code.md#fbl-roll-term),
 // which is psi1 itself and so fails the same check.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // barrier_qp_test.cpp — the CBF filter: exact when feasible, and when not, the penalised-slack
 // relaxation against NLopt solving the same relaxed problem; the box always holds.
 #include "barrier_qp.hpp"

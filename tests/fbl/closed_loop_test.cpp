@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // closed_loop_test.cpp — the fbl controller in a closed loop with the blimp (local_loop: RK4 at
 // 1 ms, ZOH at the controller rate) on the paper's eight trajectories.
 #include "in_process_vehicles.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // decoupling_test.cpp — A(x) and B(x) of sigma-double-dot = A + B u against central finite
 // differences of the model's own output rate sigma-dot = C f(x, .) along the flow, and the
 // affine split f(x, u) = f(x, 0) + G u that the derivation relies on.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // in_process_vehicles.hpp — the blimp and quadrotor models wrapped as nrtrack_vehicle_model
 // without loading their plugins, so the controller core can be tested in-process through the
 // same C vtable the host hands it.

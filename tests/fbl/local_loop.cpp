@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // local_loop.cpp — RK4 plant + ZOH controller, recording one row per controller tick.
 #include "local_loop.hpp"
 

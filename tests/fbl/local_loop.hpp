@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // local_loop.hpp — a minimal closed loop for the fbl tests and benchmark: the blimp integrated by
 // RK4 at a fine step, the controller sampled at its own period with zero-order hold. Stands in
 // for libs/sim (same defaults: 1 ms plant step, start at rest on r(0)) without the plugin loader.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // paper_trajectories.cpp — closed forms of docs/trajectories.md#blimp-set (periods, radii, centres, phases).
 #include "paper_trajectories.hpp"
 

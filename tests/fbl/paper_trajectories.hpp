@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // paper_trajectories.hpp — the paper's eight blimp references (docs/trajectories.md#blimp-set) written
 // inline for the fbl tests, until libs/trajectory is linked here. Each coordinate is
 // offset + amplitude sin(w t + phase); yaw is a constant rate. After the tracked segment the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // plugin_test.cpp — the built libnrtrack_fbl.so through the C ABI only: its descriptor, its
 // schema against plugins/blimp/controllers/fbl.yaml (the paper's values), and one controller
 // created from that file on the blimp, stepped, and destroyed.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // projection_qp_test.cpp — the dual active-set projection against NLopt's SLSQP on random
 // feasible and infeasible instances (including barrier-shaped ones at the blimp's input scale),
 // plus the KKT conditions, which certify optimality on their own.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // step_allocation_test.cpp — step() must not allocate (the ABI's rule for a control tick):
 // counts operator new calls around steps, with the barriers binding and the QP relaxing.
 #include "allocation_counter.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // vehicle_support_test.cpp — which vehicles FblController accepts: the blimp, and not the
 // quadrotor (yaw rate driven directly by the body-rate input), with a message saying why.
 #include "fbl_controller.hpp"

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Fuzzing (docs/fuzzing.md). One input function per target (inputs.hpp), shared by
 #  - the libFuzzer executables fuzz_<name> (NRTRACK_FUZZ=ON with clang; scripts/fuzz.sh runs them)
 #  - fuzz_regression_test, which replays the seeds and every past crash in the ordinary test

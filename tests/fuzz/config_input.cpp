@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // config_input.cpp — a config file and --set overrides checked against real plugin schemas
 // (schemas.hpp). The input is the YAML file, kSeparator, then one "key=v1,v2" assignment a line,
 // as `--set` passes them.

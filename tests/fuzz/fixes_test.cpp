@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // fixes_test.cpp — what each input a fuzzer crashed on (regressions/<target>/) does now that its
 // bug is fixed: the error users see, or the warning, instead of undefined behaviour or an
 // exception nobody catches. regression_test.cpp replays the same files through the fuzz targets.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // flight_checks.cpp — the shape check and the analysis every accepted flight log gets.
 #include "flight_checks.hpp"
 

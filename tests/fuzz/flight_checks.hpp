@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // flight_checks.hpp — what every flight-log target checks on a log a reader accepted.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // flightlog_input.cpp — what `nrtrack replay LOG` does with a file: detect its format from its
 // bytes (blimp CSV, quadrotor NR / NMPC CSV, nrtrack's own log, ULog), read it, analyse it.
 #include "flight_checks.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // fuzz_files.hpp — the committed fuzz inputs (seeds/<target>/, regressions/<target>/) for the
 // tests of this folder.
 #pragma once

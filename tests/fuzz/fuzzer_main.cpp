@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // fuzzer_main.cpp — the libFuzzer entry point of one target, picked at build time by its name
 // (NRTRACK_FUZZ_TARGET, one executable fuzz_<name> per target; see targets.cpp).
 #include "inputs.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // inputs.hpp — one function per fuzz target: it feeds one input to the code under test the way
 // nrtrack does, lets out only the error type that code documents, and checks invariants cheap
 // enough to run on every input.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // mapped_csv_input.cpp — `nrtrack replay LOG --mapping MAP.yaml`: the column mapping and the CSV
 // it maps come in one input, the mapping first, split at kSeparator.
 #include "flight_checks.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // regression_test.cpp — every file under regressions/<target>/ (inputs a fuzzer crashed on) and
 // seeds/<target>/ (the hand-written seeds), run through its target's input function: the same
 // code the fuzzer ran, so a fixed crash that comes back fails here, in every build, clang or

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // schemas.cpp — nr's schema as a plugin table, and the blimp's through its own entry point.
 #include "schemas.hpp"
 

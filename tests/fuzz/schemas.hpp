@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // schemas.hpp — the real plugin schemas the config target checks configs against, without
 // loading any plugin: nr's (plugins/nr/nr_schema.hpp: choices, booleans, lists of any length)
 // and the blimp's (plugins/blimp/blimp_plugin.cpp, compiled in: fixed-length lists).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // seeds_test.cpp — the hand-written seeds (seeds/<target>/) are valid inputs: a seed its reader
 // refuses only ever tests the first error path, so a format change must update them.
 #include "fuzz_files.hpp"

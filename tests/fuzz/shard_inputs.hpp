@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // shard_inputs.hpp — the shard-file targets' common part: an input is one part file, or two split
 // at kSeparator, merged the way the merge commands merge them.
 #pragma once

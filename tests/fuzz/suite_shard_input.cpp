@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // suite_shard_input.cpp — `nrtrack simulate --merge A.json B.json`: suite part files through the
 // shard reader, then what the merge prints (the result and its tables) from whatever it accepted.
 #include "shard_inputs.hpp"

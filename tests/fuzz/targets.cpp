@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // targets.cpp — the fuzz targets by name, and the two-part input split they share.
 #include "inputs.hpp"
 

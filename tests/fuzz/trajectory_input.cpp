@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // trajectory_input.cpp — a user trajectory file (`simulate --trajectory FILE`), read both as YAML
 // waypoints and as CSV samples, then sampled across and beyond its span.
 #include "inputs.hpp"

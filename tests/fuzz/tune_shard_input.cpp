@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // tune_shard_input.cpp — `nrtrack tune merge A.json B.json`: tune part files through the shard
 // reader, then the sweep's summary from whatever it accepted.
 #include "shard_inputs.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // ulog_input.cpp — a PX4 ULog: parsed as `replay --topics` and load_log(path) parse it (samples
 // referenced in the file buffer, so a read past a sample's end is a read past the file's), every
 // query and every field of every sample read back, then as a FlightLog with the damage allowed

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // compute_test.cpp — metrics::compute against hand-computed statistics.
 #include <nrtrack/metrics/metrics.hpp>
 

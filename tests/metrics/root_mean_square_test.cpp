@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // root_mean_square_test.cpp — the one RMS accumulator: exact on hand-computed values, no overflow
 // or underflow at the ends of double's range, and the paper rules leaving non-finite rows out.
 #include <nrtrack/metrics/metrics.hpp>

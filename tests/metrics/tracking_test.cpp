@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // tracking_test.cpp — metrics::tracking against values worked out by hand (in the comments).
 #include <nrtrack/metrics/metrics.hpp>
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 nrtrack_add_test(models_test
   SOURCES blimp_model_test.cpp quadrotor_model_test.cpp jacobian_test.cpp wind_force_test.cpp
   LIBRARIES nrtrack_blimp_model nrtrack_quadrotor_model Eigen3::Eigen)

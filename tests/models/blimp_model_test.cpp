@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Blimp model against the numbers of docs/models.md#blimp-model.
 #include <blimp_model.hpp>
 #include <nrtrack/sdk/vehicle.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Forward-mode Jacobians of both models against central differences of f<double>.
 #include <blimp_model.hpp>
 #include <quadrotor_model.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Quadrotor model against docs/models.md#quadrotor-model.
 #include <quadrotor_model.hpp>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The external world-frame force (wind) inside each model's one f: f with a force equals f
 // without it plus the force's analytic effect, and the vtable's f_ext is that same f.
 #include <blimp_model.hpp>

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Unit tests run the NMPC core in-process on wrapped models; closed-loop tests load the built
 # plugins and fly the shared simulator.
 nrtrack_add_test(nmpc_test

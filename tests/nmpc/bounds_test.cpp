@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // bounds_test.cpp — with references far out of reach the box is active, and for every NLopt
 // algorithm neither the plan nor the applied command ever leaves it.
 #include "config_loading.hpp"

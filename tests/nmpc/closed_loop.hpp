@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // closed_loop.hpp — one simulated flight with the real plugins (dlopen'ed from the build tree),
 // the shipped configs, the shared trajectories and the shared simulator: what `nrtrack simulate`
 // does, minus the command line.

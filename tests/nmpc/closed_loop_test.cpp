@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // closed_loop_test.cpp — NMPC flying the paper trajectories in the shared simulator, and the two
 // remarks of the paper made reproducible: a long horizon without a compute limit tracks the blimp
 // better than the 0.52 s one, and a CPU slow enough to overrun the period misses deadlines and

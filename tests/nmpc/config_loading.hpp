@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // config_loading.hpp — the shipped YAML configs read through the real config parser and the
 // plugin's schema, in-process, so unit tests run exactly the formulations users get.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // cpu_timed_nmpc.hpp — the nmpc controller built in-process and wrapped so each step() also
 // records its thread CPU time. On a shared 2-core machine wall-clock percentiles mostly measure
 // the scheduler (a 100 us solve preempted for a 4 ms slice); CPU time measures the solver. The

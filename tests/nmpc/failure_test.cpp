@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // failure_test.cpp — nothing the solver or its inputs do is fatal: NaN states, NaN inside the
 // model, refused references and budget hits all produce a command inside the box and a count.
 #include "config_loading.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // gradient_test.cpp — the adjoint gradient of J(U) against central finite differences, on both
 // paper models and integrators, with every cost term switched on.
 #include "config_loading.hpp"

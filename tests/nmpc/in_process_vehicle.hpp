@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // in_process_vehicle.hpp — a vehicle model wrapped in the C ABI without dlopen, for unit tests:
 // the same VehicleAdapter the plugins use, so jvp/jacobian are the real dual-number ones.
 #pragma once

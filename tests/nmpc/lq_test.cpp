@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // lq_test.cpp — on a linear vehicle with quadratic cost and no bounds, NMPC must return the
 // finite-horizon LQ solution from the discrete Riccati recursion (Euler and RK4 discretised
 // exactly as the shooting integrates).

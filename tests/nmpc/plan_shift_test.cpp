@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // plan_shift_test.cpp — the warm start's read-out of the previous plan.
 #include <plan_shift.hpp>
 

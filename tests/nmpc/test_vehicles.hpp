@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // test_vehicles.hpp — the paper's models made constructible the way VehicleAdapter expects, plus
 // a small linear vehicle for the LQ comparison and one that breaks on purpose (NaN).
 #pragma once

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # nr controller: the paper's test vectors, exact sensitivities against finite differences, the
 # flow and barrier properties, parameters, no allocation in step, the plugin's ABI surface and a
 # quick closed loop.

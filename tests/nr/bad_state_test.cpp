@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A measurement with a NaN or an infinity is refused before anything changes: step throws (the
 // plugin boundary turns that into a failed step with its message), the held input and the
 // counters stay as they were, and the next good measurement is served normally.

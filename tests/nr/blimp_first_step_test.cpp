@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The original blimp controller's first tick, docs/original-code.md#first-blimp-tick (which matches log1.log row 0).
 #include "in_process_vehicle.hpp"
 #include "nr_controller.hpp"

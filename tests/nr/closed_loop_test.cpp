@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Quick closed-loop sanity checks (whole-trajectory tracking belongs to the simulator): RK4 plant
 // at 1 ms, the controller's command held between its ticks.
 #include "in_process_vehicle.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // #21.11: the command stays inside its bounds. A huge reference error, a side-on attitude or a
 // NaN reference do not give the vehicle an absurd command: every command is clamped into the
 // limits by default (counted as "clamped", still a success), a non-finite reference is its own

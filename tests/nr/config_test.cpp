@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Parameters: schema defaults, the two paper config files, and create() failing with the key.
 #include "in_process_vehicle.hpp"
 #include "nr_controller.hpp"

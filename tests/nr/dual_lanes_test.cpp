@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The speed changes in nrtrack/dual.hpp (libs/autodiff) that the nr controller relies on: the
 // SIMD lane storage for every N, and the inline sin/cos.
 #include <nrtrack/dual.hpp>

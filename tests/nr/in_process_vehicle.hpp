@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // in_process_vehicle.hpp — the blimp and quadrotor models behind the same C vtable the host hands
 // a controller, without loading their plugins: the nr core is tested exactly as it runs.
 #pragma once

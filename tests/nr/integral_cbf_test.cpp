@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The integral CBF: inputs stay in their bounds from the feasible side, the watched bound is
 // approached with the spec's discrete ratio, and the originals' one-sided quirks.
 #include "integral_cbf.hpp"

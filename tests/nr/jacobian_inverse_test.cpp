@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The Newton direction phi = J^-1 b: exact for well-conditioned J of any size, the damped
 // least-squares path (and its counter flag) for near-singular or non-square J.
 #include "jacobian_inverse.hpp"

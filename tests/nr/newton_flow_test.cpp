@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The Newton-Raphson flow on a memoryless plant y = g(u): with J = dg/du exact, the output error
 // obeys e' = -alpha e, so V = |r - g(u)|^2 / 2 decays like exp(-2 alpha t).
 #include "newton_flow.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // step() must not allocate (abi.h). Every predictor and inverse path is stepped inside an
 // allocation-counting window (tests/allocation_counter).
 #include "allocation_counter.hpp"

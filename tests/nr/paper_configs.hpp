@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // paper_configs.hpp — the two paper configurations as NrConfig values (the same numbers as
 // configs/controllers/nr-*.yaml; config_test checks that the files agree).
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The built libnrtrack_nr.so through dlopen, as the host sees it: descriptor, schema, and one
 // tick on an in-process quadrotor.
 #include "in_process_vehicle.hpp"

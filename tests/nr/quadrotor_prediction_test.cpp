@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The quadrotor predictor test vectors of docs/models.md#quadrotor-predictor-test-vectors (TCST-NR ctrl 1: Euler 8 x 0.1 s,
 // m 1.5 kg, g 9.806; NEW-NR: RK4 23 x 0.05 s, m 1.95 kg, g 9.8).
 #include "forward_sensitivity.hpp"

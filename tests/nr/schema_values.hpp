@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // schema_values.hpp — the parameter values a host would hand create(): the schema defaults with
 // some keys overridden, as nrtrack_param_value views.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The exact predictor against finite differences: forward mode through Euler and RK4 must equal
 // central differences of the same discrete prediction up to their truncation error (~1e-7 and
 // below), for the input Jacobian and the rate term, on random states of both vehicles.

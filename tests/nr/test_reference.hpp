@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // test_reference.hpp — a reference r(t) for the controller given by a C++ callable, so the tests
 // do not depend on the trajectory library.
 #pragma once

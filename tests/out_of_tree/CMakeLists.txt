@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # An out-of-tree plugin built against the installed headers and CMake package.
 add_test(NAME out_of_tree_plugin
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DWORK=${PROJECT_BINARY_DIR}/out_of_tree_work

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Installs nrtrack into a scratch prefix, builds the point_mass plugin against the installed
 # package only, and checks that the installed binary loads and evaluates it.
 file(REMOVE_RECURSE ${WORK})

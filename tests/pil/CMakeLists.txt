@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Processor in the loop: `nrtrack simulate --pil COMMAND` against the generated pil program on the
 # host and under QEMU, and against small fake PIL programs for the compute model and the errors
 # (docs/simulate.md, docs/codegen.md); the PIL controller's step compiled in, for allocations.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The PIL controller's step in process: the per-tick path (reference, request line, socket,
 // reply parsing, count) allocates nothing once the run is set up, as every controller step.
 #include "c_toolchain.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // `nrtrack simulate --pil COMMAND`: the generated pil program flies as the nr plugin does (host,
 // double: the same commands every tick; Cortex-M4 under QEMU, float), the counts become compute
 // time with --mcu-hz, and a process for another vehicle, one that dies or one that writes

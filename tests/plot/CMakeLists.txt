@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 nrtrack_add_test(plot_test
   SOURCES run_plot_test.cpp suite_report_test.cpp
   LIBRARIES nrtrack::plot)

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: BSD-3-Clause
 # report_browser_test.sh REPORT_SAMPLE OUT_DIR — the suite report page in a real browser.
 #
 # REPORT_SAMPLE (tests/plot/report_sample.cpp) writes a synthetic report; headless Chromium then

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // report_sample.cpp — writes the synthetic suite report (sample_suite.hpp) to the path given, for
 // the browser test (report_browser_test.sh).
 #include "sample_suite.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // run_plot_test.cpp — the run figure: every panel is there, limits are drawn, nothing breaks on
 // empty, non-finite or hostile input, and files are written atomically.
 #include <nrtrack/plot/run_plot.hpp>

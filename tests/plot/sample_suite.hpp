@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // sample_suite.hpp — a synthetic suite report for the report tests and the browser test: the
 // blimp's circle (NR, NMPC, FBL simulated and an NR flight), a quadrotor helix with a flight log
 // that has only x, y, z, yaw and a leading reference, and a section of broken runs (diverged,

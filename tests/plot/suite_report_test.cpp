@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // suite_report_test.cpp — the suite report page: every section has its panels, the tables bold
 // what `best` says, n/a bars are labelled, hostile text is escaped, nothing can run or load,
 // NaN and empty runs still give well-formed SVG, and the file is written atomically.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # test_plugins(<folder> <prefix> <source folder> <name>...): plugin <prefix>_<name> from
 # <source folder>/<name>.cpp, built as lib<prefix>_<name>.so into <folder>, away from the real ones.
 function(test_plugins folder prefix sources)

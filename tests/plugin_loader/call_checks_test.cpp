@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Every call into a plugin is checked: a failing or throwing plugin function becomes a
 // PluginError naming the plugin and the function, never a silent result or an exception
 // unwinding through the C ABI.

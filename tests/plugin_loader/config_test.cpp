@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // YAML configs are checked against a plugin's schema; every error names file, line and key.
 #include <nrtrack/config/param_set.hpp>
 #include <nrtrack/plugin_loader/registry.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The host end to end with the test doubles: a plugin call that fails is one `error:` line naming
 // the plugin and the function, exit 1 (a failed run); `bench` takes its vehicles from the
 // plugins found and skips, with a message, the pairs a controller does not support.

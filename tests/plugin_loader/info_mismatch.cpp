@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Must not compile: a vehicle description whose sizes disagree with its model. CMake compiles it
 // once per case (-DCASE=n) and expects the SDK's static_assert message (tests/plugin_loader).
 #include <nrtrack/sdk/vehicle.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The loader finds the built plugins, refuses broken ones with a reason, and names what exists.
 #include <nrtrack/plugin_loader/instances.hpp>
 #include <nrtrack/plugin_loader/registry.hpp>

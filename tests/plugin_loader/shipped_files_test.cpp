@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Files a plugin ships (nrtrack_shipped_file): the built vehicles carry their controllers'
 // defaults byte for byte, an older descriptor without the table loads with none, and a corrupt
 // table is refused with its reason.

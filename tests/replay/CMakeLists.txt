@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 nrtrack_add_test(replay_paper_test
   SOURCES paper_numbers_test.cpp quad_rule_test.cpp
   LIBRARIES nrtrack::flightlog)

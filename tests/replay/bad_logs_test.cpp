@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // bad_logs_test.cpp — every damaged CSV log gives a LogError naming the file and the spot.
 #include "temp_files.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // cli_test.cpp — `nrtrack replay` end to end: the built binary on the shipped logs and on
 // damaged copies, checking exit codes, the table, the JSON and the files it writes.
 #include "temp_files.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // csv_records_test.cpp — the quote-aware record splitter.
 #include <nrtrack/flightlog/csv_records.hpp>
 

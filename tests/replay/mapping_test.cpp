@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // mapping_test.cpp — any CSV through a YAML column mapping: units, frame, errors.
 #include "temp_files.hpp"
 

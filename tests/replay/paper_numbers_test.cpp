@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // paper_numbers_test.cpp — replaying the paper's blimp logs gives the paper's own numbers.
 //
 // Table I (blimp RMSE, Circle A) and Table II (blimp compute time, Circle A) of

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // quad_rule_test.cpp — the quadrotor RMSE rule of docs/replay.md#quadrotor-rmse-rule, by hand and on the logs.
 #include <nrtrack/flightlog/analysis.hpp>
 #include <nrtrack/flightlog/readers.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // readers_test.cpp — each reader on the real logs: detection, columns, units, sign conventions.
 #include "temp_files.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // replay_speed_test.cpp — a 60 s, 40 Hz log written like the paper's logger (39 columns,
 // 17-digit numbers, a quoted multi-line metadata cell) is read and analysed completely. The time
 // it takes (goal < 50 ms) is printed and recorded, not asserted: timings are for benchmarks.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // temp_files.hpp — scratch files for the replay tests, removed afterwards.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // twin_test.cpp — `replay LOG --twin` end to end: the twin of a simulated flight recovers the
 // conditions it flew in and its RMSE; the twin of a paper flight stands beside it, deterministic;
 // another controller flies the same conditions.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // ulog_flight_test.cpp — a PX4 ULog as a FlightLog: a synthetic flight with a setpoint topic
 // (written with the ULog tests' writer) and the pyulog samples, which have none.
 #include "temp_files.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // atomic_write_test.cpp — a failed or interrupted write leaves nothing behind and an older log untouched.
 #include "sample_log.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // csv_errors_test.cpp — a damaged nrtrack log gives an error naming the file and the row.
 #include "sample_log.hpp"
 

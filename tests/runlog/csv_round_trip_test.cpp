@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // csv_round_trip_test.cpp — write_csv then read_csv gives back the same log, bit for bit.
 #include "sample_log.hpp"
 

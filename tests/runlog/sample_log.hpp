@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // sample_log.hpp — a small RunLog with awkward values, shared by the runlog tests.
 #pragma once
 

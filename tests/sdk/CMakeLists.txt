@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # The SDK's parameter helpers: the key-to-member table (schema and reader from one list) and
 # choices read by name; the explicit integrator (Euler/RK4 steps, tangents, adjoint); sin and
 # cos together (nrtrack/sincos.h) against libm.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The SDK's explicit integrator (nrtrack/sdk/integrator.hpp): steps against the analytic solution
 // of a linear system, tangents against the exact sensitivity and against finite differences,
 // and the adjoint against the tangents.

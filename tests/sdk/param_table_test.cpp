@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // sdk::ParamTable and Params::choice_as: the schema a table publishes, the config it reads back,
 // and a choice whose names and enum values disagree failing loudly.
 #include <nrtrack/sdk/param_table.hpp>

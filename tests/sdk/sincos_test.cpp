@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nrtrack/sincos.h against libm: the double version within 2e-16 of sin/cos (its stated error),
 // the float one within 2 ulp of sinf/cosf and 1e-7 of the exact values, over many periods and
 // for every finite float beyond (its own exact reduction); libm beyond the double version's

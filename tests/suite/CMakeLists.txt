@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 nrtrack_add_test(suite_test SOURCES suite_test.cpp LIBRARIES nlohmann_json::nlohmann_json)
 target_include_directories(suite_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/cli)
 add_dependencies(suite_test nrtrack blimp quadrotor nr nmpc fbl)

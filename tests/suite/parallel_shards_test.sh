@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # A suite spread over GNU parallel jobs (as over machines): three shards, merged, must print
 # exactly what one unsharded run prints (docs/suites.md).
 set -euo pipefail

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // suite_claims_test.cpp — the paper's findings, asserted on the shipped suites with the paper's
 // platforms (docs/suites.md lists the measured figures).
 #include "run_command.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // suite_test.cpp — `simulate --suite`: a suite's runs are the single runs they consist of, the
 // result does not depend on --jobs or on sharding, platforms emulate compute deterministically,
 // bad suite input fails before any work, and the report is written.

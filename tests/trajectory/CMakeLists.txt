@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 nrtrack_add_test(trajectory_test
   SOURCES
     blimp_set_test.cpp

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // blimp_set_test.cpp — the eight blimp trajectories against docs/trajectories.md#blimp-set and
 // docs/original-code.md#first-blimp-tick.
 #include "trajectory_checks.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // catalogue_test.cpp — list(), make() by name, the error messages and the Options checks.
 #include <nrtrack/trajectory/trajectory.hpp>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // no_allocation_test.cpp — sample() runs inside the control loop: it must never allocate.
 #include "allocation_counter.hpp"
 

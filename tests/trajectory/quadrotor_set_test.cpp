@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // quadrotor_set_test.cpp — the ten quadrotor trajectories against docs/trajectories.md#quadrotor-set.
 #include "trajectory_checks.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // trajectory_checks.hpp — sampling shorthands and the derivative / continuity checks the
 // trajectory tests share.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // user_file_test.cpp — load_file(): YAML waypoints and CSV samples, round trips and every error.
 #include "trajectory_checks.hpp"
 

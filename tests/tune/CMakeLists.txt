@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # The analytic test plant, as a plugin in its own folder (found with --plugin-dir).
 set(_tune_plugin_dir ${PROJECT_BINARY_DIR}/tests/tune_plugins)
 add_library(tune_first_order_vehicle MODULE first_order_plugin.cpp)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // first_order_plugin.cpp — four independent first-order lags x_i' = -a x_i + b u_i, the outputs
 // the states: a plant whose NR closed loop is linear, so its alpha-stability limit is analytic
 // (tune_test.cpp computes it from the eigenvalues of the one-tick map).

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # A tune sweep spread over GNU parallel jobs: three shards merged with `tune merge` print exactly
 # what the unsharded sweep prints (docs/tune.md).
 set -euo pipefail

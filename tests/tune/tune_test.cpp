@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // tune_test.cpp — `nrtrack tune`: sweep points are the single runs they name, the stable
 // interval of a plant with an analytic stability limit is found within one grid step, results do
 // not depend on --jobs or sharding, nothing computed from a failed point is printed as a number,

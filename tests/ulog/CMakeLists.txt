@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # ULog reader tests: the pyulog sample logs (data/ulog), round trips through a test-only writer,
 # and damaged files made in memory. Run once under -DNRTRACK_SANITIZE=address,undefined too.
 nrtrack_add_test(ulog_test

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // corruption_test.cpp — damaged files: fatal cases throw UlogError, the rest are recorded with
 // their offsets and reading goes on. The random cases exist for ASan/UBSan runs.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // format_test.cpp — format text, flattening (nesting, arrays, padding) and value printing.
 #include "nrtrack/ulog/format.hpp"
 

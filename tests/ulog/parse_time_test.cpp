@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // parse_time_test.cpp — parse time of the sample log and of a synthetic 4 MB log.
 //
 // Prints the median of several runs (docs/ulog.md quotes them from a Release build). Nothing

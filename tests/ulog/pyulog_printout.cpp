@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // pyulog_printout.cpp — pyulog's info/messages printouts (formatting rules of its info.py and
 // messages.py, re-expressed in C++ for the comparison tests).
 #include "pyulog_printout.hpp"

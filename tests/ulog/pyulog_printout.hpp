@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // pyulog_printout.hpp — the text pyulog's command-line tools print, rebuilt from a LogContainer.
 //
 // The sample logs come with that text (data/ulog/*_info.txt, *_messages.txt); printing the same

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // round_trip_test.cpp — every message type written by the test writer and read back.
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // sample_logs_test.cpp — the pyulog sample logs read exactly as pyulog's own tools print them.
 #include <gtest/gtest.h>
 

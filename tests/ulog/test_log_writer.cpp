@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // test_log_writer.cpp — message encodings of the ULog specification, for tests only.
 #include "test_log_writer.hpp"
 

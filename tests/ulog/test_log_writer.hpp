@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // test_log_writer.hpp — a minimal ULog writer for tests: builds a file image message by message.
 //
 // It writes exactly what it is told (including nonsense), so tests can make valid files for

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // configs/vehicles/<plugin>.yaml is the plugin's defaults written out, key for key, so the file
 // cannot drift from the model's parameter struct (the defaults' only source); the variants differ
 // from those defaults in exactly the keys their comments name.

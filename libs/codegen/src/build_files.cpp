@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // build_files.cpp — CMakeLists.txt and Makefile of the generated folder.
 #include "text_template.hpp"
 

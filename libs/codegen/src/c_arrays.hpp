@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // c_arrays.hpp — C initialiser lists for the constants baked into generated code.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // code_names.cpp — see code_names.hpp.
 #include <nrtrack/codegen/code_names.hpp>
 #include <nrtrack/codegen/generated_file.hpp>

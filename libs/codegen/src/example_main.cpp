@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // example_main.cpp — main.c of the generated folder: the generated code in use, and timed.
 #include "c_arrays.hpp"
 #include "text_template.hpp"

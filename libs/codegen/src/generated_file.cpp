@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // generated_file.cpp — see generated_file.hpp.
 #include <nrtrack/codegen/generated_file.hpp>
 

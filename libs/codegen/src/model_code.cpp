@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // model_code.cpp — see model_code.hpp.
 #include <nrtrack/codegen/model_code.hpp>
 #include <nrtrack/sdk/codegen_c_model.hpp>

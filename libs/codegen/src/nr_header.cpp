@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nr_header.cpp — <prefix>nr.h: the generated controller's interface and embedded contract.
 #include "c_arrays.hpp"
 #include "text_template.hpp"

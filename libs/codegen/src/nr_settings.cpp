@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nr_settings.cpp — see nr_settings.hpp. The config is read and resolved by the nr plugin's own
 // code (plugins/nr: config_from_params and resolve, linked in as nrtrack_nr_config), so the
 // generated controller cannot drift from the plugin in how a key is read; this file only copies

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nr_source.cpp — <prefix>nr.c: the nr plugin's C core (nr_core.h/.c, copied unchanged next to
 // it) instantiated in the controller's precision, with the resolved configuration as constants.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // parameter_lines.cpp — see parameter_lines.hpp.
 #include "c_arrays.hpp"
 #include "text_template.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // pil_main.cpp — pil.c: the generated NR step behind the processor-in-the-loop line protocol,
 // for any target whose stdin/stdout reach nrtrack (a host pipe, QEMU's semihosting console, a
 // serial bridge). The protocol is documented in docs/codegen.md.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // plugin_adapter.cpp — <prefix>nr_plugin.c: the generated NR step as an nrtrack controller
 // plugin, so `simulate` and `bench` fly the very code a firmware would run (see in_the_loop.hpp).
 #include "c_arrays.hpp"

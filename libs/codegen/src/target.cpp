@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // target.cpp — see target.hpp.
 #include <nrtrack/codegen/generated_file.hpp>
 #include <nrtrack/codegen/target.hpp>

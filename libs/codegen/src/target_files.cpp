@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // target_files.cpp — see target_files.hpp.
 #include "text_template.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // text_template.cpp — see text_template.hpp.
 #include "text_template.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // text_template.hpp — fills @name@ placeholders in C text written as C.
 //
 // The generated C is kept readable in this source by writing it as raw strings with

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // config_file.cpp — read a flat YAML map, remembering the line of every key.
 #include <nrtrack/config/param_set.hpp>
 

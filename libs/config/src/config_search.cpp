@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // config_search.cpp — where the installed (or build-tree) configs live.
 #include <nrtrack/config/param_set.hpp>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // param_set.cpp — validate values against a plugin's parameter schema.
 #include <nrtrack/config/param_set.hpp>
 

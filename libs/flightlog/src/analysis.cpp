@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // analysis.cpp — the replay report's numbers.
 #include <nrtrack/flightlog/analysis.hpp>
 

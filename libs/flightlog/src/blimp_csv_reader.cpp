@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // blimp_csv_reader.cpp — the paper's blimp logger (BlimpLogger.py; docs/replay.md#blimp-log-format).
 //
 // 39 columns: time, 12 states (simulator ordering), 12 derivatives, 4 inputs, 4 reference

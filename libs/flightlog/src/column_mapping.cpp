@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // column_mapping.cpp — load_column_mapping from YAML.
 #include <nrtrack/flightlog/column_mapping.hpp>
 #include <nrtrack/runlog/file_text.hpp>

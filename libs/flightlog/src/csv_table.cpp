@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // csv_table.cpp — read_csv_table: one pass, numbers parsed with from_chars straight into columns.
 #include <nrtrack/flightlog/csv_records.hpp>
 #include <nrtrack/flightlog/csv_table.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // flight_log.cpp — FlightLog accessors.
 #include <nrtrack/flightlog/flight_log.hpp>
 

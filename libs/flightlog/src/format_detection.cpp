@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // format_detection.cpp — which reader a file needs, from its first bytes and header row.
 #include <nrtrack/flightlog/csv_table.hpp>
 #include <nrtrack/flightlog/readers.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // mapped_csv_reader.cpp — any CSV log through a YAML column mapping (column_mapping.hpp).
 #include <nrtrack/flightlog/column_mapping.hpp>
 #include <nrtrack/flightlog/csv_table.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nrtrack_log_reader.cpp — nrtrack's own simulate log as a FlightLog.
 #include <nrtrack/flightlog/readers.hpp>
 #include <nrtrack/runlog/number_text.hpp>

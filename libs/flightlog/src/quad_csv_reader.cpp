@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // quad_csv_reader.cpp — the quadrotor NR and NMPC loggers (docs/replay.md#quadrotor-log-formats).
 //
 // Columns: time (s), x y z yaw (NED m, unwrapped rad), throttle (normalised, negative in the

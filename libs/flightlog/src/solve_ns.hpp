@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // solve_ns.hpp — a logged compute time as RunLog::solve_ns (integer ns, -1 = did not run).
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // throttle_map.cpp — the platform curves of docs/models.md#thrust-and-throttle-maps,
 // constants as the authors' code has them.
 #include <nrtrack/flightlog/throttle_map.hpp>

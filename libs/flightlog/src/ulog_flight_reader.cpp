@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // ulog_flight_reader.cpp — PX4 ULog → FlightLog (see ulog_flight.hpp for the mapping).
 #include <nrtrack/flightlog/ulog_flight.hpp>
 #include <nrtrack/runlog/file_text.hpp>

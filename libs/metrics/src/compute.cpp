@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // compute.cpp — statistics of controller compute times.
 #include <nrtrack/metrics/metrics.hpp>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // paper.cpp — the paper's blimp and quadrotor analyses (see paper.hpp for the rules).
 #include <nrtrack/metrics/paper.hpp>
 #include <nrtrack/metrics/root_mean_square.hpp>

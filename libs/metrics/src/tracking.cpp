@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // tracking.cpp — tracking errors of a RunLog against its reference columns.
 #include <nrtrack/metrics/metrics.hpp>
 #include <nrtrack/metrics/root_mean_square.hpp>

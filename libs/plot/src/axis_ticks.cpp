@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // axis_ticks.cpp — nice_scale and tick_label.
 #include "axis_ticks.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // axis_ticks.hpp — "nice" axis ranges and tick labels (1, 2, 5 times a power of ten).
 #pragma once
 

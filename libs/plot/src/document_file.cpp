@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // document_file.cpp — write_document.
 #include "document_file.hpp"
 

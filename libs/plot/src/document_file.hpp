@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // document_file.hpp — how the plot library writes its documents (run figures, suite reports).
 #pragma once
 

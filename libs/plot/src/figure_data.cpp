@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // figure_data.cpp — columns, paired tracking errors, compute times and input units.
 #include "figure_data.hpp"
 

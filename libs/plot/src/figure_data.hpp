@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // figure_data.hpp — what the run figure and the suite report both read out of a RunLog: columns,
 // tracking errors paired the paper's way, compute times, and the units of the usual inputs.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // panel.cpp — draw_panel.
 #include "panel.hpp"
 

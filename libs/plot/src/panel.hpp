@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // panel.hpp — one chart: framed axes with grid, ticks, axis labels, title, legend, data series
 // and horizontal limit lines.
 #pragma once

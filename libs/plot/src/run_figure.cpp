@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // run_figure.cpp — which panels a run figure has, and what goes in each.
 //
 // Layout, after the paper's analysis figures (docs/replay.md#paper-metrics): row 1 the four

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // run_figure.hpp — the panels of a run figure, built from a RunLog.
 #pragma once
 

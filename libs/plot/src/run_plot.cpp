@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // run_plot.cpp — run_svg, run_html and write_run_plot.
 #include <nrtrack/plot/run_plot.hpp>
 

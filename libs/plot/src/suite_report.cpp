@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // suite_report.cpp — suite_report_html and write_suite_report.
 //
 // The page: a header (title, notes, links to the sections), a summary card (the tables, then a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // svg_writer.cpp — SvgWriter.
 #include "svg_writer.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // svg_writer.hpp — builds SVG markup: shapes, text and polylines, with text escaped.
 #pragma once
 

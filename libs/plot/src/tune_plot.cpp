@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // tune_plot.cpp — the tune figures (see tune_plot.hpp).
 #include <nrtrack/plot/tune_plot.hpp>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // instances.cpp — RAII ownership of plugin-created objects.
 #include <nrtrack/plugin_loader/instances.hpp>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // registry.cpp — dlopen-based plugin discovery with ABI checks.
 #include <nrtrack/plugin_loader/registry.hpp>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // atomic_file.cpp — temp file + fsync + rename (POSIX).
 #include <nrtrack/runlog/atomic_file.hpp>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // csv_lines.cpp — LineReader and split_cells.
 #include <nrtrack/runlog/csv_lines.hpp>
 

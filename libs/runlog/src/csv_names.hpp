@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // csv_names.hpp — the fixed parts of the nrtrack CSV layout, shared by writer and reader.
 #pragma once
 

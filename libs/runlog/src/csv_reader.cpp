@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // csv_reader.cpp — read_csv: nrtrack CSV (docs/log-format.md) → RunLog.
 //
 // One pass over one in-memory buffer. Every error names the file and the line (and, for data,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // csv_writer.cpp — write_csv: RunLog → nrtrack CSV (docs/log-format.md), atomically.
 #include <nrtrack/runlog/number_text.hpp>
 #include <nrtrack/runlog/run_log.hpp>

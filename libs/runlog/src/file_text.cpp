@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // file_text.cpp — read_file_text.
 #include <nrtrack/runlog/file_text.hpp>
 #include <nrtrack/runlog/run_log.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // metadata_text.cpp — escaping of metadata keys and values.
 #include "metadata_text.hpp"
 

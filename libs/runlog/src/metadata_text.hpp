@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // metadata_text.hpp — the `# key: value` lines at the top of an nrtrack log.
 //
 // Keys and values may hold any text: a backslash escapes '\\', line breaks ("\n", "\r") and, in

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // number_text.cpp — std::to_chars / std::from_chars wrappers.
 #include <nrtrack/runlog/number_text.hpp>
 

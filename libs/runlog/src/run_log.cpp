@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // run_log.cpp — the RunLog container itself: reserve and the shape check.
 #include <nrtrack/runlog/run_log.hpp>
 

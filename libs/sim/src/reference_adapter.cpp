@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // reference_adapter.cpp — a Trajectory seen through the C ABI's nrtrack_reference.
 #include <nrtrack/sim/simulator.hpp>
 

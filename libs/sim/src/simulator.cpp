@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // simulator.cpp — the closed loop: controller ticks at its own period, the plant integrated by
 // RK4 at a fine step in between, commands applied after compute latency and transport delay and
 // saturated at the plant's actuator limits. simulate() reads as the loop; its parts below are the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // blimp_set.cpp — the eight blimp trajectories of the TCST paper (docs/trajectories.md#blimp-set).
 //
 // Each is a closed form tracked for TT seconds from t = 0 (no ramp, no start hover), then held

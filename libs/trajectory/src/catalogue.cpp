@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // catalogue.cpp — list() and make(): the built-in sets by name, and the checks on Options.
 #include "catalogue.hpp"
 

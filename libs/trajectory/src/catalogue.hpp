@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // catalogue.hpp — how each built-in set registers its trajectories with list() and make().
 #pragma once
 

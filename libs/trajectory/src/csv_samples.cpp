@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // csv_samples.cpp — reads a CSV sample file, joined by straight lines:
 //
 //   # comment lines and blank lines are skipped

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // harmonic_path.hpp — the closed form shared by every smooth built-in trajectory.
 //
 // Each output is q(t) = c + A·sin(ωt + φ) + B·cos(ωt + φ) + ν·t: circles, lemniscates and helices

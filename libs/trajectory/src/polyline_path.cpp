@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // polyline_path.cpp — precomputes each leg's start corner and velocity.
 #include "polyline_path.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // polyline_path.hpp — a closed horizontal polygon flown at constant speed per leg, repeated.
 //
 // Vertex k is reached at τ = k·T_seg (mod the loop time n·T_seg). Between corners ṙ is the leg's

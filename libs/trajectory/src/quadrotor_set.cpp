@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // quadrotor_set.cpp — the ten quadrotor trajectories of the TCST paper (docs/trajectories.md#quadrotor-set).
 //
 // Timeline: hover at (0, 0, −0.6, ψ 0) for the cushion (default 8 s, TCST-NR), the trajectory for

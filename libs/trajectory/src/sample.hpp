@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // sample.hpp — one evaluated reference point (r, ṙ, r̈) and writing it to sample()'s outputs.
 #pragma once
 

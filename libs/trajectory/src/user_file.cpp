@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // user_file.cpp — load_file(): picks the reader by extension; the rules and messages both share.
 #include "user_file.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // user_file.hpp — what the YAML and CSV readers share: the parsed waypoint, the rules both
 // formats obey, the error format "path:line: message" and the track they build.
 #pragma once

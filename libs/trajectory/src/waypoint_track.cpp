@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // waypoint_track.cpp — the user trajectory: waypoints joined by linear or cubic pieces.
 //
 // linear: straight lines between waypoints; ṙ is exact between them, r̈ = 0; smooth() false.

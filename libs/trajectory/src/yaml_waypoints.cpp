@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // yaml_waypoints.cpp — reads a YAML waypoint file:
 //
 //   name: my_square            # optional; default: the file's stem

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // basic_type.cpp — the scalar types of the ULog specification and "type[N]" strings.
 #include "nrtrack/ulog/basic_type.hpp"
 

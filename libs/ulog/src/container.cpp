@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // container.cpp — LogContainer: keeps every message of a log and answers queries on it.
 #include "nrtrack/ulog/container.hpp"
 

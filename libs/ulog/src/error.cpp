@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // error.cpp — names of error kinds and the text of UlogError.
 #include "nrtrack/ulog/error.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // file_bytes.cpp — a whole file into memory in one read (the reader parses from one buffer).
 #include <cerrno>
 #include <cstdio>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // format.cpp — parsing 'F' message text and flattening a format into a sample layout.
 #include "nrtrack/ulog/format.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // framing.cpp — header plausibility and resynchronisation for damaged ULog files.
 #include "framing.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // framing.hpp (private) — where ULog messages start: header checks and resynchronisation.
 //
 // Every message starts with a 3-byte header (uint16 payload size, uint8 type). After damage the

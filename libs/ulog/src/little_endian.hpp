@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // little_endian.hpp (private) — loads of little-endian scalars from unaligned bytes.
 //
 // memcpy into a local is the defined way to reinterpret bytes (no aliasing or alignment UB) and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // reader.cpp — the ULog message loop: file header, flag bits, sections, dispatch, recovery.
 #include "nrtrack/ulog/reader.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // topic.cpp — sample storage of one subscription and field access by path.
 #include "nrtrack/ulog/topic.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // value.cpp — typed info/parameter values and their pyulog-style text.
 #include "nrtrack/ulog/value.hpp"
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* nr_core.c - the Newton-Raphson flow step in C99; see nr_core.h, which must be included
  * first with the instantiation's macros defined. */
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* nr_core.h - the Newton-Raphson flow step in C99 (docs/nr.md; paper Sec. II-A, eq. (12)).
  *
  * This is the one copy of the algorithm. The nr plugin compiles it in double (nr_core_double.c)

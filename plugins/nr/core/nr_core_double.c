@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* nr_core_double.c - the nr plugin's compiled copies of the C core (see nr_core_double.h): the
  * generic one, for any vehicle, and fixed-size variants of step and predict for the shapes of
  * the shipped vehicles, whose passes over the block the compiler unrolls and vectorizes. */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* nr_core_double.h - the nr plugin's instantiation of the C core (nr_core.h): double, external
  * names nrtrack_nr_core_*, capacities for any vehicle the plugin accepts. */
 #ifndef NRTRACK_NR_CORE_DOUBLE_H

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # An out-of-tree vehicle plugin, built only against an installed nrtrack:
 #   cmake -S . -B build -DCMAKE_PREFIX_PATH=<nrtrack prefix> && cmake --build build
 #   nrtrack plugins --plugin-dir build

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // point_mass_plugin.cpp — the smallest useful vehicle: a damped point mass with a heading,
 // commanded by accelerations and a yaw rate. A template for adding your own vehicle.
 #include <nrtrack/sdk/vehicle.hpp>

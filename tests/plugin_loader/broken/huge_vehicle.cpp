@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A vehicle descriptor with every function but a state count of 10^6: `model eval` once
 // allocated nx^2 doubles for it and printed std::bad_alloc.
 #include <nrtrack/abi.h>

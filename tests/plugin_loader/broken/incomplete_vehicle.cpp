@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A vehicle descriptor with the right ABI version but no functions.
 #include <nrtrack/abi.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A controller descriptor that is complete but for its version string (NULL): once listed as
 // "(null)", and `plugins --json` threw.
 #include <nrtrack/abi.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A controller whose vtable claims fewer bytes than this ABI's required functions need (as a
 // plugin that filled struct_size wrongly would): refused before any function is called.
 #include <nrtrack/abi.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A plugin built for another ABI (42): the loader must refuse it by version alone.
 #include <nrtrack/abi.h>
 

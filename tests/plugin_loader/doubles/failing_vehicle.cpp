@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A vehicle plugin whose model throws from the one function its `fail` parameter names (f, jvp,
 // equilibrium, f_ext or input_limits): the SDK adapter must turn that into a non-zero return
 // and the host into an error naming the plugin and the function.

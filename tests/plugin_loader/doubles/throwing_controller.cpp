@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A controller plugin whose class throws from the one function its `throw_in` parameter names
 // (period, input_limits or counters: the ABI functions without an error slot): the SDK adapter
 // must answer with its failure value, and the host turn that into an error naming the plugin.

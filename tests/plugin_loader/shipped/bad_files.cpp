@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A plugin whose shipped-file table is corrupt (a negative count): refused with the reason.
 #include "stub_controller.hpp"
 

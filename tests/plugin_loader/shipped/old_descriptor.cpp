@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A plugin built before the descriptor had its optional `files` table: its struct_size ends at
 // controller_vt, and whatever lies beyond (here a garbage count) must never be read.
 #include "stub_controller.hpp"

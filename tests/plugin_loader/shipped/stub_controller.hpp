@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A do-nothing controller vtable for loader tests: every required function present.
 #pragma once
 #include <nrtrack/abi.h>

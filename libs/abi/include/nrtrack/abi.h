@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * nrtrack/abi.h — the versioned C ABI between nrtrack and its plugins.
  *

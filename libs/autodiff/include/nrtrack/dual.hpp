@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nrtrack/dual.hpp — forward-mode dual numbers with N tangent lanes.
 //
 // A vehicle model is written once as a template on its scalar type S. Instantiated with

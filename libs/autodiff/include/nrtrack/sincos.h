@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* nrtrack/sincos.h - sin and cos of one angle together, in double and in float.
  *
  * C99 and C++. This is the one copy: the dual numbers' sin and cos (nrtrack/dual.hpp) use the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nrtrack/codegen/code_names.hpp — how the generated files spell their names and scalar type.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nrtrack/codegen/example_project.hpp — what turns the generated files into a runnable folder:
 // the self-test main.c, a CMakeLists.txt and a Makefile per target.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nrtrack/codegen/generated_file.hpp — what code generation produces: named texts, and its error.
 #pragma once
 

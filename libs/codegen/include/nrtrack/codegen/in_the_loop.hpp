@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nrtrack/codegen/in_the_loop.hpp — the generated controller flown by nrtrack: as a controller
 // plugin on the host (software in the loop) and as a program speaking the PIL line protocol on
 // its stdin/stdout (processor in the loop, on any target). docs/codegen.md describes both.

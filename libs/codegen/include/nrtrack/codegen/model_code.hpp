@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nrtrack/codegen/model_code.hpp — a vehicle's model as C files, from its plugin's emit_c.
 //
 // The plugin does the tracing, differentiation and printing (its model type only exists inside

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nrtrack/codegen/nr_code.hpp — the fixed-size NR controller in C: <prefix>nr.h and <prefix>nr.c.
 //
 // The algorithm is the nr plugin's (docs/nr.md): predict the outputs over the lookahead with the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nrtrack/codegen/nr_settings.hpp — the nr controller's configuration, resolved per channel for
 // the generated C controller.
 //

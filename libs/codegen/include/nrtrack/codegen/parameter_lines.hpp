@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nrtrack/codegen/parameter_lines.hpp — a plugin's parameter values as text for the generated
 // headers, so the files say which vehicle and controller settings they were generated from.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nrtrack/codegen/target.hpp — the machines a generated folder builds for, and the tools each
 // needs: the host (cc), a Cortex-M4F on QEMU's mps2-an386 board (bare metal, semihosting) and
 // 64-bit Arm Linux (static, run by qemu-aarch64).

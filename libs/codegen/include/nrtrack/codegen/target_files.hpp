@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nrtrack/codegen/target_files.hpp — the files that make a generated folder build, run and
 // measure itself on one target: the step counter, the bare-metal start-up and memory map of the
 // Cortex-M4 board, and the stack-depth report of `make size`.

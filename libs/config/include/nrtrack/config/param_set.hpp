@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nrtrack/config/param_set.hpp — YAML configuration checked against a plugin's schema.
 //
 // Config files are flat YAML maps: `plugin: <name>` plus the plugin's parameters. Every error

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nrtrack/flightlog/analysis.hpp — the numbers `replay` reports for a FlightLog: the `metrics`
 // and `compute` blocks of `simulate`, and the `paper` block that redoes the paper's analysis.
 #pragma once

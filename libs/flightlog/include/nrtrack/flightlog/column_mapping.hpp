@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nrtrack/flightlog/column_mapping.hpp — how the columns of an arbitrary CSV log map onto a
 // RunLog: which column is time, each state, input and reference, with units and frame.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nrtrack/flightlog/csv_records.hpp — CSV records over an in-memory text, with quoted cells.
 //
 // The paper's loggers write metadata cells such as "[[30]\n [30]\n [30]\n [20]]" (numpy arrays,

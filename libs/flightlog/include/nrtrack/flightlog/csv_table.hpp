@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nrtrack/flightlog/csv_table.hpp — a CSV log with a header row, parsed column by column.
 //
 // Every flight-log CSV reader does the same thing: find the columns it needs by name, parse

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nrtrack/flightlog/flight_log.hpp — a flight (or simulation) log read from any supported
 // format, as a RunLog plus what `replay` needs to analyse it the way its producer would.
 #pragma once

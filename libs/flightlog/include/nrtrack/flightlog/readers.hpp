@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nrtrack/flightlog/readers.hpp — reading a flight log, with its format detected from its first
 // bytes and header row.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nrtrack/flightlog/throttle_map.hpp — PX4 normalised throttle ↔ collective thrust
 // (docs/models.md#thrust-and-throttle-maps).
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nrtrack/flightlog/ulog_flight.hpp — a PX4 ULog as a FlightLog (needs libs/ulog).
 //
 // Rows are the vehicle_local_position samples. State (the quadrotor ordering of docs/models.md#quadrotor-model):

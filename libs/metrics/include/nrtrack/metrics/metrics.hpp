@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nrtrack/metrics/metrics.hpp — tracking and compute statistics shared by `simulate`, `bench`
 // and `replay`, so every number a user sees is computed one way.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nrtrack/metrics/paper.hpp — the paper's own analysis of its logs, reproduced exactly, so a
 // replay of the published logs prints the published numbers.
 //

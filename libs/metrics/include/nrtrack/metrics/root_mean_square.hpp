@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nrtrack/metrics/root_mean_square.hpp — sqrt(mean of squares) without overflow or underflow.
 //
 // Every RMSE of nrtrack accumulates here: the squares are summed relative to the largest

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nrtrack/plot/run_plot.hpp — the paper's figures for any run: position and yaw against the
 // reference, the x-y and x-z projections, the tracking error, the compute time per step and the
 // inputs with their limits. Output is one self-contained SVG, or an HTML page with the SVG

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nrtrack/plot/suite_report.hpp — `simulate --suite --report FILE.html`: one self-contained page
 // (no network, no scripts, no external fonts) with a suite's tables and the paper's figures for
 // every trajectory: the path against the reference in 3-D projections, position and yaw error

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nrtrack/plot/tune_plot.hpp — the figures of `nrtrack tune`: the objective against the swept
 // value on a log axis with unstable, diverged and invalid regions shaded and the plateau marked
 // (the paper's Fig. 2), and the alpha x T stability map as a heat map. SVG, or HTML around it.

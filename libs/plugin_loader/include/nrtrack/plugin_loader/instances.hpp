@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nrtrack/plugin_loader/instances.hpp — owning C++ handles on plugin instances.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nrtrack/plugin_loader/registry.hpp — find, open and check plugins; create instances.
 //
 // Search path, in order: the folders given on the command line (--plugin-dir),

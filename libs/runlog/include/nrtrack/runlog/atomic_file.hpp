@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nrtrack/runlog/atomic_file.hpp — a file that appears under its final name only once completely written.
 //
 // The bytes go to `<path>.tmp-XXXXXX` in the same folder (so the final rename stays on one file

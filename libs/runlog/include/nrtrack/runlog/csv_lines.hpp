@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nrtrack/runlog/csv_lines.hpp — lines and comma-separated cells over an in-memory text, as views.
 //
 // Shared by every CSV log reader so they agree on line breaks (LF or CRLF), line numbering and

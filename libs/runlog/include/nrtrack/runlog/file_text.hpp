@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nrtrack/runlog/file_text.hpp — a whole text file in memory, read in one go.
 //
 // Log readers parse from one buffer with string_views: one allocation per file, none per cell.

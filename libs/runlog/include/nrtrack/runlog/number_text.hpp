@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nrtrack/runlog/number_text.hpp — numbers to and from text, exactly and without allocation.
 //
 // Doubles are printed in the shortest form that reads back to the same bits (std::to_chars), so

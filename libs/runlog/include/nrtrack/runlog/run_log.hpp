@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nrtrack/runlog/run_log.hpp — one run (simulated or replayed) as columns in memory, and
 // nrtrack's own CSV log format (docs/log-format.md).
 #pragma once

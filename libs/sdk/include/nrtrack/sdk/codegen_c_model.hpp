@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nrtrack/sdk/codegen_c_model.hpp — a traced model printed as C99: <prefix>model.h and .c.
 //
 // Given the trace of f (codegen_trace.hpp), this differentiates it (codegen_derivative.hpp) and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nrtrack/sdk/codegen_c_text.hpp — C99 spelling of numbers, names and traced expressions.
 //
 // Shared by the model emitter inside each vehicle plugin (codegen_c_model.hpp) and by the host's

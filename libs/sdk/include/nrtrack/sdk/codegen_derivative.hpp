@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nrtrack/sdk/codegen_derivative.hpp — exact partial derivatives of a traced model, as graph nodes.
 //
 // Forward-mode differentiation done symbolically: for one variable v, walking the trace in id

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nrtrack/sdk/codegen_trace.hpp — a scalar that records what a model computes, for generating C.
 //
 // Instantiating a model's `f<S>` with S = Sym does not compute numbers: every operation on a

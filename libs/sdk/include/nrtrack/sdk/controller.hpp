@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nrtrack/sdk/controller.hpp — turn a C++ controller class into a controller plugin.
 //
 // A controller is a class with

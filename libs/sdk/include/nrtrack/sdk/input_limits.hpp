@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nrtrack/sdk/input_limits.hpp — a vehicle's actuator limits read from its `input_lower` and
 // `input_upper` parameters. A vehicle plugin that derives from it saturates in simulation
 // (nrtrack_vehicle_vtable::input_limits), whatever a controller commands.

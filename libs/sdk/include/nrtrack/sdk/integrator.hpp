@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nrtrack/sdk/integrator.hpp — the one explicit integrator: explicit Euler or classical RK4 steps
 // of z' = g(z) with the input held, over a block that may carry tangents, and the reverse
 // (adjoint) pass through the same stages.

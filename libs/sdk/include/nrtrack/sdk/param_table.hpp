@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nrtrack/sdk/param_table.hpp — one table that binds each parameter key to one member of a
 // plugin's config struct, and yields both the schema the host validates against and the reader
 // that fills the struct from the validated values. Adding a key is one line here and one member.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nrtrack/sdk/params.hpp — read the validated parameter values a plugin's create() receives.
 //
 // The host has already checked names, counts, ranges and choices against the plugin's schema,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nrtrack/sdk/shipped_files.hpp — the files a plugin carries inside itself (nrtrack_shipped_file).
 //
 // nrtrack_add_plugin(NAME ... FILES controllers/nr.yaml trajectories/square.yaml) in CMake

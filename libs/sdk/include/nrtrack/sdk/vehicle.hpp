@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nrtrack/sdk/vehicle.hpp — turn one templated model class into a vehicle plugin.
 //
 // A model is a class with

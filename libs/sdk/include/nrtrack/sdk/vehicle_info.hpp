@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nrtrack/sdk/vehicle_info.hpp — a vehicle's description (nrtrack_vehicle_info) whose sizes are
 // the model's own, with every table's length checked against them at compile time:
 //

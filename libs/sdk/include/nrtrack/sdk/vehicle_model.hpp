@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nrtrack/sdk/vehicle_model.hpp — one vehicle instance behind the C ABI, seen from C++: its sizes,
 // its output map and every vtable function with its result checked.
 //

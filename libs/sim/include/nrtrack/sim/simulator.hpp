@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nrtrack/sim/simulator.hpp — closed-loop simulation: a plant integrated by RK4 at a fine step,
 // a controller sampled at its own period with zero-order hold, optional noise, model mismatch,
 // wind, input delay and real-time latency emulation. Deterministic for a given seed.

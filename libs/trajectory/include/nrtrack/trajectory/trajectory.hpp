@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nrtrack/trajectory/trajectory.hpp — reference trajectories r(t) = [x, y, z, yaw] (NED, rad).
 //
 // Built-in families follow the papers' code (docs/trajectories.md); users add their

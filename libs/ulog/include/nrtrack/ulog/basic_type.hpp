@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nrtrack/ulog/basic_type.hpp — the C scalar types a ULog format may use, and type strings.
 //
 // A type string is what formats and info keys carry: "float", "uint8_t[16]", "char[40]", or the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nrtrack/ulog/container.hpp — a DataHandler that keeps a whole log in memory, and its queries.
 //
 // This is what `nrtrack replay` uses: load_log(path), then topics(), topic(name)->columns(...),

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nrtrack/ulog/error.hpp — what can go wrong reading a ULog file, and how it is reported.
 //
 // Two tiers, as in PX4's own readers: a file that cannot be a ULog at all (bad magic, header cut

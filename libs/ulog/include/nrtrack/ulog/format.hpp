@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nrtrack/ulog/format.hpp — message formats ('F' messages) and the byte layout they describe.
 //
 // A format is the text "name:type field;type[N] field;..." where a type is a C scalar or the

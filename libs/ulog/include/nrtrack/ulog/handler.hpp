@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nrtrack/ulog/handler.hpp — the callback interface a Reader drives while it walks a file.
 //
 // Override what you need; every callback defaults to doing nothing. Callbacks come in file order.

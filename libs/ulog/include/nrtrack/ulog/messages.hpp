@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nrtrack/ulog/messages.hpp — the messages a Reader hands to its DataHandler, one struct each.
 //
 // They are views: string_views and spans point into the caller's file buffer and are valid only

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nrtrack/ulog/reader.hpp — walks a ULog file image and calls a DataHandler for each message.
 //
 // The whole file is parsed from one in-memory buffer (read it once with read_file_bytes); the

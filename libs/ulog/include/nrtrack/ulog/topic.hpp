@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nrtrack/ulog/topic.hpp — one subscription (topic name + multi id) and all its samples.
 //
 // A topic keeps a pointer per sample, not a copy: the samples stay where they are in the file

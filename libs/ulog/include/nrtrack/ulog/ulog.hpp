@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nrtrack/ulog/ulog.hpp — everything of the ULog reader in one include.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nrtrack/ulog/value.hpp — a typed value from an info, multi-info or parameter message.
 //
 // Those messages carry a type string and raw bytes ("int32_t" + 4 bytes, "char[12]" + text);
