@@ -119,17 +119,6 @@ uint64_t JsonField::count(uint64_t max) const {
   return v;
 }
 
-void JsonField::depth_at_most(size_t max) const {
-  std::vector<std::pair<const Json*, size_t>> todo{{value_, 0}};
-  while (!todo.empty()) {
-    const auto [v, depth] = todo.back();
-    todo.pop_back();
-    if (!v->is_structured()) continue;
-    if (depth >= max) fail("nested deeper than " + std::to_string(max) + " levels");
-    for (const auto& child : *v) todo.emplace_back(&child, depth + 1);
-  }
-}
-
 std::string first_difference(const Json& a, const Json& b, const std::string& path) {
   if (a == b) return "";
   const std::string here = path.empty() ? "the document" : path;

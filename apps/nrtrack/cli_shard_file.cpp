@@ -271,7 +271,32 @@ struct Part {
   std::vector<std::pair<size_t, size_t>> results;  // (entry index, position in doc["results"])
 };
 
+// How deep the text's arrays and objects nest, counted before parsing: the parser itself copies
+// a member's value when its object grows (ordered_json's pairs have a const key), recursively, so
+// a document nested 100000 deep overflows the stack inside it.
+size_t nesting_depth(const std::string& text) {
+  size_t depth = 0, deepest = 0;
+  bool in_string = false, escaped = false;
+  for (const char c : text) {
+    if (in_string) {
+      if (escaped) escaped = false;
+      else if (c == '\\') escaped = true;
+      else if (c == '"') in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '{' || c == '[') {
+      deepest = std::max(deepest, ++depth);
+    } else if ((c == '}' || c == ']') && depth > 0) {
+      --depth;
+    }
+  }
+  return deepest;
+}
+
 Part read_part(const std::string& name, const std::string& text, ShardKind kind) {
+  // Real parts nest 7 deep (the top-level object counted).
+  if (nesting_depth(text) > kMaxDepth)
+    throw Failure(name + ": nested deeper than " + std::to_string(kMaxDepth) + " levels");
   Part part;
   try {
     part.doc = Json::parse(text);
@@ -280,7 +305,6 @@ Part read_part(const std::string& name, const std::string& text, ShardKind kind)
   }
   const JsonField root(name, part.doc);
   if (!part.doc.is_object()) root.expected("a part file written by --shard ... --out (an object)");
-  root.depth_at_most(kMaxDepth);
   // The version first: another version's part has another schema.
   if (!root.has("nrtrack_version"))
     root.fail("no nrtrack_version: written by an nrtrack older than " NRTRACK_VERSION

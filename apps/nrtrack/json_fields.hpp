@@ -71,10 +71,6 @@ class JsonField {
   // A whole number from 0 to `max`.
   uint64_t count(uint64_t max = std::numeric_limits<uint64_t>::max()) const;
 
-  // Refuses lists and objects nested deeper than `max` (walked without recursion): printing or
-  // comparing a value recurses once per level, so a hostile depth would overflow the stack.
-  void depth_at_most(size_t max) const;
-
   // One error line: "<file>: <path>: <what>" (exit 2).
   [[noreturn]] void fail(const std::string& what) const;
   // "... expected <expected> (got <the value, cut>)".
