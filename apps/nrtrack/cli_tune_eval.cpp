@@ -167,8 +167,8 @@ std::vector<Json> evaluate(const Job& job, const std::vector<Point>& points,
     for (const char* f : kFigures) {
       double sum = 0;
       bool all = stable;
-      for (const auto& r : list)
-        if (!r[f].is_number()) all = false;
+      for (const auto& r : list)  // an invalid run has no figures at all: contains() first
+        if (!r.contains(f) || !r[f].is_number()) all = false;
         else sum += r[f].get<double>();
       j[f] = all ? Json(sum / static_cast<double>(per_point)) : Json();
     }
@@ -176,7 +176,7 @@ std::vector<Json> evaluate(const Job& job, const std::vector<Point>& points,
     bool have = stable;
     if (stable)
       for (const auto& r : list) {
-        if (!r["objective"].is_number()) have = false;
+        if (!r.contains("objective") || !r["objective"].is_number()) have = false;
         else objective += r["objective"].get<double>();
       }
     j["objective"] = have ? Json(objective / static_cast<double>(per_point)) : Json();
