@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // root_mean_square_test.cpp — the one RMS accumulator: exact on hand-computed values, no overflow
 // or underflow at the ends of double's range, and the paper rules leaving non-finite rows out.
+#include "four_output_log.hpp"
+
 #include <nrtrack/metrics/metrics.hpp>
 #include <nrtrack/metrics/paper.hpp>
 #include <nrtrack/metrics/root_mean_square.hpp>
@@ -48,12 +50,7 @@ TEST(RootMeanSquare, AgreesWithTheNaiveFormulaWhereThatOneIsExact) {
 }
 
 runlog::RunLog blimp_rows(const std::vector<double>& x_cells) {
-  runlog::RunLog log;
-  log.state_names = {"x", "y", "z", "yaw"};
-  log.input_names = {"u"};
-  log.output_state = {0, 1, 2, 3};
-  log.input_lo = {-1};
-  log.input_hi = {1};
+  runlog::RunLog log = testing::four_output_log();
   for (size_t r = 0; r < x_cells.size(); ++r) {
     log.t.push_back(0.1 * static_cast<double>(r));
     log.x.insert(log.x.end(), {x_cells[r], 0, 0, 0});

@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // tracking_test.cpp — metrics::tracking against values worked out by hand (in the comments).
+#include "four_output_log.hpp"
+
 #include <nrtrack/metrics/metrics.hpp>
 
 #include <gtest/gtest.h>
@@ -18,12 +20,7 @@ using std::numbers::pi;
 //   1  (0, 2, 0)         0.5,  0.0      0.0
 //   2  (0, 0, 2)         0.0,  0.0     -1 + 1e-10    (within the 1e-9 tolerance of the lower limit)
 runlog::RunLog three_rows() {
-  runlog::RunLog log;
-  log.state_names = {"x", "y", "z", "yaw"};
-  log.input_names = {"u"};
-  log.output_state = {0, 1, 2, 3};
-  log.input_lo = {-1};
-  log.input_hi = {1};
+  runlog::RunLog log = testing::four_output_log();
   log.t = {0, 1, 2};
   log.x = {1, 0, 0, 3.0, /**/ 0, 2, 0, 0.5, /**/ 0, 0, 2, 0};
   log.ref = {0, 0, 0, -3.0, /**/ 0, 0, 0, 0, /**/ 0, 0, 0, 0};
