@@ -40,9 +40,11 @@ if(NRTRACK_NATIVE_ARCH)
 endif()
 if(NRTRACK_SANITIZE)
   add_compile_options(-fsanitize=${NRTRACK_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
-  # A sanitizer report needs file:line, not variables: line tables alone (-g1, after the config's
-  # -g) compile the heaviest test file 23 % faster (44.6 s against 34.3 s) into half the object.
-  add_compile_options($<$<CONFIG:RelWithDebInfo>:-g1>)
+  # A sanitizer report needs file:line, not variables, and the sanitizers' own docs recommend -O1:
+  # line tables alone (-g1) and -O1, after the config's -O2 -g, compile the Eigen-heavy files
+  # 2.7 - 2.8x faster (NMPC's gradient test 144 -> 51 s CPU, the blimp plugin 121 -> 45 s;
+  # docs/ci.md). Release builds keep their -O3; only the sanitizer tree runs at -O1.
+  add_compile_options($<$<CONFIG:RelWithDebInfo>:-O1> $<$<CONFIG:RelWithDebInfo>:-g1>)
   add_link_options(-fsanitize=${NRTRACK_SANITIZE})
 endif()
 
