@@ -44,18 +44,30 @@ Recipe blimp_recipe() {
 }
 
 // The quadrotor from the paper's 4-state logs (x, y, z, yaw; throttle and body rates): the altitude
-// channel gives the mass against the thrust map, the velocities and the attitude start free.
+// channel gives the mass against the thrust map and the thrust's lag (the motors) behind the
+// command, the velocities and the attitude start free.
 // States: 0-2 position, 3-5 velocity, 6-8 attitude; outputs 0 x, 1 y, 2 z, 3 yaw.
 Recipe quadrotor_recipe() {
   Recipe r;
   r.vehicle = "quadrotor";
-  r.quantities = {{"mass", "kg", 0, 0.5, 5.0, "mass", 0}};
+  r.quantities = {
+      {"mass", "kg", 0, 0.5, 5.0, "mass", 0},
+      {"input_lag[0]", "s", 0, 0.01, 0.3, "input_lag", 0},
+  };
   r.scoring = {{0, 1, 2}, {3, 4, 5, 6, 7}, false};
   r.force_scoring = {{0, 1, 2}, {3, 4, 5, 6, 7}, true};
-  r.delay_grid_s = {0.0, 0.02, 0.04, 0.06, 0.08, 0.1, 0.12};
+  // The delay held (a grid of one): the twins' stated command delay, so that a twin on this vehicle
+  // flies the delay the lag was fitted with.
+  r.delay_grid_s = {replay::kTwinInputDelayMs * 1e-3};
   r.held = {
+      {"delay", "the flights cannot tell the command delay from the thrust lag: delay and lag fit alike at "
+                "0.08 + 0, 0.06 + 0.035 and 0.1 + 0.01 s; the delay is held at the twins' stated 50 ms and the "
+                "thrust lag carries the rest"},
       {"thrust map", "the flights cannot tell the mass from the thrust map's scale: the mass carries both, "
                      "the platform's throttle-to-thrust curve stays"},
+      {"input_lag[1..3]", "the body rates' lag (PX4's rate loop): fitted per axis it runs to the fit's floor "
+                          "(10-14 ms, the logs' 10 ms rows) and leaves the position windows as they were; "
+                          "held at 0, the commanded rates act at once"},
       {"g", "gravity"},
       {"input_lower, input_upper", "the actuators' limits; the commands are saturated at them"},
   };

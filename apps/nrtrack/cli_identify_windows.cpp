@@ -10,6 +10,7 @@
 
 #include <nrtrack/flightlog/readers.hpp>
 #include <nrtrack/metrics/metrics.hpp>
+#include <nrtrack/sdk/input_lag.hpp>
 #include <nrtrack/sdk/integrator.hpp>
 
 #include <algorithm>
@@ -70,10 +71,13 @@ struct Simulation {
 
 class WindowSimulator {
  public:
+  // The integrated block: the vehicle's state, then its actuators' lag states when it has a lag
+  // (sdk/input_lag.hpp), as the simulated plant integrates them; tangent columns after it.
   WindowSimulator(const plugins::Vehicle& v, const Scoring& s)
       : v_(v), s_(s), nx_(static_cast<size_t>(v.nx())), nu_(static_cast<size_t>(v.nu())),
-        p_(s.free_states.size()), q_(s.solve_force ? 3 : 0), cols_(p_ + q_),
-        rk4_(v.nx(), static_cast<int>(cols_)), z_(nx_ * (1 + cols_)), u_(nu_), du_(nu_ * cols_, 0.0),
+        p_(s.free_states.size()), q_(s.solve_force ? 3 : 0), cols_(p_ + q_), lag_(sdk::ActuatorLag::of(v)),
+        nz_(nx_ + static_cast<size_t>(lag_.states())), rk4_(static_cast<int>(nz_), static_cast<int>(cols_)),
+        z_(nz_ * (1 + cols_)), u_(nu_), dx_(nx_ * cols_), du_(nu_ * cols_, 0.0), xdot_(nx_), dxdot_(nx_ * cols_),
         base_(nx_), unit_(nx_) {}
 
   // Simulates from row `b` to `end` with the free states at `x0_free`.
@@ -86,31 +90,48 @@ class WindowSimulator {
     for (size_t i = 0; i < nx_; ++i) z_[i] = f.x[b * nx_ + i];
     for (size_t j = 0; j < p_; ++j) {
       z_[static_cast<size_t>(s_.free_states[j])] = x0_free[j];
-      z_[(1 + j) * nx_ + static_cast<size_t>(s_.free_states[j])] = 1.0;
+      z_[(1 + j) * nz_ + static_cast<size_t>(s_.free_states[j])] = 1.0;
     }
     const bool forced = q_ > 0 || c.force_n[0] != 0 || c.force_n[1] != 0 || c.force_n[2] != 0;
+    const bool lags = lag_.lags();
     auto deriv = [&](int, const double* z, double* k) {
-      if (forced) v_.f_ext(z, u_.data(), c.force_n.data(), base_.data());
-      v_.jvp(z, u_.data(), static_cast<int>(cols_), z + nx_, du_.data(), k, k + nx_);
-      if (forced) std::copy(base_.begin(), base_.end(), k);
+      const double* felt = lags ? z + nx_ : u_.data();  // what the vehicle feels: the lagged command
+      for (size_t j = 0; j < cols_; ++j) {
+        std::copy_n(z + (1 + j) * nz_, nx_, dx_.begin() + static_cast<long>(j * nx_));
+        if (lags) std::copy_n(z + (1 + j) * nz_ + nx_, nu_, du_.begin() + static_cast<long>(j * nu_));
+      }
+      if (forced) v_.f_ext(z, felt, c.force_n.data(), base_.data());
+      v_.jvp(z, felt, static_cast<int>(cols_), dx_.data(), du_.data(), xdot_.data(), dxdot_.data());
+      std::copy(forced ? base_.begin() : xdot_.begin(), forced ? base_.end() : xdot_.end(), k);
+      for (size_t j = 0; j < cols_; ++j) std::copy_n(dxdot_.begin() + static_cast<long>(j * nx_), nx_, k + (1 + j) * nz_);
       for (size_t j = 0; j < q_; ++j) {  // d/dF_j of f_ext: the unit force's effect (f_ext is linear in F)
         double e[3] = {c.force_n[0], c.force_n[1], c.force_n[2]};
         e[j] += 1.0;
-        v_.f_ext(z, u_.data(), e, unit_.data());
-        for (size_t i = 0; i < nx_; ++i) k[(1 + p_ + j) * nx_ + i] += unit_[i] - base_[i];
+        v_.f_ext(z, felt, e, unit_.data());
+        for (size_t i = 0; i < nx_; ++i) k[(1 + p_ + j) * nz_ + i] += unit_[i] - base_[i];
+      }
+      if (lags) {
+        lag_.derivative(u_.data(), z + nx_, k + nx_);
+        for (size_t j = 0; j < cols_; ++j) lag_.tangent(z + (1 + j) * nz_ + nx_, k + (1 + j) * nz_ + nx_);
       }
     };
     size_t input_row = 0;
+    bool settled = false;  // the actuators start at rest at the window's first command
     for (size_t k = b; k < end; ++k) {
       const double dt = f.t[k + 1] - f.t[k];
       if (dt > 0) {
-        const int n = static_cast<int>(std::ceil(dt / kMaxStep - 1e-9));
+        const int n = static_cast<int>(std::ceil(dt / std::min(kMaxStep, lag_.shortest()) - 1e-9));
         const double h = dt / n;
         for (int s = 0; s < n; ++s) {
           // The command the vehicle felt in this sub-step: the one logged at t - delay (held).
           const double tau = f.t[k] + (s + 0.5) * h - c.delay_s;
           while (input_row + 1 < f.t.size() && f.t[input_row + 1] <= tau) ++input_row;
           if (!set_input(f, input_row, c)) return;
+          if (lags) {
+            if (!settled) std::copy(u_.begin(), u_.end(), z_.begin() + static_cast<long>(nx_));
+            lag_.pass_through(u_.data(), z_.data() + nx_);
+          }
+          settled = true;
           rk4_.step<sdk::Integrator::kRk4>(h, z_.data(), deriv);
         }
         for (size_t i = 0; i < nx_; ++i)
@@ -124,7 +145,7 @@ class WindowSimulator {
         if (v_.output_is_angle(out_index)) e = metrics::wrap_angle(e);
         out.r.push_back(e);
         out.slot.push_back(static_cast<int>(o));
-        for (size_t j = 0; j < cols_; ++j) out.S.push_back(z_[(1 + j) * nx_ + idx]);
+        for (size_t j = 0; j < cols_; ++j) out.S.push_back(z_[(1 + j) * nz_ + idx]);
       }
     }
     out.ok = !out.r.empty();
@@ -141,11 +162,14 @@ class WindowSimulator {
     return true;
   }
 
+
   const plugins::Vehicle& v_;
   const Scoring& s_;
   size_t nx_, nu_, p_, q_, cols_;
+  sdk::ActuatorLag lag_;
+  size_t nz_;
   sdk::ExplicitIntegrator<> rk4_;
-  std::vector<double> z_, u_, du_, base_, unit_;
+  std::vector<double> z_, u_, dx_, du_, xdot_, dxdot_, base_, unit_;
 };
 
 // A window after its free states are fitted: the residual and force sensitivity with the free

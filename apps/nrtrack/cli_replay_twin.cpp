@@ -13,6 +13,7 @@
 #include "yaml_file.hpp"
 
 #include <nrtrack/config/param_set.hpp>
+#include <nrtrack/metrics/metrics.hpp>
 #include <nrtrack/metrics/paper.hpp>
 #include <nrtrack/runlog/number_text.hpp>
 
@@ -223,12 +224,38 @@ std::string flight_platform(const flightlog::FlightLog& log) {
   return find_installed("platforms", paper).empty() ? std::string() : paper;
 }
 
+// The controller's model: the log's vehicle, but for the paper's hardware quadrotor the one
+// identified from its flights when installed (quadrotor_flown): the flown controllers held the
+// vehicle up at its hover throttle, which is the identified mass through the platform's curve, so
+// the nominal 1.75 kg would make every twin sag (docs/replay.md#flight-twin---twin).
+std::string twin_vehicle(const flightlog::FlightLog& log) {
+  const std::string nominal = default_vehicle(log);
+  if (nominal != "quadrotor_hw") return nominal;
+  return config::find_config(NRTRACK_KIND_VEHICLE, "quadrotor_flown") ? "quadrotor_flown" : nominal;
+}
+
+// --twin-set KEY=VALUE into `s`; `overridden` collects the keys.
+void apply_twin_sets(const Options& o, SimulateOptions& s, std::vector<std::string>* overridden) {
+  for (const auto& kv : o.twin_sets) {
+    const auto eq = kv.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw Failure("--twin-set '" + kv + "': expected KEY=VALUE with a simulate option as KEY (wind, noise, "
+                    "gust, input-delay, plant, x0, ...)");
+    const std::string key = kv.substr(0, eq);
+    if (key == "trajectory" || key == "latency" || key == "pil" || key == "mcu-hz")
+      throw Failure("--twin-set " + key + ": the twin flies the log's own " +
+                    (key == "trajectory" ? "reference" : "compute times") + "; it cannot be set");
+    set_simulate_option(s, key, YAML::Node(kv.substr(eq + 1)), "--twin-set " + kv);
+    if (overridden) overridden->push_back(key);
+  }
+}
+
 }  // namespace
 
 Twin fly_twin(const flightlog::FlightLog& log, const flightlog::Report& report, const Options& o,
               const plugins::Registry& registry) {
   if (!log.no_reference.empty()) throw Failure(log.path + ": --twin flies the log's reference: " + log.no_reference);
-  const std::string vehicle_spec = o.vehicle.empty() ? default_vehicle(log) : o.vehicle;
+  const std::string vehicle_spec = o.vehicle.empty() ? twin_vehicle(log) : o.vehicle;
   if (vehicle_spec.empty())
     throw Failure(log.path + ": the log does not say which vehicle flew; give --vehicle NAME|FILE.yaml");
   const VehicleSetup model = make_vehicle(registry, vehicle_spec, o.vehicle_sets);
@@ -245,24 +272,51 @@ Twin fly_twin(const flightlog::FlightLog& log, const flightlog::Report& report, 
   const size_t nx = model.vehicle.nx(), nu = model.vehicle.nu(), rows = run.rows();
 
   Twin tw;
+  tw.options.vehicle = vehicle_spec;
+  tw.options.vehicle_sets = o.vehicle_sets;
+  // The plant: a simulated flight's own (its log names it); a real one's, the vehicle identified
+  // from the flights (`<vehicle>_flown`, docs/identify.md) when one is installed.
+  if (log.format == "nrtrack" && log.platform == "sim") {
+    tw.options.plant = logged_option(log, "plant");
+  } else if (const std::string flown = model.vehicle.name() + "_flown"; config::find_config(NRTRACK_KIND_VEHICLE, flown)) {
+    tw.options.plant = flown;
+  }
+  tw.options.input_delay_ms = kTwinInputDelayMs;
   // The first row with a finite state and command that is not a held sample.
   size_t start = 0;
   std::vector<double> x0(nx), u0(nu);
   std::optional<identify::Flight> flight;  // a partial-state log in the model's units
+  std::optional<std::array<double, 3>> window_force;  // a partial-state log's steady force
   if (partial) {
-    flight = identify::prepare_flight(log, model.vehicle, recipe->plan);
+    // Fitted on the plant the twin will fly (its lag, its mass) with the twin's delay, as resolved
+    // with the --twin-set overrides.
+    SimulateOptions flown = tw.options;
+    apply_twin_sets(o, flown, nullptr);
+    const bool own_plant = !flown.plant.empty() || !flown.plant_sets.empty();
+    const std::optional<VehicleSetup> plant =
+        own_plant ? std::optional<VehicleSetup>(make_vehicle(registry, flown.plant.empty() ? flown.vehicle : flown.plant,
+                                                             flown.plant_sets, "--plant-set"))
+                  : std::nullopt;
+    const plugins::Vehicle& fit_on = plant ? plant->vehicle : model.vehicle;
+    flight = identify::prepare_flight(log, fit_on, recipe->plan);
     identify::Conditions c;
-    c.delay_s = kTwinInputDelayMs * 1e-3;
+    c.delay_s = flown.input_delay_ms * 1e-3;
     // The first window with measured rows to fit (a vehicle at rest repeats its rows: held).
     x0.clear();
     for (size_t w = 0; w < flight->windows.size() && x0.size() != nx; ++w) {
       start = flight->windows[w];
-      x0 = identify::fitted_state(model.vehicle, *flight, start, c, recipe->scoring);
+      x0 = identify::fitted_state(fit_on, *flight, start, c, recipe->scoring);
     }
     if (x0.size() != nx)
       throw Failure(log.path + ": --twin: no window has the measured rows to estimate the states the log lacks");
     for (size_t i = 0; i < nx; ++i)
       if (flight->column[i] < 0) tw.fitted_states.push_back(model.vehicle.info().state_names[i]);
+    // The flight's steady force, as `identify` solves it per flight from its windows: the vertical
+    // part is the flight's thrust scale (battery, propellers) against the identified mass. The
+    // horizontal part is left out: it is the attitude the windows cannot see (docs/identify.md).
+    const identify::WindowScore score = identify::score_windows(fit_on, {&*flight}, {c}, recipe->force_scoring, 1);
+    window_force = std::array<double, 3>{0.0, 0.0, score.forces[0][2]};
+    tw.force_rows = score.flight_samples[0];
   } else {
     while (start < rows && (held_sample(run, start) || !io.state(log, start, x0.data()) || !io.input(log, start, u0.data())))
       ++start;
@@ -282,8 +336,13 @@ Twin fly_twin(const flightlog::FlightLog& log, const flightlog::Report& report, 
     if (!(std::isfinite(ref[0]) && std::isfinite(ref[1]) && std::isfinite(ref[2]) && std::isfinite(ref[3])) ||
         (!times.empty() && !(t > times.back())))
       continue;
+    // Yaw continuous (nrtrack's references are unwrapped): a logger that wraps it, or a reference
+    // that jumps home by whole turns (the spin flights' last rows), is the same heading, which the
+    // flown controllers took as such; a spline through the jump would spin the twin back.
+    double yaw = ref[3];
+    if (!points.empty()) yaw = points.back()[3] + metrics::wrap_angle(yaw - points.back()[3]);
     times.push_back(t);
-    points.push_back({ref[0], ref[1], ref[2], ref[3]});
+    points.push_back({ref[0], ref[1], ref[2], yaw});
   }
   GivenInputs given;
   const std::string name = std::filesystem::path(log.path).stem().string();
@@ -323,11 +382,12 @@ Twin fly_twin(const flightlog::FlightLog& log, const flightlog::Report& report, 
 
   // The conditions: the force the model leaves unexplained (its mean the twin's wind, its
   // fluctuation the gust level), the noise, and the stated delay.
-  // A partial-state log cannot give the force (it needs the model's acceleration at each row):
-  // none is flown, and the JSON says so (docs/replay.md#flight-twin---twin).
+  // A partial-state log cannot give the force row by row (it needs the model's acceleration at
+  // each row): its steady force comes from the windows above, and it flies no gusts (stated,
+  // docs/replay.md#flight-twin---twin).
   const Disturbance disturbance = partial ? Disturbance{} : unexplained_force(log, model.vehicle, io, start);
-  const auto force = tw.force_n = disturbance.mean;
-  tw.force_rows = disturbance.f.size();
+  const auto force = tw.force_n = window_force ? *window_force : disturbance.mean;
+  if (!partial) tw.force_rows = disturbance.f.size();
   std::vector<double> noise = noise_per_state(run, start);
   if (partial) {  // the logged states' noise on their model states, none on the fitted ones
     std::vector<double> mapped(nx, 0.0);
@@ -339,15 +399,6 @@ Twin fly_twin(const flightlog::FlightLog& log, const flightlog::Report& report, 
   tw.gust_n = partial ? 0.0 : gust_level(disturbance);
 
   SimulateOptions& s = tw.options;
-  s.vehicle = vehicle_spec;
-  s.vehicle_sets = o.vehicle_sets;
-  // The plant: a simulated flight's own (its log names it); a real one's, the vehicle identified
-  // from the flights (`<vehicle>_flown`, docs/identify.md) when one is installed.
-  if (log.format == "nrtrack" && log.platform == "sim") {
-    s.plant = logged_option(log, "plant");
-  } else if (const std::string flown = model.vehicle.name() + "_flown"; config::find_config(NRTRACK_KIND_VEHICLE, flown)) {
-    s.plant = flown;
-  }
   s.controller = tw.controller;
   s.config = o.config;
   if (s.config.empty())
@@ -362,20 +413,8 @@ Twin fly_twin(const flightlog::FlightLog& log, const flightlog::Report& report, 
   s.wind = numbers_text({force[0], force[1], force[2]});
   s.noise = numbers_text(noise);
   s.gust = tw.gust_n;
-  s.input_delay_ms = kTwinInputDelayMs;
   s.duration = run.t[rows - 1] - t0;
-  for (const auto& kv : o.twin_sets) {
-    const auto eq = kv.find('=');
-    if (eq == std::string::npos || eq == 0)
-      throw Failure("--twin-set '" + kv + "': expected KEY=VALUE with a simulate option as KEY (wind, noise, "
-                    "gust, input-delay, plant, x0, ...)");
-    const std::string key = kv.substr(0, eq);
-    if (key == "trajectory" || key == "latency" || key == "pil" || key == "mcu-hz")
-      throw Failure("--twin-set " + key + ": the twin flies the log's own " +
-                    (key == "trajectory" ? "reference" : "compute times") + "; it cannot be set");
-    set_simulate_option(s, key, YAML::Node(kv.substr(eq + 1)), "--twin-set " + kv);
-    tw.overridden.push_back(key);
-  }
+  apply_twin_sets(o, s, &tw.overridden);
 
   tw.run = simulate_run(s, registry, as_flown ? nullptr : &*platform, {}, nullptr, &given);
   tw.compute_description = as_flown ? given.compute_description : platform_name + ": " + tw.run.log.metadata["compute_model"];

@@ -147,6 +147,7 @@ class DdsPlant {
     double pose[trajectory::kOutputs] = {};
     for (int i = 0; i < info.ny && i < trajectory::kOutputs; ++i) pose[i] = plant_.x[info.output_state[i]];
     v_.equilibrium(pose, plant_.x.data(), plant_.u.data());
+    plant_.settle_actuators();
   }
 
   bool advance_to(double now) {
@@ -293,7 +294,7 @@ class DdsPlant {
     const auto t_us = static_cast<uint64_t>(std::llround(now * 1e6));
     if (link_.kind == dds::LinkKind::kPx4) {
       px4::VehicleOdometry m;
-      dds::odometry_from_state(y_.data(), plant_.u.data() + 1, t_us, m);
+      dds::odometry_from_state(y_.data(), plant_.actuated() + 1, t_us, m);  // the rates flown
       odom_w_->write(m);
       if (status_due || status_changed_) {
         px4::VehicleStatus s{};

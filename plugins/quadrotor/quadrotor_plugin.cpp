@@ -2,6 +2,7 @@
 // quadrotor_plugin.cpp — exports QuadrotorModel as the `quadrotor` vehicle plugin.
 #include "quadrotor_model.hpp"
 
+#include <nrtrack/sdk/input_lag.hpp>
 #include <nrtrack/sdk/input_limits.hpp>
 #include <nrtrack/sdk/param_table.hpp>
 #include <nrtrack/sdk/vehicle.hpp>
@@ -16,10 +17,13 @@ using nrtrack::vehicles::QuadrotorParams;
 // MC_YAWRATE_MAX 200 deg/s).
 const double kInputLower[] = {0.0, -3.8397, -3.8397, -3.4907};
 const double kInputUpper[] = {27.0, 3.8397, 3.8397, 3.4907};
+// No actuator lag by default: the commands act at once (the paper's model, eq. (23)).
+const double kNoLag[] = {0.0, 0.0, 0.0, 0.0};
 
 // Each key bound to its QuadrotorParams member; the defaults are its initializers
 // (quadrotor_model.hpp), their only copy. configs/vehicles/quadrotor.yaml writes them out and
-// tests/vehicles checks that it agrees. input_lower and input_upper are read by sdk::InputLimits.
+// tests/vehicles checks that it agrees. input_lower and input_upper are read by sdk::InputLimits,
+// input_lag by sdk::InputLag.
 // clang-format off
 const nrtrack::sdk::ParamTable kParams{{
     nrtrack::sdk::field(&QuadrotorParams::mass, "mass", 1e-3, 1e3, "kg",
@@ -31,6 +35,10 @@ const nrtrack::sdk::ParamTable kParams{{
     nrtrack::sdk::unbound<QuadrotorParams>(
         {"input_upper", NRTRACK_PARAM_REAL, 4, kInputUpper, 4, -1e4, 1e4, nullptr, "N, rad/s",
          "actuator limits [thrust p q r]: the simulated quadrotor saturates every command here"}),
+    nrtrack::sdk::unbound<QuadrotorParams>(
+        {"input_lag", NRTRACK_PARAM_REAL, 4, kNoLag, 4, 0.0, 10.0, nullptr, "s",
+         "plant only: first-order lag of each input [thrust p q r] between the command and the rigid body "
+         "(the motors, PX4's rate loop); the controllers' model does not see it"}),
 }};
 // clang-format on
 
@@ -47,9 +55,9 @@ constexpr nrtrack_vehicle_info kInfo = nrtrack::sdk::vehicle_info<QuadrotorModel
     kStateNames, kStateUnits, kInputNames, kInputUnits, kOutputState, kOutputIsAngle, kStateLimit,
     "quadrotor");
 
-struct QuadrotorPlugin : QuadrotorModel, nrtrack::sdk::InputLimits<4> {
+struct QuadrotorPlugin : QuadrotorModel, nrtrack::sdk::InputLimits<4>, nrtrack::sdk::InputLag<4> {
   explicit QuadrotorPlugin(const nrtrack::sdk::Params& p)
-      : QuadrotorModel(kParams.read(p)), InputLimits(p) {}
+      : QuadrotorModel(kParams.read(p)), InputLimits(p), InputLag(p) {}
 };
 
 }  // namespace

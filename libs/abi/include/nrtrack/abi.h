@@ -139,6 +139,11 @@ typedef struct nrtrack_vehicle_vtable {
   /* The actuators' limits (nu each; +-INFINITY where none): `simulate` saturates every command
    * the plant receives at these, whatever a controller asks for. May be NULL (no limits). */
   int (*input_limits)(void* self, double* lo, double* hi);
+  /* Appended (optional): the actuators' response, a first-order lag per input with time constant
+   * tau (s, nu values; 0: the command acts at once). Plant-side: `simulate` filters every
+   * saturated command through it before the vehicle's f; controllers do not see it. May be NULL
+   * (no lag). */
+  int (*input_lag)(void* self, double* tau);
 } nrtrack_vehicle_vtable;
 
 /* One vehicle instance, as handed to a controller. */

@@ -9,6 +9,7 @@
 //   void equilibrium(const double* y, double* x, double* u) const;
 // and optionally
 //   void input_limits(double* lo, double* hi) const;   // the actuators' limits (plant saturation)
+//   void input_lag(double* tau) const;                 // the actuators' lag (plant only)
 // and NRTRACK_VEHICLE_PLUGIN(Model, "name", "version", "description", info, params) exports it.
 // f<double> is the simulation model; f<Dual<K>> gives exact Jacobian-vector products and
 // f<codegen::Sym> the generated C (`nrtrack codegen`, docs/codegen.md). These instantiations
@@ -177,6 +178,19 @@ struct VehicleAdapter {
     });
   }
 
+  template <class M, class = void>
+  struct HasLag : std::false_type {};
+  template <class M>
+  struct HasLag<M, std::void_t<decltype(std::declval<const M&>().input_lag(static_cast<double*>(nullptr)))>>
+      : std::true_type {};
+  static constexpr bool kHasLag = HasLag<Model>::value;
+  static int input_lag(void* self, double* tau) noexcept {
+    return caught(1, [&] {
+      if constexpr (kHasLag) static_cast<const Model*>(self)->input_lag(tau);
+      return kHasLag ? 0 : 1;
+    });
+  }
+
   static const nrtrack_vehicle_vtable* vtable() {
     static const nrtrack_vehicle_vtable vt{sizeof(nrtrack_vehicle_vtable),
                                            &create,
@@ -187,7 +201,8 @@ struct VehicleAdapter {
                                            &equilibrium,
                                            kTakesForce ? &f_ext : nullptr,
                                            &emit_c,
-                                           kHasLimits ? &input_limits : nullptr};
+                                           kHasLimits ? &input_limits : nullptr,
+                                           kHasLag ? &input_lag : nullptr};
     return &vt;
   }
 };

@@ -77,6 +77,16 @@ class Vehicle {
     if (const int rc = fn(m_.self, lo, hi)) fail("input_limits", rc);
     return true;
   }
+  // The actuators' first-order time constants (nu, s; 0 where a command acts at once): all 0 when
+  // the vehicle states no lag. Throws PluginError when it has one and the call fails.
+  void input_lag(double* tau) const {
+    for (int i = 0; i < nu(); ++i) tau[i] = 0.0;
+    const auto fn = NRTRACK_HAS_FIELD(m_.vt->struct_size, nrtrack_vehicle_vtable, input_lag)
+                        ? m_.vt->input_lag
+                        : nullptr;
+    if (fn)
+      if (const int rc = fn(m_.self, tau)) fail("input_lag", rc);
+  }
   bool has_emit_c() const {
     return NRTRACK_HAS_FIELD(m_.vt->struct_size, nrtrack_vehicle_vtable, emit_c) &&
            m_.vt->emit_c != nullptr;

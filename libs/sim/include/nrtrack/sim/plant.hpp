@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // nrtrack/sim/plant.hpp — the simulated vehicle: its state integrated by RK4 at the plant step,
-// the input acting on it (saturated at the actuator limits) and the disturbances on it. The closed
-// loop (simulator.hpp) and `nrtrack plant --dds` (the same plant as a vehicle on DDS) both fly it.
+// the input acting on it (saturated at the actuator limits, through the actuators' lag where the
+// vehicle states one) and the disturbances on it. The closed loop (simulator.hpp) and
+// `nrtrack plant --dds` (the same plant as a vehicle on DDS) both fly it.
 #pragma once
 
 #include <nrtrack/plugin_loader/instances.hpp>
 #include <nrtrack/runlog/run_log.hpp>
+#include <nrtrack/sdk/input_lag.hpp>
 #include <nrtrack/sdk/integrator.hpp>
 #include <nrtrack/sim/simulator.hpp>
 #include <nrtrack/trajectory/trajectory.hpp>
@@ -89,14 +91,22 @@ class Disturbances {
   std::array<double, 3> gust_{};
 };
 
-// The plant between two ticks: its state, the input acting on it (saturated at the actuator
-// limits), RK4 at the plant step with commands taking effect at sub-step boundaries.
+// The plant between two ticks: its state, the command acting on it (saturated at the actuator
+// limits), RK4 at the plant step with commands taking effect at sub-step boundaries. A vehicle
+// with an actuator lag (sdk/input_lag.hpp) feels the command through it: the filter's states ride
+// after the vehicle's in the integrated block, stepped by the same RK4 at the same step.
 class Plant {
  public:
   Plant(const plugins::Vehicle& v, const Options& o, const trajectory::Trajectory& reference,
         Disturbances& disturbances)
       : v_(v), o_(o), dist_(disturbances), x(v.nx()), u(v.nu()), lo(v.nu()), hi(v.nu()),
-        rk4_(v.nx()) {
+        lag_(sdk::ActuatorLag::of(v)), z_(static_cast<size_t>(v.nx() + lag_.states())),
+        rk4_(static_cast<int>(z_.size())) {
+    // RK4 steps much longer than a lag are unstable (h > 2.78 tau): the lag must outlast the step.
+    if (lag_.shortest() < o.plant_step_s)
+      throw std::runtime_error("vehicle '" + v.name() + "': input_lag " + std::to_string(lag_.shortest()) +
+                               " s is shorter than the plant step (" + std::to_string(o.plant_step_s) +
+                               " s); give a shorter --plant-step or a longer lag");
     // At rest on the reference's first point unless given.
     double r0[trajectory::kOutputs];
     reference.sample(0.0, r0, nullptr, nullptr);
@@ -105,26 +115,40 @@ class Plant {
     if (!o.u0.empty()) u = o.u0;
     v.input_limits(lo.data(), hi.data());
     saturate();
+    settle_actuators();
   }
+  // The actuators at rest at the command now (a start, a reset of the state).
+  void settle_actuators() {
+    if (lag_.lags()) std::copy(u.begin(), u.end(), z_.begin() + static_cast<long>(x.size()));
+  }
+  // What the vehicle feels now: the command through the actuators' lag (the command itself
+  // without one).
+  const double* actuated() const { return lag_.lags() ? z_.data() + x.size() : u.data(); }
   // From t to t_next.
   void advance(double t, double t_next, CommandQueue& queue) {
-    auto deriv = [&](int, const double* xv, double* out) {
+    const size_t nx = x.size();
+    auto deriv = [&](int, const double* zv, double* out) {
+      const double* felt = lag_.lags() ? zv + nx : u.data();
       if (dist_.force_acts()) {
         double fw[3];
         dist_.force(fw);
-        v_.f_ext(xv, u.data(), fw, out);
+        v_.f_ext(zv, felt, fw, out);
       } else {
-        v_.f(xv, u.data(), out);
+        v_.f(zv, felt, out);
       }
+      if (lag_.lags()) lag_.derivative(u.data(), zv + nx, out + nx);
     };
+    std::copy(x.begin(), x.end(), z_.begin());
     for (double ts = t; ts < t_next - 1e-12;) {
       queue.release(ts, u.data());
       saturate();
+      if (lag_.lags()) lag_.pass_through(u.data(), z_.data() + nx);
       const double h = std::min(o_.plant_step_s, t_next - ts);
-      rk4_.step<sdk::Integrator::kRk4>(h, x.data(), deriv);
+      rk4_.step<sdk::Integrator::kRk4>(h, z_.data(), deriv);
       ts += h;
       dist_.advance();
     }
+    std::copy(z_.begin(), z_.begin() + static_cast<long>(nx), x.begin());
   }
 
  private:
@@ -136,10 +160,12 @@ class Plant {
   Disturbances& dist_;
 
  public:
-  std::vector<double> x, u;  // the true state; the input acting now
+  std::vector<double> x, u;  // the true state; the command acting now (saturated)
   std::vector<double> lo, hi;  // the actuators' limits
 
  private:
+  sdk::ActuatorLag lag_;
+  std::vector<double> z_;  // the integrated block: x, then the actuators' states when they lag
   sdk::ExplicitIntegrator<> rk4_;  // workspace, sized once
 };
 
