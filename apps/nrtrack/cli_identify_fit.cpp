@@ -60,9 +60,9 @@ Recipe quadrotor_recipe() {
   // flies the delay the lag was fitted with.
   r.delay_grid_s = {replay::kTwinInputDelayMs * 1e-3};
   r.held = {
-      {"delay", "the flights cannot tell the command delay from the thrust lag: delay and lag fit alike at "
-                "0.08 + 0, 0.06 + 0.035 and 0.1 + 0.01 s; the delay is held at the twins' stated 50 ms and the "
-                "thrust lag carries the rest"},
+      {"delay", "the flights cannot tell the command delay from the lags: delay and lags fit alike at "
+                "0.08 + 0, 0.06 + 0.035 and 0.1 + 0.01 s; the delay is held at the twins' stated 50 ms "
+                "and the thrust lag fitted behind it"},
       {"thrust map", "the flights cannot tell the mass from the thrust map's scale: the mass carries both, "
                      "the platform's throttle-to-thrust curve stays"},
       {"input_lag[1..3]", "the body rates' lag (PX4's rate loop): fitted per axis it runs to the fit's floor "

@@ -77,8 +77,8 @@ class WindowSimulator {
       : v_(v), s_(s), nx_(static_cast<size_t>(v.nx())), nu_(static_cast<size_t>(v.nu())),
         p_(s.free_states.size()), q_(s.solve_force ? 3 : 0), cols_(p_ + q_), lag_(sdk::ActuatorLag::of(v)),
         nz_(nx_ + static_cast<size_t>(lag_.states())), rk4_(static_cast<int>(nz_), static_cast<int>(cols_)),
-        z_(nz_ * (1 + cols_)), u_(nu_), dx_(nx_ * cols_), du_(nu_ * cols_, 0.0), xdot_(nx_), dxdot_(nx_ * cols_),
-        base_(nx_), unit_(nx_) {}
+        z_(nz_ * (1 + cols_)), u_(nu_), dx_(nx_ * cols_), du_(nu_ * cols_, 0.0), xdot_(nx_),
+        dxdot_(nx_ * cols_), base_(nx_), unit_(nx_) {}
 
   // Simulates from row `b` to `end` with the free states at `x0_free`.
   void run(const Flight& f, size_t b, size_t end, const Conditions& c, const double* x0_free, Simulation& out) {
@@ -103,7 +103,8 @@ class WindowSimulator {
       if (forced) v_.f_ext(z, felt, c.force_n.data(), base_.data());
       v_.jvp(z, felt, static_cast<int>(cols_), dx_.data(), du_.data(), xdot_.data(), dxdot_.data());
       std::copy(forced ? base_.begin() : xdot_.begin(), forced ? base_.end() : xdot_.end(), k);
-      for (size_t j = 0; j < cols_; ++j) std::copy_n(dxdot_.begin() + static_cast<long>(j * nx_), nx_, k + (1 + j) * nz_);
+      for (size_t j = 0; j < cols_; ++j)
+        std::copy_n(dxdot_.begin() + static_cast<long>(j * nx_), nx_, k + (1 + j) * nz_);
       for (size_t j = 0; j < q_; ++j) {  // d/dF_j of f_ext: the unit force's effect (f_ext is linear in F)
         double e[3] = {c.force_n[0], c.force_n[1], c.force_n[2]};
         e[j] += 1.0;

@@ -230,8 +230,9 @@ std::string flight_platform(const flightlog::FlightLog& log) {
 // the nominal 1.75 kg would make every twin sag (docs/replay.md#flight-twin---twin).
 std::string twin_vehicle(const flightlog::FlightLog& log) {
   const std::string nominal = default_vehicle(log);
-  if (nominal != "quadrotor_hw") return nominal;
-  return config::find_config(NRTRACK_KIND_VEHICLE, "quadrotor_flown") ? "quadrotor_flown" : nominal;
+  const bool paper_hardware = nominal == "quadrotor_hw" && logged_option(log, "vehicle").empty();
+  const char* flown = "quadrotor_flown";
+  return paper_hardware && config::find_config(NRTRACK_KIND_VEHICLE, flown) ? flown : nominal;
 }
 
 // --twin-set KEY=VALUE into `s`; `overridden` collects the keys.
@@ -293,10 +294,10 @@ Twin fly_twin(const flightlog::FlightLog& log, const flightlog::Report& report, 
     SimulateOptions flown = tw.options;
     apply_twin_sets(o, flown, nullptr);
     const bool own_plant = !flown.plant.empty() || !flown.plant_sets.empty();
-    const std::optional<VehicleSetup> plant =
-        own_plant ? std::optional<VehicleSetup>(make_vehicle(registry, flown.plant.empty() ? flown.vehicle : flown.plant,
-                                                             flown.plant_sets, "--plant-set"))
-                  : std::nullopt;
+    std::optional<VehicleSetup> plant;
+    if (own_plant)
+      plant.emplace(make_vehicle(registry, flown.plant.empty() ? flown.vehicle : flown.plant, flown.plant_sets,
+                                 "--plant-set"));
     const plugins::Vehicle& fit_on = plant ? plant->vehicle : model.vehicle;
     flight = identify::prepare_flight(log, fit_on, recipe->plan);
     identify::Conditions c;
@@ -314,7 +315,8 @@ Twin fly_twin(const flightlog::FlightLog& log, const flightlog::Report& report, 
     // The flight's steady force, as `identify` solves it per flight from its windows: the vertical
     // part is the flight's thrust scale (battery, propellers) against the identified mass. The
     // horizontal part is left out: it is the attitude the windows cannot see (docs/identify.md).
-    const identify::WindowScore score = identify::score_windows(fit_on, {&*flight}, {c}, recipe->force_scoring, 1);
+    const identify::WindowScore score =
+        identify::score_windows(fit_on, {&*flight}, {c}, recipe->force_scoring, 1);
     window_force = std::array<double, 3>{0.0, 0.0, score.forces[0][2]};
     tw.force_rows = score.flight_samples[0];
   } else {

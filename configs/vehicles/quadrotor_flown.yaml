@@ -3,9 +3,9 @@
 #   mass 2.2 kg (nominal 1.75)
 #   input_lag[0] 0.0115 s (nominal 0)
 #   command delay 0.05 s: not a parameter of the model; fly it with --input-delay 50
-#   held nominal: delay: the flights cannot tell the command delay from the thrust lag: delay and
-#     lag fit alike at 0.08 + 0, 0.06 + 0.035 and 0.1 + 0.01 s; the delay is held at the twins'
-#     stated 50 ms and the thrust lag carries the rest
+#   held nominal: delay: the flights cannot tell the command delay from the lags: delay and lags fit
+#     alike at 0.08 + 0, 0.06 + 0.035 and 0.1 + 0.01 s; the delay is held at the twins' stated 50 ms
+#     and the thrust lag fitted behind it
 #   held nominal: thrust map: the flights cannot tell the mass from the thrust map's scale: the mass
 #     carries both, the platform's throttle-to-thrust curve stays
 #   held nominal: input_lag[1..3]: the body rates' lag (PX4's rate loop): fitted per axis it runs to

@@ -351,6 +351,10 @@ TEST(Contract, EveryBadInputExitsWithItsCodeAndOneCleanErrorLine) {
       {"plant --dds --vehicle quadrotor --rate 0 --log {out}", 2, "--rate must be a frequency > 0 and <= 10000 Hz (got 0)"},
       {"plant --dds --vehicle quadrotor --odom-topic /x --log {out}", 2, "--odom-topic and --wrench-topic are the ROS 2 link's"},
 #endif
+      // #18.2: the plant's actuator lag: a time constant >= 0 that outlasts the plant step
+      {"simulate --vehicle quadrotor_hw -t circle_horz --plant-set input_lag=-1,0,0,0 --log {out}", 2, "input_lag"},
+      {"simulate --vehicle quadrotor_hw -t circle_horz --plant-step 5 --plant-set input_lag=0.002,0,0,0 --log {out}", 2,
+       "vehicle 'quadrotor': input_lag 0.002000 s is shorter than the plant step (0.005000 s)"},
   };
   for (const auto& c : cases) {
     const std::string out = scratch_path("contract_out.csv");

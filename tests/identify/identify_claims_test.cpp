@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// identify_claims_test.cpp — `nrtrack identify` on the 24 blimp flights behind Table I: the
-// shipped configs/vehicles/blimp_flown.yaml is the command's output, byte for byte, and the fit
-// holds up on the trajectories it did not see (label paper_claims: about two minutes).
+// identify_claims_test.cpp — `nrtrack identify` on the 24 blimp flights behind Table I and the 19
+// quadrotor flights: the shipped configs/vehicles/blimp_flown.yaml and quadrotor_flown.yaml are
+// the command's output, byte for byte, the fit holds up on the trajectories it did not see, and
+// the quadrotor twins on those refits land where docs/identify.md says (label paper_claims: about
+// four minutes).
 #include "../cli/run_command.hpp"
 
 #include <nlohmann/json.hpp>
@@ -70,20 +72,25 @@ TEST(IdentifyClaims, TheFitHoldsOnTheTrajectoriesItDidNotSee) {
 TEST(IdentifyClaims, TheQuadrotorFromItsFourStateLogs) {
   // The paper's quadrotor logs hold x, y, z, yaw: velocities and attitude start free in every
   // window. The mass against the Holybro thrust curve is the one the hover throttle implies
-  // (2.05 - 2.33 kg, docs/identify.md), on every trajectory held out; the shipped
+  // (2.05 - 2.33 kg, docs/identify.md), on every trajectory held out; the thrust's lag behind the
+  // command is short (11 - 13 ms, the delay held at the twins' 50 ms); the shipped
   // quadrotor_flown.yaml is the fit.
-  const Json fit = Json::parse(expect_shipped_output("--suite paper-quadrotor --holdout trajectory --json",
-                                                    "quadrotor_flown.yaml"),
+  const std::string refits = scratch_path("identify_quadrotor_refits");
+  const Json fit = Json::parse(expect_shipped_output("--suite paper-quadrotor --holdout trajectory --json "
+                                                    "--holdout-out " + refits, "quadrotor_flown.yaml"),
                                nullptr, false);
   ASSERT_TRUE(fit.is_object());
   ASSERT_EQ(fit["flights"].size(), 19u);
   for (const auto& q : fit["quantities"]) {
+    EXPECT_EQ(q["held_out"]["refits"].get<int>(), 10) << q["name"];
     if (q["name"] == "mass") {
       EXPECT_GT(q["held_out"]["min"].get<double>(), 2.05);
       EXPECT_LT(q["held_out"]["max"].get<double>(), 2.33);
+    } else if (q["name"] == "input_lag[0]") {
+      EXPECT_GT(q["held_out"]["min"].get<double>(), 0.01);
+      EXPECT_LT(q["held_out"]["max"].get<double>(), 0.015);
     } else if (q["name"] == "delay") {
-      EXPECT_GT(q["fitted"].get<double>(), 0.0);
-      EXPECT_LE(q["fitted"].get<double>(), 0.12);
+      EXPECT_EQ(q["fitted"].get<double>(), 0.05);  // held: the twins' stated delay
     }
   }
   // The nominal 1.75 kg leaves the altitude to drift in every window; the fit without the
@@ -91,6 +98,26 @@ TEST(IdentifyClaims, TheQuadrotorFromItsFourStateLogs) {
   EXPECT_LT(fit["residuals"]["held_out"]["z"].get<double>(), 0.3 * fit["residuals"]["nominal"]["z"].get<double>());
   for (const auto& f : fit["flights"])
     EXPECT_LT(f["rms_held_out"]["z"].get<double>(), f["rms_nominal"]["z"].get<double>()) << f["log"];
+
+  // Each flight's twin on the vehicle identified without its trajectory (controller and plant):
+  // the ratio of the clipped position RMSE, twin / flight (docs/identify.md, "Quadrotor twins").
+  // The band [0.7, 1.4] holds 8 of the 19; every NR flight off the spin, sawtooth and
+  // triangle trajectories is in it.
+  int inside = 0, nr_inside = 0;
+  for (const auto& f : fit["flights"]) {
+    const std::string refit = refits + "/quadrotor-without-" + f["trajectory"].get<std::string>() + ".yaml";
+    const Json twin = Json::parse(nrtrack("replay " + f["log"].get<std::string>() + " --twin --json --twin-set plant=" +
+                                          refit + " --twin-set vehicle=" + refit).out, nullptr, false);
+    ASSERT_TRUE(twin.is_object()) << f["log"];
+    const double ratio = twin["twin_ratio"]["rmse_quad_clipped"].get<double>();
+    const bool in_band = ratio >= 0.7 && ratio <= 1.4;
+    inside += in_band ? 1 : 0;
+    const std::string t = f["trajectory"].get<std::string>();
+    if (f["controller"] == "nr" && t.find("spin") == std::string::npos && t != "sawtooth" && t != "triangle")
+      nr_inside += in_band ? 1 : 0;
+  }
+  EXPECT_GE(inside, 8);
+  EXPECT_EQ(nr_inside, 6);
 }
 
 }  // namespace

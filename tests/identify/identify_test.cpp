@@ -4,6 +4,7 @@
 // samples; the fit recovers each within its stated tolerance, and the twin of the flight on the
 // identified vehicle flies it again.
 #include "../cli/run_json.hpp"
+#include "../replay/four_state_log.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -101,18 +102,23 @@ TEST(Identify, RecoversTheYawChannelDelayAndNetForceOfASyntheticFlight) {
   EXPECT_NEAR(twin["twin_ratio"]["rmse_blimp"].get<double>(), 1.0, 0.05);
 }
 
-TEST(Identify, RecoversTheQuadrotorsMassAndDelay) {
-  // The hardware quadrotor's controller on a heavier vehicle with a command delay, measurement
-  // noise in the loop: the mass comes back to the gram range, the delay to its grid step.
-  const std::string log = scratch_path("identify_quadrotor.csv");
-  const auto sim = nrtrack("simulate --vehicle quadrotor_hw --plant quadrotor_hw --plant-set mass=2.1 -t circle_horz "
-                           "--input-delay 40 --noise 0.0005 --seed 4 --log " + log);
+TEST(Identify, RecoversTheQuadrotorsMassAndThrustLagFromItsFourStates) {
+  // The hardware quadrotor's controller on a heavier vehicle whose thrust lags the command by a
+  // first-order 0.1 s (the plant's input_lag), behind the twins' 50 ms delay (which the recipe
+  // holds), measurement noise in the loop; logged as the paper's loggers do, x, y, z, yaw and the
+  // commands. The mass comes back to 10 g, the lag to 10 %.
+  const std::string full = scratch_path("identify_quadrotor_full.csv"), log = scratch_path("identify_quadrotor.csv");
+  const auto sim = nrtrack("simulate --vehicle quadrotor_hw --plant quadrotor_hw --plant-set mass=2.1 "
+                           "--plant-set input_lag=0.1,0,0,0 -t circle_horz --input-delay 50 --noise 0.0005 "
+                           "--seed 4 --log " + full);
   ASSERT_EQ(sim.code, 0) << sim.err;
+  write_four_state_log(full, log);
   const Json fit = json_of(nrtrack("identify " + log + " --json"));  // the vehicle from the log: quadrotor_hw
   ASSERT_TRUE(fit.is_object());
   EXPECT_EQ(fit["vehicle"], "quadrotor");
   EXPECT_NEAR(quantity(fit, "mass"), 2.1, 0.01);
-  EXPECT_NEAR(quantity(fit, "delay"), 0.04, 1e-9);
+  EXPECT_NEAR(quantity(fit, "input_lag[0]"), 0.1, 0.01);
+  EXPECT_EQ(quantity(fit, "delay"), 0.05);  // held
   EXPECT_LT(fit["residuals"]["fitted"]["z"].get<double>(), 0.1 * fit["residuals"]["nominal"]["z"].get<double>());
   EXPECT_TRUE(fit["residuals"]["fitted"]["yaw"].is_null());  // not scored: the body rates are inputs
 }

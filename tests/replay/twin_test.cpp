@@ -3,6 +3,7 @@
 // conditions it flew in and its RMSE; the twin of a paper flight stands beside it, deterministic;
 // another controller flies the same conditions.
 #include "../cli/run_json.hpp"
+#include "four_state_log.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -110,25 +111,7 @@ TEST(Twin, OfAFourStateQuadrotorLogFitsTheStatesItLacks) {
   const std::string full = scratch_path("twin_quad_full.csv"), four = scratch_path("twin_quad_four.csv");
   const auto sim = nrtrack("simulate --vehicle quadrotor_hw -t circle_horz --input-delay 50 --seed 5 --log " + full);
   ASSERT_EQ(sim.code, 0) << sim.err;
-  // Keep t, x, y, z, yaw; a micrometre of alternating jitter on x keeps the rows at rest from
-  // reading as held samples, as a real sensor's noise does.
-  std::ifstream in(full);
-  std::string text, line;
-  int row = 0;
-  while (std::getline(in, line)) {
-    if (line.rfind("# nx:", 0) == 0) line = "# nx: 4";
-    else if (line.rfind("# output_state:", 0) == 0) line = "# output_state: 0,1,2,3";
-    if (!line.empty() && line[0] != '#') {
-      std::vector<std::string> c;
-      std::stringstream ss(line);
-      for (std::string v; std::getline(ss, v, ',');) c.push_back(v);
-      if (c[0] != "t") c[1] = std::to_string(std::stod(c[1]) + (row++ % 2 ? 1e-6 : -1e-6));
-      line = c[0] + "," + c[1] + "," + c[2] + "," + c[3] + "," + c[9];
-      for (size_t i = 10; i < c.size(); ++i) line += "," + c[i];
-    }
-    text += line + "\n";
-  }
-  write_text(four, text);
+  write_four_state_log(full, four);
   const Json j = json_of(nrtrack("replay " + four + " --twin --json"));
   ASSERT_TRUE(j.is_object());
   EXPECT_EQ(j["twin"]["estimated"]["fitted_states"], Json::array({"vx", "vy", "vz", "phi", "theta"}));
