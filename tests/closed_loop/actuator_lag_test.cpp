@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 namespace {
 
@@ -59,6 +60,17 @@ TEST(ActuatorLag, WithoutALagTheCommandActsAtOnce) {
   plant.advance(0.0, 0.01, queue);
   EXPECT_EQ(plant.actuated(), plant.u.data());
   EXPECT_EQ(plant.u[0], 25.0);
+}
+
+TEST(ActuatorLag, AVehicleThatStatesNoneHasNone) {
+  // The blimp plugin declares no input_lag (its vtable's input_lag is NULL): every input reads 0.
+  const auto& plugin = nrtrack::testing::registry().find(NRTRACK_KIND_VEHICLE, "blimp");
+  const config::ParamSet p(*plugin.desc);
+  const plugins::Vehicle v(plugin, p.values());
+  std::vector<double> tau(static_cast<size_t>(v.nu()), -1.0);
+  v.input_lag(tau.data());
+  EXPECT_EQ(tau, std::vector<double>(static_cast<size_t>(v.nu()), 0.0));
+  EXPECT_FALSE(sdk::ActuatorLag::of(v).lags());
 }
 
 TEST(ActuatorLag, ALagShorterThanThePlantStepIsRefused) {

@@ -81,8 +81,8 @@ TEST(Vehicle, RefusedParametersNameTheKey) {
   r.load({NRTRACK_PLUGIN_DIR});
   const auto& q = r.find(NRTRACK_KIND_VEHICLE, "quadrotor");
   const double mass = 1.5, g = 9.806;
-  const double lower[] = {0, -4, -4, -3}, upper[] = {27, 4, 4, 3};
-  const nrtrack_param_value values[] = {{&mass, 1}, {&g, 1}, {lower, 4}, {upper, 4}};
+  const double lower[] = {0, -4, -4, -3}, upper[] = {27, 4, 4, 3}, lag[] = {0, 0, 0, 0};
+  const nrtrack_param_value values[] = {{&mass, 1}, {&g, 1}, {lower, 4}, {upper, 4}, {lag, 4}};
   nrtrack::plugins::Vehicle v(q, values);
   double y[4] = {1, 2, -3, 0.5}, x[9], u[4];
   v.equilibrium(y, x, u);
