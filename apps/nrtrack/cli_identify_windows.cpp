@@ -163,7 +163,6 @@ class WindowSimulator {
     return true;
   }
 
-
   const plugins::Vehicle& v_;
   const Scoring& s_;
   size_t nx_, nu_, p_, q_, cols_;
