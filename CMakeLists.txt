@@ -18,6 +18,18 @@ option(NRTRACK_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON
 # Off by default, so an installed binary or plugin runs on any CPU of its architecture;
 # scripts/setup.sh turns it on for a build that stays on the machine it was built on.
 option(NRTRACK_NATIVE_ARCH "Optimise for this machine's CPU (-march=native); the binaries may not run on another CPU" OFF)
+# The plugins' builds beside the portable baseline, the loader running the best the CPU supports
+# (cmake/NrtrackPlugin.cmake; docs/plugins.md, "Instruction-set levels"). x86-64: v3 (AVX2, FMA)
+# and v4 (AVX-512); aarch64: the Raspberry Pi 4's Cortex-A72. Ignored with NRTRACK_NATIVE_ARCH.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+  set(_isa_levels "x86-64-v3;x86-64-v4")
+elseif(CMAKE_SYSTEM_PROCESSOR MATCHES "^(aarch64|arm64|ARM64)$")
+  set(_isa_levels "cortex-a72")
+else()
+  set(_isa_levels "")
+endif()
+set(NRTRACK_ISA_LEVELS "${_isa_levels}" CACHE STRING
+    "Instruction-set levels the plugins are also built for, beside the baseline (e.g. x86-64-v3;x86-64-v4; empty: none)")
 option(NRTRACK_FUZZ "Build the libFuzzer targets of tests/fuzz, everything instrumented with ASan and UBSan (clang only; docs/fuzzing.md)" OFF)
 set(NRTRACK_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
 set(NRTRACK_SKIP_DIRS "" CACHE STRING "Folder names under libs/, plugins/ and tests/ to leave out of the build (development aid)")

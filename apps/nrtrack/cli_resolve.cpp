@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // cli_resolve.cpp — names and files to instances (see resolve.hpp).
 #include "resolve.hpp"
+#include "terminal_text.hpp"
 
 #include <nrtrack/runlog/atomic_file.hpp>
 #include <nrtrack/runlog/run_log.hpp>
@@ -28,7 +29,13 @@ std::unique_ptr<plugins::Registry> open_registry(const Globals& globals) {
     std::error_code ec;
     if (!fs::is_directory(d, ec)) throw Failure("--plugin-dir " + d + ": not a folder");
   }
-  auto registry = std::make_unique<plugins::Registry>();
+  std::vector<std::string> isa_preference;
+  try {
+    isa_preference = plugins::isa::preference_from_environment();
+  } catch (const plugins::isa::IsaError& e) {
+    throw Failure("NRTRACK_ISA=" + terminal_safe(e.value) + ": " + e.what());
+  }
+  auto registry = std::make_unique<plugins::Registry>(std::move(isa_preference));
   registry->load(plugins::Registry::search_path(globals.plugin_dirs));
   return registry;
 }
@@ -197,7 +204,7 @@ ControllerSetup make_controller(const plugins::Registry& registry, const std::st
   try {
     plugins::Controller c(*plugin, params.values(), model.vehicle);
     spdlog::debug("controller '{}' from {}", plugin_name, path.empty() ? "plugin defaults" : path);
-    return ControllerSetup{path, std::move(params), std::move(c)};
+    return ControllerSetup{path, std::move(params), std::move(c), plugin};
   } catch (const plugins::PluginError& e) {
     rethrow_with_origin(e, params, path, sets, "--set", [&] {
       try {

@@ -518,6 +518,18 @@ RunOutput simulate_run(const SimulateOptions& o, const plugins::Registry& regist
     std::snprintf(buf, sizeof buf, "%s / %.6g Hz, blocking", pil->hello().unit.c_str(), *o.mcu_hz);
     compute_model = buf;
   }
+  // The instruction-set level each plugin runs at (docs/plugins.md): a run repeats byte for byte
+  // on the same levels, and may differ in its last digits on others.
+  const std::pair<const char*, const plugins::LoadedPlugin*> isa_of[] = {
+      {"vehicle", model.plugin}, {"plant", plant_setup ? plant_setup->plugin : model.plugin},
+      {"controller", setup ? setup->plugin : nullptr}};
+  std::string isa_text;
+  for (const auto& [role, plugin] : isa_of)
+    if (plugin) isa_text += (isa_text.empty() ? "" : ", ") + std::string(role) + " " + plugin->isa;
+  if (rerun && !rerun->isa.empty() && rerun->isa != isa_text)
+    spdlog::warn("{}: the run was flown at instruction-set levels '{}', this one loads '{}': its figures may "
+                 "differ in their last digits (NRTRACK_ISA picks a level; docs/plugins.md)",
+                 rerun->log, rerun->isa, isa_text);
   const auto files = files_read(o, model, plant_setup ? &*plant_setup : nullptr, setup ? &*setup : nullptr, platform);
   std::map<std::string, std::string> fingerprints;
   for (const auto& [key, path] : files) fingerprints[key] = file_fingerprint(path);
@@ -568,6 +580,7 @@ RunOutput simulate_run(const SimulateOptions& o, const plugins::Registry& regist
     log.metadata["option.platform"] = Json::array({installed ? platform->name : platform->path}).dump();
   }
   log.metadata["nrtrack_version"] = NRTRACK_VERSION;
+  log.metadata["isa"] = isa_text;
   // Every option that shaped the run, so the log describes it and `simulate --rerun` repeats it.
   for (const auto& key : simulate_option_keys()) {
     const auto values = simulate_option_values(o, key);
@@ -624,6 +637,12 @@ RunOutput simulate_run(const SimulateOptions& o, const plugins::Registry& regist
   j.end_object();
   if (platform) j.field("platform", platform->name);
   else j.key("platform").null();
+  j.key("isa").begin_object();
+  for (const auto& [role, plugin] : isa_of) {
+    if (plugin) j.field(role, plugin->isa);
+    else j.key(role).null();
+  }
+  j.end_object();
   write_energy(j, log, entry ? &*entry : nullptr);
   j.key("events").begin_object();
   for (const auto& e : res.counters) j.field(e.name, e.value);

@@ -59,6 +59,7 @@ struct BenchRow {
   metrics::Compute stats;  // wall clock
   metrics::Compute cpu;    // the thread's CPU time: without the preemptions of a busy machine
   std::vector<StepCounts> counts;  // evaluations, iterations
+  std::string controller_isa, vehicle_isa;  // the instruction-set levels the two plugins run at
 };
 
 // CPU time this thread has used, in microseconds.
@@ -124,7 +125,8 @@ BenchRow bench_one(const VehicleSetup& vehicle, ControllerSetup& ctrl, const Ben
   }
   const double period_us = 1e6 * ctrl.controller.period();
   BenchRow row{vehicle.vehicle.name(), controller, metrics::compute(std::move(samples), period_us),
-               metrics::compute(std::move(cpu), period_us), std::move(counts)};
+               metrics::compute(std::move(cpu), period_us), std::move(counts), ctrl.plugin->isa,
+               vehicle.plugin->isa};
   for (auto& c : row.counts) {
     if (!c.counted) continue;
     c.per_step = metrics::compute(std::move(c.values), 0.0);
@@ -183,6 +185,8 @@ void run(const BenchOptions& o, const Globals& g) {
           .field("max_us", r.stats.max_us).field("deadline_misses", r.stats.deadline_misses);
       if (nr_median.count(r.vehicle) && nr_median[r.vehicle] > 0)
         j.field("ratio_to_nr", r.stats.median_us / nr_median[r.vehicle]);
+      j.key("isa").begin_object().field("controller", r.controller_isa).field("vehicle", r.vehicle_isa)
+          .end_object();
       j.key("cpu").begin_object().field("median_us", r.cpu.median_us).field("p99_us", r.cpu.p99_us)
           .field("max_us", r.cpu.max_us).end_object();
       for (const auto& c : r.counts) {
@@ -207,8 +211,8 @@ void run(const BenchOptions& o, const Globals& g) {
     wv = std::max(wv, static_cast<int>(r.vehicle.size()));
     wc = std::max(wc, static_cast<int>(r.controller.size()));
   }
-  std::printf("%-*s %-*s %8s %11s %11s %11s %11s %9s\n", wv, "vehicle", wc, "controller", "steps",
-              "median us", "mean us", "p99 us", "max us", "vs NR");
+  std::printf("%-*s %-*s %8s %11s %11s %11s %11s %9s  %s\n", wv, "vehicle", wc, "controller", "steps",
+              "median us", "mean us", "p99 us", "max us", "vs NR", "isa");
   for (const auto& r : rows) {
     char ratio[32] = "-";
     if (nr_median.count(r.vehicle) && nr_median[r.vehicle] > 0)
@@ -217,9 +221,12 @@ void run(const BenchOptions& o, const Globals& g) {
       const double q = r.stats.median_us / nr_median[r.vehicle];
       std::snprintf(ratio, sizeof ratio, q >= 10.0 ? "%.0fx" : "%.2gx", q);
     }
-    std::printf("%-*s %-*s %8zu %11.2f %11.2f %11.2f %11.2f %9s\n", wv, r.vehicle.c_str(), wc,
+    // One level when both plugins run at it, else the controller's/the vehicle's.
+    const std::string isa = r.controller_isa == r.vehicle_isa ? r.controller_isa
+                                                              : r.controller_isa + "/" + r.vehicle_isa;
+    std::printf("%-*s %-*s %8zu %11.2f %11.2f %11.2f %11.2f %9s  %s\n", wv, r.vehicle.c_str(), wc,
                 r.controller.c_str(), r.stats.samples, r.stats.median_us, r.stats.mean_us,
-                r.stats.p99_us, r.stats.max_us, ratio);
+                r.stats.p99_us, r.stats.max_us, ratio, isa.c_str());
   }
 }
 

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// cmd_plugins.cpp — `nrtrack plugins`: what was found on the search path, and each plugin's
-// parameters.
+// cmd_plugins.cpp — `nrtrack plugins`: what was found on the search path, the instruction-set
+// level each was loaded at, and each plugin's parameters.
 #include "json_writer.hpp"
 #include "resolve.hpp"
 
@@ -76,6 +76,7 @@ void run(const PluginsOptions& o, const Globals& g) {
           .field("kind", kind_text(p.desc->kind))
           .field("version", p.desc->version)
           .field("path", p.path)
+          .field("isa", p.isa)
           .field("description", p.desc->description ? p.desc->description : "");
       if (p.desc->kind == NRTRACK_KIND_CONTROLLER)
         j.field("supported_vehicles", p.desc->supported_vehicles);
@@ -116,8 +117,8 @@ void run(const PluginsOptions& o, const Globals& g) {
                               ? std::string("vehicles: ") + p.desc->supported_vehicles
                               : "nx " + std::to_string(p.desc->vehicle->nx) + ", nu " +
                                     std::to_string(p.desc->vehicle->nu);
-      std::printf("  %-12s %-8s %-26s %s\n", p.desc->name, p.desc->version, extra.c_str(),
-                  p.path.c_str());
+      std::printf("  %-12s %-8s %-26s %-10s %s\n", p.desc->name, p.desc->version, extra.c_str(),
+                  p.isa.c_str(), p.path.c_str());
       if (p.desc->description) std::printf("  %-12s %s\n", "", p.desc->description);
       if (!p.files.empty()) {
         std::string files;
@@ -140,7 +141,7 @@ void run(const PluginsOptions& o, const Globals& g) {
 const Registration reg{"plugins", 50, [](CLI::App& parent, Globals& g) {
   auto o = std::make_shared<PluginsOptions>();
   auto* cmd = parent.add_subcommand("plugins", "List the vehicle and controller plugins found on the search path");
-  cmd->add_flag("--json", o->json, "Print a JSON array of {name, kind, version, path, params, ...}");
+  cmd->add_flag("--json", o->json, "Print a JSON array of {name, kind, version, path, isa, params, ...}");
   cmd->add_flag("--params", o->params, "Also list every plugin's parameters with units and defaults");
   cmd->add_option("names", o->names, "Only these plugins, e.g. `nrtrack plugins --params nr`");
   cmd->callback([o, &g] { run(*o, g); });

@@ -143,7 +143,8 @@ RerunCheck apply_rerun(CommandOptions& o) {
   if (controller_given) recorded.mcu_hz.reset(), recorded.pil_timeout.reset();  // they belong to the process
   for (const auto& key : given_keys(o)) copy_simulate_option(recorded, o.run, key);
   o.run = recorded;
-  RerunCheck check{o.rerun, {}, o.force};
+  RerunCheck check{o.rerun, {}, o.force, {}};
+  if (auto it = log.metadata.find("isa"); it != log.metadata.end()) check.isa = it->second;
   for (const auto& key : file_fingerprint_keys())
     if (auto it = log.metadata.find(key); it != log.metadata.end()) check.fingerprints[key] = it->second;
   return check;

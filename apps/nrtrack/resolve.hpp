@@ -17,7 +17,8 @@
 
 namespace nrtrack::cli {
 
-// Opens every plugin on the search path (--plugin-dir first).
+// Opens every plugin on the search path (--plugin-dir first), each at the best instruction-set
+// level this CPU supports or the one $NRTRACK_ISA names (a bad one is an error).
 std::unique_ptr<plugins::Registry> open_registry(const Globals& globals);
 
 struct VehicleSetup {
@@ -39,6 +40,7 @@ struct ControllerSetup {
   std::string config_path;
   config::ParamSet params;
   plugins::Controller controller;
+  const plugins::LoadedPlugin* plugin = nullptr;  // its file and instruction-set level
 };
 
 // The controller `name` on `model`, configured from `config_path` if given, else the installed

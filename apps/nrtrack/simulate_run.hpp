@@ -92,6 +92,7 @@ struct RerunCheck {
   std::string log;  // the log's path, for messages
   std::map<std::string, std::string> fingerprints;
   bool force = false;  // --force: fly with the files as they are now
+  std::string isa;     // the instruction-set levels the run was flown at (metadata "isa"), or empty
 };
 // The metadata keys of those fingerprints, in the order runs record them.
 const std::vector<std::string>& file_fingerprint_keys();

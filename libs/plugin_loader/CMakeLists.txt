@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: BSD-3-Clause
-add_library(nrtrack_plugin_loader STATIC src/registry.cpp src/instances.cpp)
+add_library(nrtrack_plugin_loader STATIC src/registry.cpp src/instances.cpp src/isa.cpp)
 add_library(nrtrack::plugin_loader ALIAS nrtrack_plugin_loader)
 target_include_directories(nrtrack_plugin_loader PUBLIC include)
 target_link_libraries(nrtrack_plugin_loader PUBLIC nrtrack_sdk PRIVATE spdlog::spdlog ${CMAKE_DL_LIBS})

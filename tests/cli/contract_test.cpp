@@ -351,6 +351,11 @@ TEST(Contract, EveryBadInputExitsWithItsCodeAndOneCleanErrorLine) {
       {"plant --dds --vehicle quadrotor --rate 0 --log {out}", 2, "--rate must be a frequency > 0 and <= 10000 Hz (got 0)"},
       {"plant --dds --vehicle quadrotor --odom-topic /x --log {out}", 2, "--odom-topic and --wrench-topic are the ROS 2 link's"},
 #endif
+      // #22.1: NRTRACK_ISA names no instruction-set level of this build (a level this CPU lacks: isa_test.cpp)
+      {"NRTRACK_ISA=x86-64-v9 plugins", 2, "NRTRACK_ISA=x86-64-v9: no instruction-set level of this "},
+      {"NRTRACK_ISA=avx simulate --vehicle quadrotor -t helix --duration 1 --log {out}", 2,
+       "NRTRACK_ISA=avx: no instruction-set level of this "},
+      {"NRTRACK_ISA=v4\x1b[31m bench --steps 10", 2, "NRTRACK_ISA=v4\\x1b[31m: no instruction-set level"},
   };
   for (const auto& c : cases) {
     const std::string out = scratch_path("contract_out.csv");

@@ -26,6 +26,17 @@ endif()
 if(NOT out MATCHES "\"name\":\"blimp\"")
   message(FATAL_ERROR "installed nrtrack lost its own plugins: ${out}")
 endif()
+# The out-of-tree build names no levels: its one file is the baseline. The installed plugins keep
+# their level folders (lib/nrtrack/plugins/<level>/), so NRTRACK_ISA=baseline still finds all.
+if(NOT out MATCHES "\"name\":\"point_mass\",[^}]*\"isa\":\"baseline\"")
+  message(FATAL_ERROR "the out-of-tree plugin did not load as its baseline file: ${out}")
+endif()
+execute_process(COMMAND ${CMAKE_COMMAND} -E env NRTRACK_ISA=baseline
+                        ${WORK}/prefix/bin/nrtrack plugins --json --plugin-dir ${WORK}/build
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(rc OR NOT out MATCHES "\"name\":\"point_mass\"" OR out MATCHES "\"isa\":\"[^b]")
+  message(FATAL_ERROR "NRTRACK_ISA=baseline did not load every plugin's baseline file (${rc}): ${out}${err}")
+endif()
 execute_process(COMMAND ${WORK}/prefix/bin/nrtrack --plugin-dir ${WORK}/build model eval
                         --vehicle point_mass --x 0,0,0,0,1,2,3 --u 1,1,1,0.5 --json
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)

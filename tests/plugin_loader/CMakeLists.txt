@@ -16,15 +16,16 @@ test_plugins(${_broken_dir} broken broken wrong_abi no_entry incomplete_vehicle 
 # Plugins that load fine and then fail or throw inside their calls.
 set(_doubles_dir ${PROJECT_BINARY_DIR}/tests/plugin_doubles)
 test_plugins(${_doubles_dir} double doubles failing_vehicle throwing_controller)
-nrtrack_add_test(plugin_loader_test SOURCES registry_test.cpp call_checks_test.cpp
+nrtrack_add_test(plugin_loader_test SOURCES registry_test.cpp call_checks_test.cpp isa_test.cpp
   LIBRARIES nrtrack_plugin_loader)
 target_compile_definitions(plugin_loader_test PRIVATE NRTRACK_BROKEN_PLUGIN_DIR="${_broken_dir}"
   NRTRACK_DOUBLE_PLUGIN_DIR="${_doubles_dir}")
 add_dependencies(plugin_loader_test broken_wrong_abi broken_no_entry broken_incomplete_vehicle broken_short_vtable
   broken_null_version broken_huge_vehicle double_failing_vehicle double_throwing_controller blimp quadrotor)
 
-# The same doubles through the nrtrack binary: one error line naming the plugin; bench.
-nrtrack_add_test(plugin_calls_cli_test SOURCES host_errors_test.cpp)
+# The same doubles through the nrtrack binary: one error line naming the plugin; bench. The
+# instruction-set levels as the binary shows and records them.
+nrtrack_add_test(plugin_calls_cli_test SOURCES host_errors_test.cpp isa_cli_test.cpp)
 target_include_directories(plugin_calls_cli_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/cli)
 target_compile_definitions(plugin_calls_cli_test PRIVATE NRTRACK_DOUBLE_PLUGIN_DIR="${_doubles_dir}"
   NRTRACK_BROKEN_PLUGIN_DIR="${_broken_dir}")

@@ -195,48 +195,71 @@ void Registry::load(const std::vector<std::string>& dirs) {
   }
 }
 
-bool Registry::load_file(const std::string& path) {
-  auto refuse = [&](const std::string& reason) {
-    spdlog::warn("skipping plugin {}: {}", path, reason);
-    skipped_.push_back({path, reason});
-    return false;
-  };
+void* Registry::open_checked(const std::string& path, const nrtrack_plugin*& desc, std::string& problem) {
   void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (!handle) {
     const char* e = dlerror();
-    return refuse(std::string("cannot open: ") + (e ? e : "unknown error"));
+    problem = std::string("cannot open: ") + (e ? e : "unknown error");
+    return nullptr;
   }
   dlerror();
   void* sym = dlsym(handle, NRTRACK_ENTRY_SYMBOL);
   if (!sym) {
     dlclose(handle);
-    return refuse(std::string("no '") + NRTRACK_ENTRY_SYMBOL + "' symbol (not an nrtrack plugin)");
+    problem = std::string("no '") + NRTRACK_ENTRY_SYMBOL + "' symbol (not an nrtrack plugin)";
+    return nullptr;
   }
-  auto entry = reinterpret_cast<nrtrack_plugin_entry_fn>(sym);
-  const nrtrack_plugin* desc = entry();
-  if (auto problem = descriptor_problem(desc); !problem.empty()) {
+  desc = reinterpret_cast<nrtrack_plugin_entry_fn>(sym)();
+  if (problem = descriptor_problem(desc); !problem.empty()) {
     dlclose(handle);
-    return refuse(problem);
+    return nullptr;
   }
+  return handle;
+}
+
+bool Registry::load_file(const std::string& path) {
+  auto refuse = [&](const std::string& file, const std::string& reason) {
+    spdlog::warn("skipping plugin {}: {}", file, reason);
+    skipped_.push_back({file, reason});
+    return false;
+  };
+  // The best level's build that loads; a broken one is reported and the next level tried.
+  const fs::path baseline(path);
+  std::string loaded_path = path, level = isa::kBaseline, problem;
+  const nrtrack_plugin* desc = nullptr;
+  void* handle = nullptr;
+  for (const auto& l : isa_preference_) {
+    if (l == isa::kBaseline) break;
+    const fs::path candidate = baseline.parent_path() / l / baseline.filename();
+    std::error_code ec;
+    if (!fs::is_regular_file(candidate, ec)) continue;
+    if ((handle = open_checked(candidate.string(), desc, problem))) {
+      loaded_path = candidate.string();
+      level = l;
+      break;
+    }
+    refuse(candidate.string(), problem + " (trying the next level)");
+  }
+  if (!handle && !(handle = open_checked(path, desc, problem))) return refuse(path, problem);
   for (const auto& p : plugins_) {
     if (p.desc->kind == desc->kind && std::strcmp(p.desc->name, desc->name) == 0) {
       spdlog::debug("{} plugin '{}' at {} is shadowed by {}", kind_name(desc->kind), desc->name,
-                    path, p.path);
+                    loaded_path, p.path);
       dlclose(handle);
       return false;
     }
   }
-  LoadedPlugin loaded{desc, path, nullptr, nullptr, {}};
+  LoadedPlugin loaded{desc, loaded_path, level, nullptr, nullptr, {}};
   if (auto problem = read_shipped_files(desc, loaded.files); !problem.empty()) {
     dlclose(handle);
-    return refuse(problem);
+    return refuse(loaded_path, problem);
   }
   handles_.push_back(handle);
   if (desc->kind == NRTRACK_KIND_VEHICLE) loaded.vehicle_vt = host_copy(desc->vehicle_vt);
   else loaded.controller_vt = host_copy(desc->controller_vt);
   plugins_.push_back(std::move(loaded));
-  spdlog::debug("loaded {} plugin '{}' {} from {}", kind_name(desc->kind), desc->name,
-                desc->version, path);
+  spdlog::debug("loaded {} plugin '{}' {} ({}) from {}", kind_name(desc->kind), desc->name,
+                desc->version, level, loaded_path);
   return true;
 }
 
