@@ -120,7 +120,7 @@ void suite_controller(const JsonField& controller, const Json& controllers, cons
 // A run: what `simulate --json` prints for it alone.
 void suite_run(const JsonField& r, const Json& controllers, const Json& entry, size_t index) {
   r.only_keys({"vehicle", "plant", "controller", "trajectory", "speed", "seed", "period_s", "duration_s",
-               "diverged", "message", "configs", "metrics", "compute", "platform", "energy", "events"});
+               "diverged", "message", "configs", "metrics", "compute", "platform", "isa", "energy", "events"});
   for (const char* k : {"vehicle", "plant", "trajectory"}) r.at(k).text();
   suite_controller(r.at("controller"), controllers, entry, index);
   r.at("speed").number(kPositive);
@@ -136,6 +136,11 @@ void suite_run(const JsonField& r, const Json& controllers, const Json& entry, s
   run_metrics(r.at("metrics"));
   run_compute(r.at("compute"));
   r.at("platform").text_or_null();
+  if (r.has("isa")) {  // the plugins' instruction-set levels (parts written before them lack it)
+    const JsonField isa = r.at("isa");
+    isa.only_keys({"vehicle", "plant", "controller"});
+    for (const char* k : {"vehicle", "plant", "controller"}) isa.at(k).text_or_null();
+  }
   run_energy(r.at("energy"));
   r.at("events").each_member([](const std::string&, const JsonField& v) { v.number(); });
 }

@@ -355,7 +355,7 @@ TEST(Contract, EveryBadInputExitsWithItsCodeAndOneCleanErrorLine) {
       {"NRTRACK_ISA=x86-64-v9 plugins", 2, "NRTRACK_ISA=x86-64-v9: no instruction-set level of this "},
       {"NRTRACK_ISA=avx simulate --vehicle quadrotor -t helix --duration 1 --log {out}", 2,
        "NRTRACK_ISA=avx: no instruction-set level of this "},
-      {"NRTRACK_ISA=v4\x1b[31m bench --steps 10", 2, "NRTRACK_ISA=v4\\x1b[31m: no instruction-set level"},
+      {"NRTRACK_ISA=v4\x1b[31m bench --steps 10", 2, "NRTRACK_ISA=v4\\x1B[31m: no instruction-set level"},
   };
   for (const auto& c : cases) {
     const std::string out = scratch_path("contract_out.csv");

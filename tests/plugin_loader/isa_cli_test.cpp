@@ -46,7 +46,7 @@ TEST(IsaCli, PluginsShowTheLevelEachLoadedAndBaselineCanBeForced) {
 
 TEST(IsaCli, EachLevelRecordsItselfAndRerunsByteForByte) {
   const std::string best = best_level();
-  for (const std::string level : {std::string("baseline"), best}) {
+  for (const std::string& level : {std::string("baseline"), best}) {
     const std::string env = "NRTRACK_ISA=" + level + " ";
     const std::string a = scratch_path("isa_rerun_" + level + "_a.csv"), b = scratch_path("isa_rerun_" + level + "_b.csv");
     const auto run = json_of(nrtrack(env + "simulate --vehicle quadrotor -t helix --duration 8 --noise 0.001 "

@@ -45,7 +45,9 @@ TEST(Isa, LevelsAreNestedOnThisCpu) {
   // Each level includes those before it, so the CPU's supported levels are a prefix.
   bool below = true;
   for (const auto& level : isa::levels()) {
-    if (!below) EXPECT_FALSE(isa::cpu_supports(level)) << level << " without the level below it";
+    if (!below) {
+      EXPECT_FALSE(isa::cpu_supports(level)) << level << " without the level below it";
+    }
     below = below && isa::cpu_supports(level);
   }
   EXPECT_FALSE(isa::cpu_supports("x86-64-v9"));
@@ -97,8 +99,9 @@ TEST(Isa, TheRegistryLoadsTheBestBuiltLevelThisCpuRuns) {
   }
 #if defined(__x86_64__)
   // This build makes levels (NRTRACK_ISA_LEVELS): a CPU with AVX2 must not get the baseline.
-  if (isa::cpu_supports("x86-64-v3") && fs::exists(fs::path(NRTRACK_PLUGIN_DIR) / "x86-64-v3"))
+  if (isa::cpu_supports("x86-64-v3") && fs::exists(fs::path(NRTRACK_PLUGIN_DIR) / "x86-64-v3")) {
     EXPECT_NE(r.find(NRTRACK_KIND_VEHICLE, "blimp").isa, "baseline");
+  }
 #endif
 }
 
