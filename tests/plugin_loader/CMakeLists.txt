@@ -18,8 +18,14 @@ set(_doubles_dir ${PROJECT_BINARY_DIR}/tests/plugin_doubles)
 test_plugins(${_doubles_dir} double doubles failing_vehicle throwing_controller)
 nrtrack_add_test(plugin_loader_test SOURCES registry_test.cpp call_checks_test.cpp isa_test.cpp
   LIBRARIES nrtrack_plugin_loader)
+# What the plugins' own files say they were built for: "native" in a -march=native build.
+if(NRTRACK_NATIVE_ARCH)
+  set(_top_isa native)
+else()
+  set(_top_isa baseline)
+endif()
 target_compile_definitions(plugin_loader_test PRIVATE NRTRACK_BROKEN_PLUGIN_DIR="${_broken_dir}"
-  NRTRACK_DOUBLE_PLUGIN_DIR="${_doubles_dir}")
+  NRTRACK_DOUBLE_PLUGIN_DIR="${_doubles_dir}" NRTRACK_TOP_ISA="${_top_isa}")
 add_dependencies(plugin_loader_test broken_wrong_abi broken_no_entry broken_incomplete_vehicle broken_short_vtable
   broken_null_version broken_huge_vehicle double_failing_vehicle double_throwing_controller blimp quadrotor)
 
@@ -28,7 +34,7 @@ add_dependencies(plugin_loader_test broken_wrong_abi broken_no_entry broken_inco
 nrtrack_add_test(plugin_calls_cli_test SOURCES host_errors_test.cpp isa_cli_test.cpp)
 target_include_directories(plugin_calls_cli_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/cli)
 target_compile_definitions(plugin_calls_cli_test PRIVATE NRTRACK_DOUBLE_PLUGIN_DIR="${_doubles_dir}"
-  NRTRACK_BROKEN_PLUGIN_DIR="${_broken_dir}")
+  NRTRACK_BROKEN_PLUGIN_DIR="${_broken_dir}" NRTRACK_TOP_ISA="${_top_isa}")
 add_dependencies(plugin_calls_cli_test nrtrack double_failing_vehicle double_throwing_controller
   broken_null_version broken_huge_vehicle
   blimp quadrotor nr nmpc fbl)

@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <utility>
+#include <vector>
 
 namespace {
 
@@ -27,12 +29,12 @@ TEST(IsaCli, PluginsShowTheLevelEachLoadedAndBaselineCanBeForced) {
   const auto forced = json_of(nrtrack("NRTRACK_ISA=baseline plugins --json"));
   ASSERT_TRUE(forced.is_array() && !forced.empty());
   for (const auto& p : forced) {
-    EXPECT_EQ(p["isa"], "baseline") << p["name"];
+    EXPECT_EQ(p["isa"], NRTRACK_TOP_ISA) << p["name"];
     EXPECT_EQ(fs::path(p["path"].get<std::string>()).parent_path(), fs::path(NRTRACK_PLUGIN_DIR)) << p["path"];
   }
   const std::string best = best_level();
   for (const auto& p : json_of(nrtrack("plugins --json"))) {
-    if (p["isa"] == "baseline") continue;
+    if (p["isa"] == NRTRACK_TOP_ISA) continue;
     EXPECT_EQ(fs::path(p["path"].get<std::string>()),
               fs::path(NRTRACK_PLUGIN_DIR) / p["isa"].get<std::string>() / fs::path(p["path"].get<std::string>()).filename());
   }
@@ -41,13 +43,17 @@ TEST(IsaCli, PluginsShowTheLevelEachLoadedAndBaselineCanBeForced) {
   EXPECT_CONTAINS(text.out, " " + best + " ");
   const auto bench = json_of(nrtrack("NRTRACK_ISA=baseline bench --vehicle quadrotor --controller nr --steps 20 --json"));
   ASSERT_EQ(bench.size(), 1u);
-  EXPECT_EQ(bench[0]["isa"], (nlohmann::json{{"controller", "baseline"}, {"vehicle", "baseline"}}));
+  EXPECT_EQ(bench[0]["isa"], (nlohmann::json{{"controller", NRTRACK_TOP_ISA}, {"vehicle", NRTRACK_TOP_ISA}}));
 }
 
 TEST(IsaCli, EachLevelRecordsItselfAndRerunsByteForByte) {
   const std::string best = best_level();
-  for (const std::string& level : {std::string("baseline"), best}) {
-    const std::string env = "NRTRACK_ISA=" + level + " ";
+  // NRTRACK_ISA=baseline loads the files beside the levels, which say what they were built for;
+  // the best level, when this build has levels, is the other run.
+  std::vector<std::pair<std::string, std::string>> runs{{"baseline", NRTRACK_TOP_ISA}};  // forced, loaded
+  if (best != NRTRACK_TOP_ISA) runs.emplace_back(best, best);
+  for (const auto& [forced, level] : runs) {
+    const std::string env = "NRTRACK_ISA=" + forced + " ";
     const std::string a = scratch_path("isa_rerun_" + level + "_a.csv"), b = scratch_path("isa_rerun_" + level + "_b.csv");
     const auto run = json_of(nrtrack(env + "simulate --vehicle quadrotor -t helix --duration 8 --noise 0.001 "
                                             "--seed 5 --latency 0 --json --log " + a));
@@ -59,13 +65,13 @@ TEST(IsaCli, EachLevelRecordsItselfAndRerunsByteForByte) {
     EXPECT_EQ(again.err.find("instruction-set levels"), std::string::npos) << again.err;
     EXPECT_EQ(slurp(b), log) << level;
   }
-  if (best == "baseline") return;
+  if (best == NRTRACK_TOP_ISA) return;
   // Another level may differ in the last digits: a rerun there says so.
   const auto other = nrtrack("NRTRACK_ISA=baseline simulate --rerun " + scratch_path("isa_rerun_" + best + "_a.csv") +
                              " --log " + scratch_path("isa_rerun_other.csv"));
   ASSERT_EQ(other.code, 0) << other.err;
   EXPECT_CONTAINS(other.err, "the run was flown at instruction-set levels 'vehicle " + best + ", plant " + best +
-                                 ", controller " + best + "', this one loads 'vehicle baseline");
+                                 ", controller " + best + "', this one loads 'vehicle " + NRTRACK_TOP_ISA);
 }
 
 }  // namespace

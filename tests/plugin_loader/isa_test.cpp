@@ -92,7 +92,7 @@ TEST(Isa, TheRegistryLoadsTheBestBuiltLevelThisCpuRuns) {
     const auto& p = r.find(NRTRACK_KIND_VEHICLE, name);
     const std::string file = std::string("libnrtrack_") + name + ".so";
     const std::string level = best_built(NRTRACK_PLUGIN_DIR, file);
-    EXPECT_EQ(p.isa, level) << name;
+    EXPECT_EQ(p.isa, level == isa::kBaseline ? NRTRACK_TOP_ISA : level) << name;
     const fs::path expected = level == isa::kBaseline ? fs::path(NRTRACK_PLUGIN_DIR) / file
                                                       : fs::path(NRTRACK_PLUGIN_DIR) / level / file;
     EXPECT_EQ(fs::path(p.path), expected) << name;
@@ -105,13 +105,18 @@ TEST(Isa, TheRegistryLoadsTheBestBuiltLevelThisCpuRuns) {
 #endif
 }
 
-TEST(Isa, ForcedBaselineLoadsTheBaselineFiles) {
+TEST(Isa, ForcedBaselineLoadsTheFilesBesideTheLevelsWhichSayWhatTheyWereBuiltFor) {
   Registry r(isa::preference("baseline", isa::cpu_supports));
-  r.load({NRTRACK_PLUGIN_DIR});
+  r.load({NRTRACK_PLUGIN_DIR, NRTRACK_DOUBLE_PLUGIN_DIR});
   ASSERT_FALSE(r.plugins().empty());
   for (const auto& p : r.plugins()) {
-    EXPECT_EQ(p.isa, "baseline") << p.desc->name;
-    EXPECT_EQ(fs::path(p.path).parent_path(), fs::path(NRTRACK_PLUGIN_DIR)) << p.path;
+    const bool own = fs::path(p.path).parent_path() == fs::path(NRTRACK_PLUGIN_DIR);
+    // nrtrack_add_plugin's files name their build ("native" with NRTRACK_NATIVE_ARCH); the test
+    // doubles, built without it, are taken as baseline.
+    EXPECT_EQ(p.isa, own ? NRTRACK_TOP_ISA : "baseline") << p.desc->name;
+    if (!own) {
+      EXPECT_EQ(fs::path(p.path).parent_path(), fs::path(NRTRACK_DOUBLE_PLUGIN_DIR)) << p.path;
+    }
   }
 }
 
@@ -125,7 +130,7 @@ TEST(Isa, ABrokenLevelBuildIsReportedAndTheNextOneLoaded) {
   Registry r(Levels{"x86-64-v3", "baseline"});
   r.load({dir.string()});
   const auto& blimp = r.find(NRTRACK_KIND_VEHICLE, "blimp");
-  EXPECT_EQ(blimp.isa, "baseline");
+  EXPECT_EQ(blimp.isa, NRTRACK_TOP_ISA);
   EXPECT_EQ(fs::path(blimp.path), dir / "libnrtrack_blimp.so");
   ASSERT_EQ(r.skipped().size(), 1u);
   EXPECT_EQ(fs::path(r.skipped()[0].path), dir / "x86-64-v3" / "libnrtrack_blimp.so");

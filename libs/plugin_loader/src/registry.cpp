@@ -128,6 +128,21 @@ std::string read_shipped_files(const nrtrack_plugin* d, std::vector<ShippedFile>
   return "";
 }
 
+// Optional in a plugin: a string naming what the file was compiled for ("baseline", "native",
+// "x86-64-v4"), which nrtrack_add_plugin writes (cmake/NrtrackPlugin.cmake, _nrtrack_isa_source).
+constexpr const char* kIsaSymbol = "nrtrack_plugin_isa";
+
+// What a file beside the levels was compiled for: what it says ("native" from a -march=native
+// build), else baseline.
+std::string built_for(void* handle) {
+  const auto* text = static_cast<const char*>(dlsym(handle, kIsaSymbol));
+  if (!text) return isa::kBaseline;
+  const std::string isa(text, strnlen(text, 32));
+  const bool plain = !isa.empty() && isa.size() < 32 &&
+                     isa.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789-_") == std::string::npos;
+  return plain ? isa : isa::kBaseline;
+}
+
 }  // namespace
 
 const ShippedFile* LoadedPlugin::shipped(const std::string& relative) const {
@@ -240,7 +255,10 @@ bool Registry::load_file(const std::string& path) {
     }
     refuse(candidate.string(), problem + " (trying the next level)");
   }
-  if (!handle && !(handle = open_checked(path, desc, problem))) return refuse(path, problem);
+  if (!handle) {
+    if (!(handle = open_checked(path, desc, problem))) return refuse(path, problem);
+    level = built_for(handle);
+  }
   for (const auto& p : plugins_) {
     if (p.desc->kind == desc->kind && std::strcmp(p.desc->name, desc->name) == 0) {
       spdlog::debug("{} plugin '{}' at {} is shadowed by {}", kind_name(desc->kind), desc->name,
