@@ -1,8 +1,9 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # nrtrack_add_plugin(<name> SOURCES <files...> [LIBRARIES <targets...>] [FILES <files...>])
 # Builds lib<name>.so as a run-time plugin: a MODULE library that exports only
-# nrtrack_plugin_entry. In the nrtrack tree it lands in build/lib/nrtrack/plugins and installs to
-# <prefix>/lib/nrtrack/plugins; out of tree it lands in the caller's build folder.
+# nrtrack_plugin_entry (and nrtrack_plugin_isa, what it was compiled for). In the nrtrack tree it
+# lands in build/lib/nrtrack/plugins and installs to <prefix>/lib/nrtrack/plugins; out of tree it
+# lands in the caller's build folder.
 # FILES (paths relative to the calling folder, e.g. controllers/nr.yaml trajectories/square.yaml)
 # are compiled into the plugin, so that the .so alone carries them (nrtrack_shipped_file in
 # nrtrack/abi.h; docs/plugins.md, "Files a plugin ships"). Editing one re-runs CMake.
