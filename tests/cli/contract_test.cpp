@@ -355,6 +355,11 @@ TEST(Contract, EveryBadInputExitsWithItsCodeAndOneCleanErrorLine) {
       {"simulate --vehicle quadrotor_hw -t circle_horz --plant-set input_lag=-1,0,0,0 --log {out}", 2, "input_lag"},
       {"simulate --vehicle quadrotor_hw -t circle_horz --plant-step 5 --plant-set input_lag=0.002,0,0,0 --log {out}", 2,
        "vehicle 'quadrotor': input_lag 0.002000 s is shorter than the plant step (0.005000 s)"},
+      // #22.1: NRTRACK_ISA names no instruction-set level of this build (a level this CPU lacks: isa_test.cpp)
+      {"NRTRACK_ISA=x86-64-v9 plugins", 2, "NRTRACK_ISA=x86-64-v9: no instruction-set level of this "},
+      {"NRTRACK_ISA=avx simulate --vehicle quadrotor -t helix --duration 1 --log {out}", 2,
+       "NRTRACK_ISA=avx: no instruction-set level of this "},
+      {"NRTRACK_ISA=v4\x1b[31m bench --steps 10", 2, "NRTRACK_ISA=v4\\x1B[31m: no instruction-set level"},
   };
   for (const auto& c : cases) {
     const std::string out = scratch_path("contract_out.csv");
