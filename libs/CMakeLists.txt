@@ -30,7 +30,7 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/sdk_text/include/nrtrack/sdk/sincos_te
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/nrtrack/sdk)
 
 # Host-side libraries, one job each (see each folder).
-foreach(lib IN ITEMS plugin_loader config trajectory metrics runlog sim flightlog ulog plot codegen dds)
+foreach(lib IN ITEMS plugin_loader config trajectory metrics runlog sim run flightlog ulog plot codegen dds)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${lib}/CMakeLists.txt AND NOT lib IN_LIST NRTRACK_SKIP_DIRS)
     add_subdirectory(${lib})
   endif()

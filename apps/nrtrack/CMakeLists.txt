@@ -9,7 +9,7 @@ add_executable(nrtrack main.cpp ${_commands})
 target_link_libraries(nrtrack PRIVATE CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json yaml-cpp NLopt::nlopt
                       Threads::Threads)
 foreach(lib IN ITEMS nrtrack_plugin_loader nrtrack_config nrtrack_trajectory nrtrack_metrics
-                     nrtrack_runlog nrtrack_sim nrtrack_flightlog nrtrack_ulog nrtrack_plot nrtrack_codegen nrtrack_dds)
+                     nrtrack_runlog nrtrack_sim nrtrack_run nrtrack_flightlog nrtrack_ulog nrtrack_plot nrtrack_codegen nrtrack_dds)
   if(TARGET ${lib})
     target_link_libraries(nrtrack PRIVATE ${lib})
   endif()

@@ -3,9 +3,9 @@
 // (dds_link.hpp).
 #include "dds_link.hpp"
 
-#include "option_numbers.hpp"
+#include <nrtrack/run/option_numbers.hpp>
 #include "subcommand.hpp"
-#include "terminal_text.hpp"
+#include <nrtrack/run/terminal_text.hpp>
 
 #include <nrtrack/dds/link.hpp>
 

@@ -2,8 +2,8 @@
 // cli_fly_safety.cpp — geofence, pre-flight checks and --rt of `nrtrack fly` (fly_safety.hpp).
 #include "fly_safety.hpp"
 
-#include "option_numbers.hpp"
-#include "resolve.hpp"
+#include <nrtrack/run/option_numbers.hpp>
+#include <nrtrack/run/resolve.hpp>
 #include "subcommand.hpp"
 
 #include <nrtrack/sim/plant.hpp>

@@ -3,7 +3,7 @@
 // the recipe's quantities by NLopt's BOBYQA on the window cost at each delay of a grid, then each
 // flight's constant world force (net weight, air current) in closed form (docs/identify.md).
 #include "identify.hpp"
-#include "option_numbers.hpp"
+#include <nrtrack/run/option_numbers.hpp>
 
 #include <nlopt.hpp>
 

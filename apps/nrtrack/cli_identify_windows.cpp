@@ -5,8 +5,8 @@
 // sensitivities of the one integrator (sdk/integrator.hpp) through the vehicle's jvp.
 #include "identify.hpp"
 
-#include "option_numbers.hpp"
-#include "parallel_runs.hpp"
+#include <nrtrack/run/option_numbers.hpp>
+#include <nrtrack/run/parallel_runs.hpp>
 
 #include <nrtrack/flightlog/readers.hpp>
 #include <nrtrack/metrics/metrics.hpp>

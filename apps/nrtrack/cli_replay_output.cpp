@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // cli_replay_output.cpp — the replay report as a table (default) or JSON (--json).
-#include "metrics_json.hpp"
+#include <nrtrack/run/metrics_json.hpp>
 #include "replay.hpp"
 
 #include <cmath>

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // cli_replay_topics.cpp — `nrtrack replay LOG --topics`: what a PX4 ULog holds.
-#include "json_writer.hpp"
+#include <nrtrack/run/json_writer.hpp>
 #include "replay.hpp"
 
 #include <nrtrack/flightlog/readers.hpp>

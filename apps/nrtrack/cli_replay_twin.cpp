@@ -8,9 +8,9 @@
 
 #include "identify.hpp"
 
-#include "platform.hpp"
-#include "resolve.hpp"
-#include "yaml_file.hpp"
+#include <nrtrack/run/platform.hpp>
+#include <nrtrack/run/resolve.hpp>
+#include <nrtrack/run/yaml_file.hpp>
 
 #include <nrtrack/config/param_set.hpp>
 #include <nrtrack/metrics/paper.hpp>

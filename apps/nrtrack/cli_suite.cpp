@@ -2,13 +2,13 @@
 // cli_suite.cpp — suite files, the parallel runner, shards and merge (see suite.hpp).
 #include "suite.hpp"
 
-#include "option_numbers.hpp"
-#include "parallel_runs.hpp"
+#include <nrtrack/run/option_numbers.hpp>
+#include <nrtrack/run/parallel_runs.hpp>
 #include "replay.hpp"
-#include "resolve.hpp"
+#include <nrtrack/run/resolve.hpp>
 #include "shard_file.hpp"
 #include "suite_output.hpp"
-#include "yaml_file.hpp"
+#include <nrtrack/run/yaml_file.hpp>
 
 #include <nrtrack/config/param_set.hpp>
 #include <nrtrack/flightlog/readers.hpp>

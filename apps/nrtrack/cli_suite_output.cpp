@@ -2,7 +2,7 @@
 // cli_suite_output.cpp — the paper's tables and the report of a suite result (suite_output.hpp).
 #include "suite_output.hpp"
 
-#include "metrics_json.hpp"
+#include <nrtrack/run/metrics_json.hpp>
 #include "subcommand.hpp"
 
 #include <algorithm>

@@ -3,8 +3,8 @@
 #include "tune.hpp"
 #include "tune_output.hpp"
 
-#include "metrics_json.hpp"
-#include "resolve.hpp"
+#include <nrtrack/run/metrics_json.hpp>
+#include <nrtrack/run/resolve.hpp>
 
 #include <nrtrack/plot/tune_plot.hpp>
 #include <nrtrack/runlog/run_log.hpp>

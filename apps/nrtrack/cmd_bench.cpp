@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // cmd_bench.cpp — `nrtrack bench`: time each controller's step on states of a real closed-loop
 // run, and compare with NR.
-#include "json_writer.hpp"
-#include "option_numbers.hpp"
-#include "resolve.hpp"
+#include "subcommand.hpp"
+#include <nrtrack/run/json_writer.hpp>
+#include <nrtrack/run/option_numbers.hpp>
+#include <nrtrack/run/resolve.hpp>
 
 #include <nrtrack/metrics/metrics.hpp>
 #include <nrtrack/sim/simulator.hpp>

@@ -2,9 +2,10 @@
 // cmd_codegen.cpp — `nrtrack codegen`: self-contained C99 of a vehicle model (and the NR
 // controller) for fixed-size embedded targets, generated from the model's one templated
 // definition (docs/codegen.md).
+#include "subcommand.hpp"
 #include "generated_folder.hpp"
-#include "resolve.hpp"
-#include "terminal_text.hpp"
+#include <nrtrack/run/resolve.hpp>
+#include <nrtrack/run/terminal_text.hpp>
 
 #include <nrtrack/codegen/example_project.hpp>
 #include <nrtrack/codegen/in_the_loop.hpp>

@@ -5,11 +5,11 @@
 // the watchdog and the faults that stop the setpoints and command hold or land (docs/fly.md).
 #include "dds_link.hpp"
 #include "fly_safety.hpp"
-#include "metrics_json.hpp"
-#include "option_numbers.hpp"
-#include "parallel_runs.hpp"
-#include "resolve.hpp"
-#include "simulate_run.hpp"
+#include <nrtrack/run/metrics_json.hpp>
+#include <nrtrack/run/option_numbers.hpp>
+#include <nrtrack/run/parallel_runs.hpp>
+#include <nrtrack/run/resolve.hpp>
+#include <nrtrack/run/simulate_run.hpp>
 #include "subcommand.hpp"
 
 #include <nrtrack/dds/link.hpp>

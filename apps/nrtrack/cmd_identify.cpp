@@ -3,12 +3,13 @@
 // its flights (cli_identify_*.cpp), written as a complete vehicle file, with each quantity's
 // nominal and fitted value, its spread over held-out refits and the window residuals
 // (docs/identify.md).
+#include "subcommand.hpp"
 #include "identify.hpp"
-#include "json_writer.hpp"
-#include "option_numbers.hpp"
-#include "parallel_runs.hpp"
+#include <nrtrack/run/json_writer.hpp>
+#include <nrtrack/run/option_numbers.hpp>
+#include <nrtrack/run/parallel_runs.hpp>
 #include "suite.hpp"
-#include "terminal_text.hpp"
+#include <nrtrack/run/terminal_text.hpp>
 
 #include <nrtrack/flightlog/readers.hpp>
 #include <nrtrack/runlog/atomic_file.hpp>

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // cmd_model.cpp — `nrtrack model eval`: the vehicle model and its exact Jacobians at a point.
-#include "json_writer.hpp"
-#include "resolve.hpp"
+#include "subcommand.hpp"
+#include <nrtrack/run/json_writer.hpp>
+#include <nrtrack/run/resolve.hpp>
 
 #include <cstdio>
 #include <iostream>

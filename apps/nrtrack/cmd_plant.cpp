@@ -5,10 +5,10 @@
 // offboard mode does (docs/fly.md): it needs the offboard heartbeat, honours arm and mode commands,
 // and holds when setpoints stop for longer than the offboard-loss timeout.
 #include "dds_link.hpp"
-#include "option_numbers.hpp"
-#include "parallel_runs.hpp"
-#include "resolve.hpp"
-#include "simulate_run.hpp"
+#include <nrtrack/run/option_numbers.hpp>
+#include <nrtrack/run/parallel_runs.hpp>
+#include <nrtrack/run/resolve.hpp>
+#include <nrtrack/run/simulate_run.hpp>
 #include "subcommand.hpp"
 
 #include <nrtrack/dds/link.hpp>

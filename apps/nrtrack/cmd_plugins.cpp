@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // cmd_plugins.cpp — `nrtrack plugins`: what was found on the search path, and each plugin's
 // parameters.
-#include "json_writer.hpp"
-#include "resolve.hpp"
+#include "subcommand.hpp"
+#include <nrtrack/run/json_writer.hpp>
+#include <nrtrack/run/resolve.hpp>
 
 #include <algorithm>
 #include <cstdio>

@@ -2,10 +2,11 @@
 // cmd_replay.cpp — `nrtrack replay LOG`: a flight log turned into the numbers and pictures a
 // user needs (docs/replay.md): how well it tracked, how long the controller took, how well the
 // model predicts the vehicle, and what another controller would have commanded.
-#include "option_numbers.hpp"
-#include "parallel_runs.hpp"
+#include "subcommand.hpp"
+#include <nrtrack/run/option_numbers.hpp>
+#include <nrtrack/run/parallel_runs.hpp>
 #include "replay.hpp"
-#include "resolve.hpp"
+#include <nrtrack/run/resolve.hpp>
 
 #include <nrtrack/flightlog/readers.hpp>
 #include <nrtrack/plot/run_plot.hpp>

@@ -1,12 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // cmd_simulate.cpp — `nrtrack simulate`: fly a controller on a vehicle along a trajectory and
 // report tracking and compute statistics.
-#include "option_numbers.hpp"
-#include "parallel_runs.hpp"
-#include "resolve.hpp"
-#include "simulate_run.hpp"
+#include "subcommand.hpp"
+#include <nrtrack/run/option_numbers.hpp>
+#include <nrtrack/run/parallel_runs.hpp>
+#include <nrtrack/run/resolve.hpp>
+#include <nrtrack/run/simulate_run.hpp>
 #include "suite.hpp"
-#include "terminal_text.hpp"
+#include <nrtrack/run/terminal_text.hpp>
 
 #include <nrtrack/plot/run_plot.hpp>
 #include <nrtrack/runlog/run_log.hpp>

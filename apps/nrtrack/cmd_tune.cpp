@@ -3,8 +3,9 @@
 // channels or one), its lookahead T, or both on a grid; classify every point; find the stable
 // interval, the plateau and the best point; or search alpha (and T) with NLopt (--optimize) and
 // write the configuration found (docs/tune.md).
-#include "option_numbers.hpp"
-#include "resolve.hpp"
+#include "subcommand.hpp"
+#include <nrtrack/run/option_numbers.hpp>
+#include <nrtrack/run/resolve.hpp>
 #include "shard_file.hpp"
 #include "tune.hpp"
 #include "tune_output.hpp"

@@ -4,7 +4,7 @@
 // the flight events both print and log, and the stop signals (docs/fly.md).
 #pragma once
 
-#include "json_writer.hpp"
+#include <nrtrack/run/json_writer.hpp>
 
 #include <CLI/CLI.hpp>
 

@@ -6,7 +6,7 @@
 #pragma once
 
 #include "replay.hpp"
-#include "resolve.hpp"
+#include <nrtrack/run/resolve.hpp>
 
 #include <array>
 #include <optional>

@@ -2,7 +2,7 @@
 // main.cpp — the `nrtrack` binary: global options, the registered subcommands, and the one place
 // where failures become messages and exit codes.
 #include "subcommand.hpp"
-#include "terminal_text.hpp"
+#include <nrtrack/run/terminal_text.hpp>
 
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>

@@ -4,7 +4,7 @@
 // and controller plugins, the ULog topic listing, and the table / JSON output.
 #pragma once
 
-#include "simulate_run.hpp"
+#include <nrtrack/run/simulate_run.hpp>
 #include "subcommand.hpp"
 
 #include <nrtrack/flightlog/analysis.hpp>

@@ -13,7 +13,7 @@
 // naming the file and the field's JSON path, never a crash or a wrong table.
 #pragma once
 
-#include "parallel_runs.hpp"
+#include <nrtrack/run/parallel_runs.hpp>
 
 #include <string>
 #include <utility>

@@ -12,10 +12,12 @@
 // main() too, so nothing escapes as a crash.
 #pragma once
 
+#include <nrtrack/run/failure.hpp>
+#include <nrtrack/run/resolve.hpp>
+
 #include <CLI/CLI.hpp>
 
 #include <functional>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -28,15 +30,10 @@ struct Globals {
   bool quiet = false;                    // -q
 };
 
-// Exit codes: 1 = the run itself failed (divergence, solver failure), 2 = bad input (files,
-// names, values), 3 = an output could not be written.
-enum ExitCode : int { kRunFailed = 1, kBadInput = 2, kOutputFailed = 3 };
-
-struct Failure : std::runtime_error {
-  Failure(const std::string& message, int exit_code = kBadInput)
-      : std::runtime_error(message), code(exit_code) {}
-  int code;
-};
+// Every plugin on the search path, --plugin-dir first.
+inline std::unique_ptr<plugins::Registry> open_registry(const Globals& globals) {
+  return open_registry(globals.plugin_dirs);
+}
 
 using Setup = std::function<void(CLI::App& parent, Globals& globals)>;
 

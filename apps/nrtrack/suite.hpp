@@ -5,8 +5,8 @@
 // `--merge A.json B.json ...` puts the slices back together, byte for byte as one run would.
 #pragma once
 
-#include "platform.hpp"
-#include "simulate_run.hpp"
+#include <nrtrack/run/platform.hpp>
+#include <nrtrack/run/simulate_run.hpp>
 
 #include <nlohmann/json.hpp>
 

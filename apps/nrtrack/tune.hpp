@@ -4,9 +4,9 @@
 // unstable / diverged / invalid (docs/tune.md).
 #pragma once
 
-#include "parallel_runs.hpp"
-#include "platform.hpp"
-#include "simulate_run.hpp"
+#include <nrtrack/run/parallel_runs.hpp>
+#include <nrtrack/run/platform.hpp>
+#include <nrtrack/run/simulate_run.hpp>
 
 #include <optional>
 #include <string>

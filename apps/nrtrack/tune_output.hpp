@@ -3,7 +3,7 @@
 // search) as a table, JSON, CSV and a plot; the same for a sweep and for `tune merge`.
 #pragma once
 
-#include "parallel_runs.hpp"
+#include <nrtrack/run/parallel_runs.hpp>
 
 #include <string>
 #include <vector>

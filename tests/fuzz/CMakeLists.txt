@@ -17,7 +17,6 @@ add_library(nrtrack_fuzz_inputs STATIC
   # The merge commands' shard reader and what prints a merge (suite tables, tune summary).
   ${PROJECT_SOURCE_DIR}/apps/nrtrack/cli_shard_file.cpp
   ${PROJECT_SOURCE_DIR}/apps/nrtrack/cli_json_fields.cpp
-  ${PROJECT_SOURCE_DIR}/apps/nrtrack/cli_parallel_runs.cpp
   ${PROJECT_SOURCE_DIR}/apps/nrtrack/cli_suite_output.cpp
   ${PROJECT_SOURCE_DIR}/apps/nrtrack/cli_tune_summary.cpp)
 target_include_directories(nrtrack_fuzz_inputs
@@ -25,7 +24,7 @@ target_include_directories(nrtrack_fuzz_inputs
   PRIVATE ${PROJECT_SOURCE_DIR}/plugins/nr)  # nr_schema.hpp, header-only (schemas.cpp)
 target_compile_definitions(nrtrack_fuzz_inputs PRIVATE NRTRACK_VERSION="${PROJECT_VERSION}")
 target_link_libraries(nrtrack_fuzz_inputs PUBLIC
-  nrtrack::flightlog nrtrack::ulog nrtrack::config nrtrack::trajectory nrtrack::plot nrtrack_sdk
+  nrtrack::run nrtrack::flightlog nrtrack::ulog nrtrack::config nrtrack::trajectory nrtrack::plot nrtrack_sdk
   CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
 
 if(NRTRACK_FUZZ_ENABLED)

@@ -2,7 +2,7 @@
 // The PIL controller's step in process: the per-tick path (reference, request line, socket,
 // reply parsing, count) allocates nothing once the run is set up, as every controller step.
 #include "c_toolchain.hpp"
-#include "pil_controller.hpp"
+#include <nrtrack/run/pil_controller.hpp>
 
 #include <allocation_counter.hpp>
 

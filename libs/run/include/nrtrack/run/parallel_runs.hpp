@@ -4,7 +4,7 @@
 // count, so a result never depends on --jobs.
 #pragma once
 
-#include "subcommand.hpp"
+#include "failure.hpp"
 
 #include <nlohmann/json.hpp>
 

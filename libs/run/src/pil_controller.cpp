@@ -9,7 +9,7 @@
 #include "pil_controller.hpp"
 
 #include "pil_process.hpp"
-#include "subcommand.hpp"
+#include "failure.hpp"
 #include "terminal_text.hpp"
 
 #include <nrtrack/runlog/number_text.hpp>

@@ -23,13 +23,13 @@ namespace nrtrack::cli {
 
 namespace fs = std::filesystem;
 
-std::unique_ptr<plugins::Registry> open_registry(const Globals& globals) {
-  for (const auto& d : globals.plugin_dirs) {
+std::unique_ptr<plugins::Registry> open_registry(const std::vector<std::string>& plugin_dirs) {
+  for (const auto& d : plugin_dirs) {
     std::error_code ec;
     if (!fs::is_directory(d, ec)) throw Failure("--plugin-dir " + d + ": not a folder");
   }
   auto registry = std::make_unique<plugins::Registry>();
-  registry->load(plugins::Registry::search_path(globals.plugin_dirs));
+  registry->load(plugins::Registry::search_path(plugin_dirs));
   return registry;
 }
 

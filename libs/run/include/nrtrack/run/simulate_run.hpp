@@ -4,7 +4,7 @@
 #pragma once
 
 #include "platform.hpp"
-#include "subcommand.hpp"
+#include "failure.hpp"
 
 #include <CLI/CLI.hpp>
 

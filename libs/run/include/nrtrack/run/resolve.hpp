@@ -3,7 +3,7 @@
 // trajectories, with errors that say what is available and where a bad value was written.
 #pragma once
 
-#include "subcommand.hpp"
+#include "failure.hpp"
 
 #include <nrtrack/config/param_set.hpp>
 #include <nrtrack/plugin_loader/instances.hpp>
@@ -17,8 +17,8 @@
 
 namespace nrtrack::cli {
 
-// Opens every plugin on the search path (--plugin-dir first).
-std::unique_ptr<plugins::Registry> open_registry(const Globals& globals);
+// Opens every plugin on the search path, `plugin_dirs` (--plugin-dir) first.
+std::unique_ptr<plugins::Registry> open_registry(const std::vector<std::string>& plugin_dirs);
 
 struct VehicleSetup {
   std::string spec;         // what the user named

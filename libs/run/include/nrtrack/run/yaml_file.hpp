@@ -3,7 +3,7 @@
 // errors, and typed reads that name the key and line of a bad value.
 #pragma once
 
-#include "subcommand.hpp"
+#include "failure.hpp"
 
 #include <yaml-cpp/yaml.h>
 

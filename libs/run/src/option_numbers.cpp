@@ -2,7 +2,7 @@
 // cli_option_numbers.cpp — times with or without a unit, counts in range (see option_numbers.hpp).
 #include "option_numbers.hpp"
 
-#include "subcommand.hpp"
+#include "failure.hpp"
 
 #include <charconv>
 #include <climits>
