@@ -321,7 +321,8 @@ std::string report_json(const flightlog::FlightLog& log, const flightlog::Report
   if (extras.twin) {
     const Twin& tw = *extras.twin;
     const SimulateOptions& s = tw.options;
-    j.key("twin").extend_object(tw.run.json);
+    j.key("twin").begin_object();
+    write_run_fields(j, tw.run);
     j.key("paper").begin_object();
     if (!tw.paper_rule.empty()) {
       j.field("rule", tw.paper_rule == "blimp" ? "docs/replay.md#blimp-rmse-rule" : "docs/replay.md#quadrotor-rmse-rule");

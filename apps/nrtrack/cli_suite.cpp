@@ -269,7 +269,7 @@ std::vector<EntryResult> run_entries(const Suite& suite, const std::vector<size_
         results[k] = replay_flight(e, suite, registry);
       } else {
         RunOutput out = simulate_run(e.options, registry, platform);
-        results[k].json = Json::parse(out.json);
+        results[k].json = run_json_tree(out);
         results[k].run = std::move(out);
       }
     } catch (const Failure& f) {

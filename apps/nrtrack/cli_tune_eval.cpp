@@ -120,7 +120,7 @@ std::vector<Json> evaluate(const Job& job, const std::vector<Point>& points,
       const Verdict v = classify(out);
       r["status"] = v.status;
       r["reason"] = v.reason;
-      const Json m = Json::parse(out.json)["metrics"];
+      const Json m = run_json_tree(out)["metrics"];
       for (const char* f : kFigures) r[f] = m[f];
       r["objective"] = m.contains(job.objective) ? m[job.objective] : Json();
       r["duration_s"] = out.log.rows() ? out.log.t.back() : 0.0;

@@ -202,7 +202,7 @@ void run(CommandOptions& o, const Globals& g) {
       throw Failure(e.what(), kOutputFailed);
     }
   }
-  if (o.json) std::cout << out.json << "\n";
+  if (o.json) std::cout << run_json(out) << "\n";
   else print_run_table(out);
   if (out.diverged) throw Failure(out.message, kRunFailed);
 }

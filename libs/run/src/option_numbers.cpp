@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// cli_option_numbers.cpp — times with or without a unit, counts in range (see option_numbers.hpp).
+// option_numbers.cpp — times with or without a unit, counts in range (see option_numbers.hpp).
 #include "option_numbers.hpp"
 
 #include "failure.hpp"

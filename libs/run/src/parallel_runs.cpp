@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// cli_parallel_runs.cpp — see parallel_runs.hpp.
+// parallel_runs.cpp — see parallel_runs.hpp.
 #include "parallel_runs.hpp"
 
 #include <algorithm>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// cli_pil_controller.cpp — see pil_controller.hpp. The protocol (docs/codegen.md):
+// pil_controller.cpp — see pil_controller.hpp. The protocol (docs/codegen.md):
 //   process, once:  NRTRACK-PIL 1 <name> NX NU NY PERIOD_S LEAD_S USES_RDOT UNIT
 //   nrtrack:        R u0...                    process: R rc
 //   nrtrack:        S t x... r... rdot...      process: U rc count u...

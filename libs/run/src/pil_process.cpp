@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// cli_pil_process.cpp — see pil_process.hpp.
+// pil_process.cpp — see pil_process.hpp.
 #include "pil_process.hpp"
 
 #include <poll.h>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// cli_platform.cpp — platform files (see platform.hpp, docs/platforms.md).
+// platform.cpp — platform files (see platform.hpp, docs/platforms.md).
 #include "platform.hpp"
 
 #include "option_numbers.hpp"

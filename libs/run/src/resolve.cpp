@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// cli_resolve.cpp — names and files to instances (see resolve.hpp).
+// resolve.cpp — names and files to instances (see resolve.hpp).
 #include "resolve.hpp"
 
 #include <nrtrack/runlog/atomic_file.hpp>

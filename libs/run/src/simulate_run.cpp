@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// cli_simulate_run.cpp — one simulate run: options to instances, the closed loop, statistics and
-// the JSON summary (see simulate_run.hpp).
+// simulate_run.cpp — one simulate run: options to a checked spec (instances, typed values), the
+// closed loop, statistics and the JSON summary (see simulate_run.hpp).
 #include "simulate_run.hpp"
 
 #include "metrics_json.hpp"
@@ -140,26 +140,38 @@ std::string file_fingerprint(const std::string& path) {
   return buf;
 }
 
-void write_energy(JsonWriter& j, const runlog::RunLog& log, const ComputeEntry* entry) {
-  j.key("energy").begin_object().field("estimate", true);
+// The CPU drawing the platform's power for as long as each step computes: an estimate, not a
+// measurement.
+RunOutput::Energy energy_estimate(const runlog::RunLog& log, const ComputeEntry* entry) {
+  RunOutput::Energy e;
   if (!entry || !entry->power_w) {
-    j.key("per_step_uj_mean").null().key("per_step_uj_std").null();
-    j.field("reason", entry ? "the platform gives no power figure" : "no --platform given");
-    j.end_object();
-    return;
+    e.reason = entry ? "the platform gives no power figure" : "no --platform given";
+    return e;
   }
-  // The CPU drawing power_w for as long as each step computes: an estimate, not a measurement.
+  e.power_w = entry->power_w;
   std::vector<double> uj;
   for (auto ns : log.solve_ns)
     if (ns >= 0) uj.push_back(*entry->power_w * 1e-3 * static_cast<double>(ns));
   const auto s = metrics::compute(uj, 0.0);
   if (s.samples == 0) {
-    j.key("per_step_uj_mean").null().key("per_step_uj_std").null();
-    j.field("reason", "no controller step ran");
+    e.reason = "no controller step ran";
   } else {
-    j.field("per_step_uj_mean", s.mean_us).field("per_step_uj_std", s.std_us);
+    e.per_step_uj_mean = s.mean_us;
+    e.per_step_uj_std = s.std_us;
   }
-  j.field("power_w", *entry->power_w).end_object();
+  return e;
+}
+
+void write_energy(JsonWriter& j, const RunOutput::Energy& e) {
+  j.key("energy").begin_object().field("estimate", true);
+  if (!e.per_step_uj_mean) {
+    j.key("per_step_uj_mean").null().key("per_step_uj_std").null();
+    j.field("reason", e.reason);
+  } else {
+    j.field("per_step_uj_mean", *e.per_step_uj_mean).field("per_step_uj_std", *e.per_step_uj_std);
+  }
+  if (e.power_w) j.field("power_w", *e.power_w);
+  j.end_object();
 }
 
 // The files a run reads, by the metadata key of their fingerprint; only those that are files on
@@ -445,31 +457,28 @@ void copy_simulate_option(SimulateOptions& to, const SimulateOptions& from, cons
   if (f->texts) to.*(f->texts) = from.*(f->texts);
 }
 
-RunOutput simulate_run(const SimulateOptions& o, const plugins::Registry& registry,
-                       const Platform* platform, const std::function<void(double, double)>& progress,
-                       const RerunCheck* rerun, const GivenInputs* given) {
-  auto model = make_vehicle(registry, o.vehicle, o.vehicle_sets);
-  std::optional<VehicleSetup> plant_setup;
+RunSpec::RunSpec(const SimulateOptions& o, const plugins::Registry& registry, const Platform* platform,
+                 const RerunCheck* rerun, const GivenInputs* given)
+    : options(o), model(make_vehicle(registry, o.vehicle, o.vehicle_sets)) {
   if (!o.plant.empty() || !o.plant_sets.empty())
     plant_setup.emplace(make_vehicle(registry, o.plant.empty() ? o.vehicle : o.plant, o.plant_sets, "--plant-set"));
-  const auto& plant = plant_setup ? plant_setup->vehicle : model.vehicle;
+  const auto& plant = this->plant();
   if (plant.nx() != model.vehicle.nx() || plant.nu() != model.vehicle.nu())
     throw Failure("--plant '" + plant.name() + "' has a different state or input size than the "
                   "controller's model '" + model.vehicle.name() + "'");
   check_pil_options(o);
-  std::optional<ControllerSetup> setup;
-  std::optional<PilController> pil;
-  if (o.pil.empty()) setup.emplace(make_controller(registry, o.controller, o.config, o.sets, model));
-  else pil.emplace(o.pil, o.pil_timeout.value_or(kDefaultPilTimeoutS), model.vehicle);
-  plugins::Controller& controller = pil ? pil->controller() : setup->controller;
-  const std::string config_path = pil ? "pil: " + o.pil : setup->config_path;
+  if (o.pil.empty()) controller_setup.emplace(make_controller(registry, o.controller, o.config, o.sets, model));
+  else pil = std::make_unique<PilController>(o.pil, o.pil_timeout.value_or(kDefaultPilTimeoutS), model.vehicle);
+  plugins::Controller& controller = this->controller();
 
   const trajectory::Options topt = trajectory_options(o, model);
   std::shared_ptr<const trajectory::Trajectory> traj;
   if (given && given->reference) traj = given->reference;
   else traj = make_trajectory(o.trajectory, model, topt);
+  trajectory = traj;
 
-  auto sopt = sim_options(o, plant.nx(), plant.nu());
+  auto& sopt = sim;
+  sopt = sim_options(o, plant.nx(), plant.nu());
   start_at(topt.start, plant, sopt);
   check_work(sopt, traj->duration(), controller.period(), plant.nx(), plant.nu());
   // A run without one whole control period has no command acting on the vehicle: its figures
@@ -482,7 +491,7 @@ RunOutput simulate_run(const SimulateOptions& o, const plugins::Registry& regist
                   controller.name().c_str(), controller.period());
     throw Failure(buf);
   }
-  std::optional<ComputeEntry> entry;
+  auto& entry = platform_entry;
   if (platform) {
     if (!o.latency.empty() || o.mcu_hz)
       throw Failure(std::string(o.mcu_hz ? "--mcu-hz" : "--latency") +
@@ -493,6 +502,9 @@ RunOutput simulate_run(const SimulateOptions& o, const plugins::Registry& regist
                     "' on vehicle '" + model.vehicle.name() + "'");
     sopt.latency = entry->latency;
     sopt.latency.prediction_model = &model.vehicle;
+    platform_name = platform->name;
+    const bool installed = find_installed("platforms", platform->name) == platform->path;
+    platform_option = installed ? platform->name : platform->path;
   }
   if (pil) {
     const double t_end = sopt.duration_s > 0 ? sopt.duration_s : traj->duration();
@@ -510,22 +522,40 @@ RunOutput simulate_run(const SimulateOptions& o, const plugins::Registry& regist
       return (*s)[std::uniform_int_distribution<size_t>(0, s->size() - 1)(*draw)];
     };
   }
-  std::string compute_model = draw ? given->compute_description : describe(sopt.latency);
+  compute_model = draw ? given->compute_description : describe(sopt.latency);
   if (pil && o.mcu_hz) {
     sopt.latency.mode = sim::Latency::Mode::kReported;
-    sopt.latency.step_cost_s = [p = &*pil, hz = *o.mcu_hz] { return static_cast<double>(p->last_count()) / hz; };
+    sopt.latency.step_cost_s = [p = pil.get(), hz = *o.mcu_hz] { return static_cast<double>(p->last_count()) / hz; };
     char buf[160];
     std::snprintf(buf, sizeof buf, "%s / %.6g Hz, blocking", pil->hello().unit.c_str(), *o.mcu_hz);
     compute_model = buf;
   }
-  const auto files = files_read(o, model, plant_setup ? &*plant_setup : nullptr, setup ? &*setup : nullptr, platform);
-  std::map<std::string, std::string> fingerprints;
+  const auto files = files_read(o, model, plant_setup ? &*plant_setup : nullptr,
+                                controller_setup ? &*controller_setup : nullptr, platform);
   for (const auto& [key, path] : files) fingerprints[key] = file_fingerprint(path);
   if (rerun) check_unchanged(*rerun, files, fingerprints);
-  sopt.progress = progress;
+}
+
+RunSpec::~RunSpec() = default;
+
+plugins::Controller& RunSpec::controller() { return pil ? pil->controller() : controller_setup->controller; }
+
+std::string RunSpec::controller_config() const {
+  return pil ? "pil: " + options.pil : controller_setup->config_path;
+}
+
+RunOutput fly(RunSpec& spec, const std::function<void(double, double)>& progress) {
+  const SimulateOptions& o = spec.options;
+  const auto& model = spec.model;
+  const auto& plant = spec.plant();
+  plugins::Controller& controller = spec.controller();
+  const auto& traj = spec.trajectory;
+  const auto& pil = spec.pil;
+  const std::string config_path = spec.controller_config();
+  spec.sim.progress = progress;
   sim::Result res;
   try {
-    res = sim::simulate(plant, controller, *traj, sopt);
+    res = sim::simulate(plant, controller, *traj, spec.sim);
   } catch (const plugins::PluginError& e) {
     throw Failure(e.what(), kRunFailed);
   } catch (const std::runtime_error& e) {
@@ -536,9 +566,26 @@ RunOutput simulate_run(const SimulateOptions& o, const plugins::Registry& regist
   out.period_s = controller.period();
   out.track_begin_s = traj->track_begin();
   out.track_end_s = traj->track_end();
+  out.duration_s = res.t_end;
   out.diverged = res.diverged;
   out.message = res.message;
   for (const auto& e : res.counters) out.events.emplace_back(e.name, e.value);
+  out.vehicle = model.vehicle.name();
+  out.plant = plant.name();
+  out.controller = controller.name();
+  out.trajectory = traj->name();
+  out.speed = o.speed;
+  out.seed = o.seed;
+  // What flew, by file: `plant` above is the plugin, here the config (blimp_flown.yaml, ...).
+  const auto config_of = [](const std::string& path) { return path.empty() ? std::string("defaults") : path; };
+  out.vehicle_config = config_of(model.config_path);
+  out.plant_config = config_of(spec.plant_setup ? spec.plant_setup->config_path : model.config_path);
+  out.controller_config = pil ? config_path : config_of(config_path);
+  out.compute_emulated = spec.sim.latency.mode != sim::Latency::Mode::kNone;
+  out.compute_model = spec.compute_model;
+  out.platform = spec.platform_name;
+  if (spec.platform_entry) out.platform_entry = spec.platform_entry->where;
+  const std::string& compute_model = spec.compute_model;
   auto& log = res.log;
   log.metadata["vehicle"] = model.vehicle.name();
   log.metadata["vehicle_config"] = model.config_path.empty() ? "defaults" : model.config_path;
@@ -550,22 +597,21 @@ RunOutput simulate_run(const SimulateOptions& o, const plugins::Registry& regist
   log.metadata["seed"] = std::to_string(o.seed);
   log.metadata["period_s"] = std::to_string(out.period_s);
   log.metadata["compute_model"] = compute_model;
-  std::optional<PilCounts> counts;
   if (pil) {
     // The log's columns are fixed (docs/log-format.md): the counts' summary goes in its metadata.
-    counts = pil->counts();
+    out.pil = RunOutput::Pil{o.pil, pil->hello().unit, pil->counts(), o.mcu_hz};
+    const auto& counts = out.pil->counts;
     log.metadata["pil_command"] = o.pil;
     log.metadata["pil_count_unit"] = pil->hello().unit;
-    for (const auto& [key, v] : {std::pair{"pil_count_median", counts->median}, {"pil_count_max", counts->max}}) {
+    for (const auto& [key, v] : {std::pair{"pil_count_median", counts.median}, {"pil_count_max", counts.max}}) {
       std::string text;
       runlog::append_number(text, v);
       log.metadata[key] = text;
     }
   }
-  if (platform) {
-    log.metadata["platform"] = platform->name;
-    const bool installed = find_installed("platforms", platform->name) == platform->path;
-    log.metadata["option.platform"] = Json::array({installed ? platform->name : platform->path}).dump();
+  if (!spec.platform_name.empty()) {
+    log.metadata["platform"] = spec.platform_name;
+    log.metadata["option.platform"] = Json::array({spec.platform_option}).dump();
   }
   log.metadata["nrtrack_version"] = NRTRACK_VERSION;
   // Every option that shaped the run, so the log describes it and `simulate --rerun` repeats it.
@@ -574,63 +620,84 @@ RunOutput simulate_run(const SimulateOptions& o, const plugins::Registry& regist
     if (pil && key == "controller") continue;  // the process is the controller
     if (!values.empty()) log.metadata["option." + key] = Json(values).dump(-1, ' ', false, Json::error_handler_t::replace);
   }
-  for (const auto& [key, fingerprint] : fingerprints) log.metadata[key] = fingerprint;
+  for (const auto& [key, fingerprint] : spec.fingerprints) log.metadata[key] = fingerprint;
 
   out.tracking = metrics::tracking(log, out.track_begin_s, out.track_end_s);
   // A diverged run's figures over its partial log are no result.
   if (res.diverged) metrics::mark_undefined(out.tracking, "the run stopped early: " + res.message);
   out.compute = metrics::compute(metrics::solve_times_us(log), 0.0);
   out.compute.deadline_misses = res.deadline_misses;
+  out.energy = energy_estimate(log, spec.platform_entry ? &*spec.platform_entry : nullptr);
+  out.log = std::move(log);
+  return out;
+}
 
-  JsonWriter j;
-  j.begin_object()
-      .field("vehicle", model.vehicle.name())
-      .field("plant", plant.name())
-      .field("controller", controller.name())
-      .field("trajectory", traj->name())
-      .field("speed", o.speed)
-      .field("seed", static_cast<unsigned long long>(o.seed))
+RunOutput simulate_run(const SimulateOptions& o, const plugins::Registry& registry,
+                       const Platform* platform, const std::function<void(double, double)>& progress,
+                       const RerunCheck* rerun, const GivenInputs* given) {
+  RunSpec spec(o, registry, platform, rerun, given);
+  return fly(spec, progress);
+}
+
+void write_run_fields(JsonWriter& j, const RunOutput& out) {
+  j.field("vehicle", out.vehicle)
+      .field("plant", out.plant)
+      .field("controller", out.controller)
+      .field("trajectory", out.trajectory)
+      .field("speed", out.speed)
+      .field("seed", static_cast<unsigned long long>(out.seed))
       .field("period_s", out.period_s)
-      .field("duration_s", res.t_end)
-      .field("diverged", res.diverged);
-  if (res.diverged) j.field("message", res.message);
-  // What flew, by file: "plant" above is the plugin, here the config (blimp_flown.yaml, ...).
-  const auto config_of = [](const std::string& path) { return path.empty() ? std::string("defaults") : path; };
+      .field("duration_s", out.duration_s)
+      .field("diverged", out.diverged);
+  if (out.diverged) j.field("message", out.message);
   j.key("configs").begin_object()
-      .field("vehicle", config_of(model.config_path))
-      .field("plant", config_of(plant_setup ? plant_setup->config_path : model.config_path))
-      .field("controller", pil ? config_path : config_of(config_path))
+      .field("vehicle", out.vehicle_config)
+      .field("plant", out.plant_config)
+      .field("controller", out.controller_config)
       .end_object();
   j.key("metrics").begin_object();
   write_tracking_fields(j, out.tracking);
   j.end_object();
   j.key("compute").begin_object();
   write_compute_fields(j, out.compute);
-  j.field("source", sopt.latency.mode == sim::Latency::Mode::kNone ? "measured" : "emulated")
-      .field("model", compute_model);
-  if (entry) j.field("platform_entry", entry->where);
-  if (counts) {
+  j.field("source", out.compute_emulated ? "emulated" : "measured")
+      .field("model", out.compute_model);
+  if (!out.platform_entry.empty()) j.field("platform_entry", out.platform_entry);
+  if (const auto& pil = out.pil) {
     j.key("pil").begin_object()
-        .field("command", o.pil)
-        .field("unit", pil->hello().unit)
-        .field("samples", counts->samples)
-        .field("median", counts->median)
-        .field("mean", counts->mean)
-        .field("max", counts->max);
-    if (o.mcu_hz) j.field("mcu_hz", *o.mcu_hz);
+        .field("command", pil->command)
+        .field("unit", pil->unit)
+        .field("samples", pil->counts.samples)
+        .field("median", pil->counts.median)
+        .field("mean", pil->counts.mean)
+        .field("max", pil->counts.max);
+    if (pil->mcu_hz) j.field("mcu_hz", *pil->mcu_hz);
     else j.key("mcu_hz").null();
     j.end_object();
   }
   j.end_object();
-  if (platform) j.field("platform", platform->name);
+  if (!out.platform.empty()) j.field("platform", out.platform);
   else j.key("platform").null();
-  write_energy(j, log, entry ? &*entry : nullptr);
+  write_energy(j, out.energy);
   j.key("events").begin_object();
-  for (const auto& e : res.counters) j.field(e.name, e.value);
-  j.end_object().end_object();
-  out.json = j.str();
-  out.log = std::move(log);
-  return out;
+  for (const auto& [name, value] : out.events) j.field(name, value);
+  j.end_object();
+}
+
+std::string run_json(const RunOutput& run) {
+  JsonWriter j;
+  j.begin_object();
+  write_run_fields(j, run);
+  j.end_object();
+  return j.str();
+}
+
+Json run_json_tree(const RunOutput& run) {
+  JsonWriter j(JsonWriter::kTree);
+  j.begin_object();
+  write_run_fields(j, run);
+  j.end_object();
+  return j.tree();
 }
 
 void print_run_table(const RunOutput& run) {

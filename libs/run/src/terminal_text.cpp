@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// cli_terminal_text.cpp — see terminal_text.hpp.
+// terminal_text.cpp — see terminal_text.hpp.
 #include "terminal_text.hpp"
 
 #include <cerrno>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// cli_yaml_file.cpp — see yaml_file.hpp.
+// yaml_file.cpp — see yaml_file.hpp.
 #include "yaml_file.hpp"
 
 #include "terminal_text.hpp"

@@ -8,7 +8,7 @@
 #include <nrtrack/runlog/number_text.hpp>
 #include <nrtrack/runlog/run_log.hpp>
 
-#include "csv_names.hpp"
+#include <nrtrack/runlog/csv_names.hpp>
 #include "metadata_text.hpp"
 
 #include <algorithm>

@@ -5,7 +5,7 @@
 
 #include <nrtrack/runlog/atomic_file.hpp>
 #include "metadata_text.hpp"
-#include "csv_names.hpp"
+#include <nrtrack/runlog/csv_names.hpp>
 
 #include <string>
 

@@ -1,24 +1,46 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // json_writer.hpp — a minimal streaming JSON writer for the CLI's --json outputs (objects,
-// arrays, numbers, strings; non-finite numbers become null, as JSON has no NaN).
+// arrays, numbers, strings; non-finite numbers become null, as JSON has no NaN). In tree mode it
+// builds the same document as JSON values instead (a suite embeds a run's object without
+// printing and parsing it back), each number as the text would print it (printed_number()).
 #pragma once
 
 #include "terminal_text.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
 namespace nrtrack::cli {
 
+// The text of a number in every --json output: ten significant digits.
+inline std::string number_text(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
+}
+// `v` as the JSON text gives it back: what a reader of --json sees, to the last printed digit.
+inline double printed_number(double v) { return std::strtod(number_text(v).c_str(), nullptr); }
+
 class JsonWriter {
  public:
+  using Json = nlohmann::ordered_json;
+  enum Mode { kText, kTree };
+  explicit JsonWriter(Mode mode = kText) : mode_(mode) {}
+
   JsonWriter& begin_object() { return open('{'); }
   JsonWriter& end_object() { return close('}'); }
   JsonWriter& begin_array() { return open('['); }
   JsonWriter& end_array() { return close(']'); }
   JsonWriter& key(const std::string& k) {
+    if (mode_ == kTree) {
+      key_ = valid_utf8(k);
+      return *this;
+    }
     comma();
     quote(k);
     out_ += ':';
@@ -26,14 +48,9 @@ class JsonWriter {
     return *this;
   }
   JsonWriter& value(double v) {
+    if (mode_ == kTree) return put(std::isfinite(v) ? Json(printed_number(v)) : Json());
     comma();
-    if (!std::isfinite(v)) {
-      out_ += "null";
-    } else {
-      char buf[32];
-      std::snprintf(buf, sizeof buf, "%.10g", v);
-      out_ += buf;
-    }
+    out_ += std::isfinite(v) ? number_text(v) : "null";
     return *this;
   }
   JsonWriter& value(int v) { return integer(v); }
@@ -42,17 +59,20 @@ class JsonWriter {
   JsonWriter& value(unsigned long v) { return integer(static_cast<long long>(v)); }
   JsonWriter& value(unsigned long long v) { return integer(static_cast<long long>(v)); }
   JsonWriter& value(bool v) {
+    if (mode_ == kTree) return put(v);
     comma();
     out_ += v ? "true" : "false";
     return *this;
   }
   JsonWriter& value(const std::string& s) {
+    if (mode_ == kTree) return put(valid_utf8(s));
     comma();
     quote(s);
     return *this;
   }
   JsonWriter& value(const char* s) { return value(std::string(s)); }
   JsonWriter& null() {
+    if (mode_ == kTree) return put(Json());
     comma();
     out_ += "null";
     return *this;
@@ -68,29 +88,45 @@ class JsonWriter {
     for (double d : v) value(d);
     return end_array();
   }
-  // Continues an object written elsewhere (a complete "{...}", e.g. a run's summary): its fields
-  // stay, more may follow, end_object() closes it.
-  JsonWriter& extend_object(const std::string& object) {
-    comma();
-    out_.append(object, 0, object.empty() ? 0 : object.size() - 1);
-    first_.push_back(object.size() <= 2);  // "{}" has no field yet
-    return *this;
-  }
   const std::string& str() const { return out_; }
+  // The document, in tree mode.
+  const Json& tree() const { return tree_; }
 
  private:
+  // Tree mode: `v` at the open container (under the last key in an object), or as the root.
+  JsonWriter& put(Json v) {
+    if (open_.empty()) {
+      tree_ = std::move(v);
+    } else if (open_.back()->is_object()) {
+      (*open_.back())[key_] = std::move(v);
+    } else {
+      open_.back()->push_back(std::move(v));
+    }
+    return *this;
+  }
   JsonWriter& integer(long long v) {
+    if (mode_ == kTree) return put(v);
     comma();
     out_ += std::to_string(v);
     return *this;
   }
   JsonWriter& open(char c) {
+    if (mode_ == kTree) {
+      put(c == '{' ? Json::object() : Json::array());
+      Json* at = open_.empty() ? &tree_ : open_.back()->is_object() ? &(*open_.back())[key_] : &open_.back()->back();
+      open_.push_back(at);
+      return *this;
+    }
     comma();
     out_ += c;
     first_.push_back(true);
     return *this;
   }
   JsonWriter& close(char c) {
+    if (mode_ == kTree) {
+      open_.pop_back();
+      return *this;
+    }
     out_ += c;
     first_.pop_back();
     return *this;
@@ -127,6 +163,10 @@ class JsonWriter {
     }
     out_ += '"';
   }
+  Mode mode_;
+  Json tree_;
+  std::vector<Json*> open_;  // the containers being written, outermost first
+  std::string key_;          // the key the next value goes under
   std::string out_;
   std::vector<bool> first_;
   bool after_key_ = false;

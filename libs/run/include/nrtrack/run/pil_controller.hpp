@@ -49,7 +49,7 @@ class PilController {
   uint64_t last_count() const;
   PilCounts counts() const;
 
-  struct Link;  // the process and its buffers (cli_pil_controller.cpp)
+  struct Link;  // the process and its buffers (pil_controller.cpp)
 
  private:
   Link* link_ = nullptr;  // owned by controller_ (its instance, destroyed with it)

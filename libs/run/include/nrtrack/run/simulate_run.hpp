@@ -3,10 +3,14 @@
 // command, the suites (suite.hpp) and `tune` share, so a suite's run is exactly the single run.
 #pragma once
 
+#include "json_writer.hpp"
+#include "pil_controller.hpp"
 #include "platform.hpp"
 #include "failure.hpp"
+#include "resolve.hpp"
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include <nrtrack/metrics/metrics.hpp>
 #include <nrtrack/plugin_loader/registry.hpp>
@@ -74,16 +78,37 @@ std::vector<std::string> simulate_option_values(const SimulateOptions& o, const 
 // Copies option `key` from `from` into `to`.
 void copy_simulate_option(SimulateOptions& to, const SimulateOptions& from, const std::string& key);
 
+// What a run gives, typed: the log with its metadata, the statistics and what the JSON summary
+// reports (run_json()). Suites, tune and the Python module read these fields, not the JSON.
 struct RunOutput {
-  std::string json;        // the `simulate --json` object
   runlog::RunLog log;      // with the run's metadata
   metrics::Tracking tracking;
   metrics::Compute compute;
   double period_s = 0;
   double track_begin_s = 0, track_end_s = 0;
+  double duration_s = 0;   // simulated time (up to the stop of a diverged run)
   bool diverged = false;
   std::string message;     // why the run stopped early
   std::vector<std::pair<std::string, double>> events;  // the controller's counters at the end
+  std::string vehicle, plant, controller, trajectory;  // the plugins' and the trajectory's names
+  double speed = 1;
+  uint64_t seed = 1;
+  // The configs that flew, by file ("defaults" for a plugin's own; the PIL command for a process).
+  std::string vehicle_config, plant_config, controller_config;
+  bool compute_emulated = false;  // a compute model set the times, not this machine's clock
+  std::string compute_model;      // its one-line description
+  std::string platform, platform_entry;  // the --platform's name and the entry used (file:line)
+  struct Pil {
+    std::string command, unit;
+    PilCounts counts;
+    std::optional<double> mcu_hz;
+  };
+  std::optional<Pil> pil;
+  // The energy estimate: the platform's CPU power for as long as each step computes.
+  struct Energy {
+    std::optional<double> per_step_uj_mean, per_step_uj_std, power_w;
+    std::string reason;  // why there is no figure
+  } energy;
 };
 
 // What a rerun checks before it flies: the fingerprint a log recorded for each file the run read
@@ -106,19 +131,57 @@ struct GivenInputs {
   std::string compute_description;                           // e.g. "the log's solve_time, 1884 steps"
 };
 
-// Flies one run. `platform` (may be null) sets the compute model unless --latency is given;
-// `progress` (may be empty) is called with the simulated and final time; `rerun` (may be null)
-// refuses, before the work, a file that changed since the log recorded it; `given` (may be null)
-// replaces the trajectory and compute model by data. Throws Failure.
+// One run resolved and checked, before it flies: the plugins instantiated, the trajectory built,
+// every option converted to its typed value (noise, wind, gusts, delays, x0, u0 and the compute
+// model in `sim`), the files it reads fingerprinted. Built in place (the compute model points into
+// it), so neither copied nor moved.
+struct RunSpec {
+  // `platform` (may be null) sets the compute model unless --latency is given; `rerun` (may be
+  // null) refuses, before the work, a file that changed since the log recorded it; `given` (may be
+  // null, else it outlives the spec) replaces the trajectory and compute model by data. Throws
+  // Failure.
+  RunSpec(const SimulateOptions& options, const plugins::Registry& registry, const Platform* platform,
+          const RerunCheck* rerun = nullptr, const GivenInputs* given = nullptr);
+  RunSpec(const RunSpec&) = delete;
+  RunSpec& operator=(const RunSpec&) = delete;
+  ~RunSpec();
+
+  SimulateOptions options;
+  VehicleSetup model;                        // the controller's model of the vehicle
+  std::optional<VehicleSetup> plant_setup;   // --plant / --plant-set: the simulated vehicle
+  std::optional<ControllerSetup> controller_setup;
+  std::unique_ptr<PilController> pil;        // --pil: the process is the controller
+  std::shared_ptr<const trajectory::Trajectory> trajectory;
+  sim::Options sim;
+  std::optional<ComputeEntry> platform_entry;
+  std::string platform_name, platform_option;  // the --platform's name and as the option spells it
+  std::string compute_model;
+  std::map<std::string, std::string> fingerprints;  // file_fingerprint_keys() of the files read
+
+  const plugins::Vehicle& plant() const { return plant_setup ? plant_setup->vehicle : model.vehicle; }
+  plugins::Controller& controller();
+  std::string controller_config() const;  // the config path, "pil: COMMAND", or "" (defaults)
+};
+
+// Flies a spec; `progress` (may be empty) is called with the simulated and final time and may
+// throw to stop the run. A spec flies once (its controller keeps its state).
+RunOutput fly(RunSpec& spec, const std::function<void(double, double)>& progress = {});
+
+// Flies one run: RunSpec then fly(). Throws Failure.
 RunOutput simulate_run(const SimulateOptions& options, const plugins::Registry& registry,
                        const Platform* platform,
                        const std::function<void(double, double)>& progress = {},
                        const RerunCheck* rerun = nullptr, const GivenInputs* given = nullptr);
 
+// The `simulate --json` object of a run (docs/simulate.md): into `j`'s open object, or whole.
+void write_run_fields(JsonWriter& j, const RunOutput& run);
+std::string run_json(const RunOutput& run);
+// The same object as JSON values (numbers as the text prints them), for suites.
+nlohmann::ordered_json run_json_tree(const RunOutput& run);
+
 // The pieces of a run that `plant --dds` and `fly` share with it: the simulator's options (noise,
 // wind, gusts, delays, x0, u0 checked and converted), the trajectory's options (--speed, --cushion,
 // --start checked) and the start at rest on --start's pose unless --x0 is given.
-struct VehicleSetup;
 sim::Options sim_options(const SimulateOptions& o, int nx, int nu);
 trajectory::Options trajectory_options(const SimulateOptions& o, const VehicleSetup& model);
 void start_at(const std::optional<trajectory::Vec4>& start, const plugins::Vehicle& plant, sim::Options& sopt);
