@@ -70,6 +70,11 @@ foreach(dir IN LISTS _plugin_dirs)
   endif()
 endforeach()
 add_subdirectory(apps/nrtrack)
+# `import nrtrack` (docs/python.md), when pybind11 and the Python headers are found.
+option(NRTRACK_BUILD_PYTHON "Build the Python module nrtrack (needs pybind11-dev, python3-dev)" ON)
+if(NRTRACK_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 # Configs are copied into the build tree's share/ so the binary finds them as it would installed.
 file(COPY configs/ DESTINATION ${CMAKE_BINARY_DIR}/${NRTRACK_CONFIG_SUBDIR})

@@ -19,17 +19,20 @@ for arg in "$@"; do
 done
 
 # Cyclone DDS (cyclonedds-dev, and idlc from cyclonedds-tools) is the DDS link of `fly` and
-# `plant --dds`; a build without it leaves those two commands out (docs/fly.md).
+# `plant --dds`; a build without it leaves those two commands out (docs/fly.md). pybind11,
+# the Python headers and NumPy build the Python module `nrtrack` (docs/python.md; pandas, optional,
+# makes its logs DataFrames).
 packages=(cmake ninja-build g++ libeigen3-dev libnlopt-cxx-dev libcli11-dev libyaml-cpp-dev
-          libspdlog-dev nlohmann-json3-dev cyclonedds-dev cyclonedds-tools)
+          libspdlog-dev nlohmann-json3-dev cyclonedds-dev cyclonedds-tools
+          pybind11-dev python3-dev python3-numpy)
 # The tests, and what some of them need: GNU parallel (suite and tune shards), Chromium (the
 # report page), the Cortex-M4 and aarch64 cross compilers and QEMU (generated code on targets),
 # clang and libFuzzer (scripts/fuzz.sh), Slurm and munge (a one-node cluster for the shipped
-# Slurm scripts, tests/slurm).
+# Slurm scripts, tests/slurm), pytest (the Python module's tests, tests/python).
 # A test whose tool is missing skips with a message naming the package.
 test_packages=(libgtest-dev libbenchmark-dev parallel chromium
                gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm gcc-aarch64-linux-gnu libc6-dev-arm64-cross qemu-user
-               clang libfuzzer-14-dev slurm-wlm munge)
+               clang libfuzzer-14-dev slurm-wlm munge python3-pytest)
 [ "$tests" -eq 1 ] && packages+=("${test_packages[@]}")
 
 missing=()

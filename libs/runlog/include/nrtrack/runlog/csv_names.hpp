@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// csv_names.hpp — the fixed parts of the nrtrack CSV layout, shared by writer and reader.
+// nrtrack/runlog/csv_names.hpp — the fixed parts of the nrtrack CSV layout, shared by writer and reader.
 #pragma once
 
 namespace nrtrack::runlog {
