@@ -161,8 +161,16 @@ py::tuple simulate(const py::dict& kwargs, const std::vector<std::string>& plugi
   std::string platform_spec;
   for (const auto& [name, value] : kwargs) {
     const std::string key = option_key(py::str(name).cast<std::string>());
-    if (key == "platform") platform_spec = py::str(value).cast<std::string>();
-    else cli::set_simulate_option(o, key, yaml_of(value), "simulate(" + py::str(name).cast<std::string>() + "=...)");
+    if (key == "platform") {
+      platform_spec = py::str(value).cast<std::string>();
+      continue;
+    }
+    try {
+      cli::set_simulate_option(o, key, yaml_of(value), "simulate(" + py::str(name).cast<std::string>() + "=...)");
+    } catch (const nrtrack::Error& e) {
+      if (!e.key.empty()) throw;
+      throw nrtrack::Error(e.what(), e.kind, key);  // the keyword it is about, for the exception's .key
+    }
   }
   const auto& reg = registry(plugin_dirs);
   std::optional<cli::Platform> platform;
@@ -251,11 +259,14 @@ PYBIND11_MODULE(_nrtrack, m) {
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
-    } catch (const cli::Failure& e) {
-      PyObject* type = e.code == cli::kBadInput ? PyExc_ValueError
-                       : e.code == cli::kOutputFailed ? PyExc_OSError
+    } catch (const nrtrack::Error& e) {
+      PyObject* type = e.kind == ErrorKind::kBadInput ? PyExc_ValueError
+                       : e.kind == ErrorKind::kOutput ? PyExc_OSError
                                                       : PyExc_RuntimeError;
-      PyErr_SetString(type, e.what());
+      // The exception carries the key, option or file the message names (.key, None if unknown).
+      py::object error = py::reinterpret_borrow<py::object>(type)(e.what());
+      error.attr("key") = e.key.empty() ? py::none() : py::object(py::str(e.key));
+      PyErr_SetObject(type, error.ptr());
     }
   });
   m.def("simulate", &simulate, py::arg("options"), py::arg("plugin_dirs"));

@@ -173,35 +173,27 @@ FolderWrite write_generated_folder(const std::string& folder, const codegen::Gen
     runlog::AtomicFile interim(manifest.string(), "codegen manifest");
     interim.write(manifest_text(listed));
     interim.commit();
-  } catch (const runlog::LogError& e) {
-    staged.clear();
-    undo_folders();
-    throw Failure(e.what(), kOutputFailed);
   } catch (...) {
     staged.clear();
     undo_folders();
     throw;
   }
-  try {
-    for (auto& f : staged) f->commit();
-    // 3. The previous run's files this one did not write go, and the manifest lists this run's.
-    FolderWrite result;
-    for (const auto& n : previous) {
-      if (names.count(n)) continue;
-      const auto st = fs::symlink_status(dir / n, ec);
-      if (fs::is_regular_file(st) || fs::is_symlink(st)) {
-        fs::remove(dir / n, ec);
-        remove_empty_parents(dir, n);
-        result.removed.push_back(n);
-      }
+  for (auto& f : staged) f->commit();
+  // 3. The previous run's files this one did not write go, and the manifest lists this run's.
+  FolderWrite result;
+  for (const auto& n : previous) {
+    if (names.count(n)) continue;
+    const auto st = fs::symlink_status(dir / n, ec);
+    if (fs::is_regular_file(st) || fs::is_symlink(st)) {
+      fs::remove(dir / n, ec);
+      remove_empty_parents(dir, n);
+      result.removed.push_back(n);
     }
-    runlog::AtomicFile final_manifest(manifest.string(), "codegen manifest");
-    final_manifest.write(manifest_text(names));
-    final_manifest.commit();
-    return result;
-  } catch (const runlog::LogError& e) {
-    throw Failure(e.what(), kOutputFailed);
   }
+  runlog::AtomicFile final_manifest(manifest.string(), "codegen manifest");
+  final_manifest.write(manifest_text(names));
+  final_manifest.commit();
+  return result;
 }
 
 }  // namespace nrtrack::cli

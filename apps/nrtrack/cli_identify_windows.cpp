@@ -224,11 +224,7 @@ std::vector<double> fit_free_states(const plugins::Vehicle& vehicle, const Fligh
 }  // namespace
 
 Flight prepare_flight(const std::string& path, const plugins::Vehicle& vehicle, const WindowPlan& plan) {
-  try {
-    return prepare_flight(flightlog::read_flight_log(path), vehicle, plan);
-  } catch (const runlog::LogError& e) {
-    throw Failure(e.what(), kBadInput);
-  }
+  return prepare_flight(flightlog::read_flight_log(path), vehicle, plan);
 }
 
 Flight prepare_flight(const flightlog::FlightLog& log, const plugins::Vehicle& vehicle, const WindowPlan& plan) {

@@ -165,13 +165,9 @@ void write_commands_csv(const flightlog::FlightLog& log, const Counterfactual& c
     runlog::append_number(out, cf.step_us[r]);
     out += '\n';
   }
-  try {
-    runlog::AtomicFile file(path, "commands CSV");
-    file.write(out);
-    file.commit();
-  } catch (const runlog::LogError& e) {
-    throw Failure(e.what(), kOutputFailed);
-  }
+  runlog::AtomicFile file(path, "commands CSV");
+  file.write(out);
+  file.commit();
 }
 
 }  // namespace nrtrack::cli::replay

@@ -17,12 +17,7 @@
 namespace nrtrack::cli::replay {
 
 void list_topics(const Options& o) {
-  std::string format;
-  try {
-    format = o.format.empty() ? flightlog::detect_format(o.log) : o.format;
-  } catch (const runlog::LogError& e) {
-    throw Failure(e.what());
-  }
+  const std::string format = o.format.empty() ? flightlog::detect_format(o.log) : o.format;
   if (format != "ulog")
     throw Failure(o.log + ": --topics lists the topics of a PX4 ULog; this is a " + format + " log");
 #ifndef NRTRACK_HAVE_ULOG

@@ -446,13 +446,7 @@ Merged merge_shard_texts(const std::vector<std::pair<std::string, std::string>>&
 
 Merged merge_shard_parts(const std::vector<std::string>& paths, ShardKind kind) {
   std::vector<std::pair<std::string, std::string>> parts;
-  for (const auto& p : paths) {
-    try {
-      parts.emplace_back(p, runlog::read_file_text(p));
-    } catch (const runlog::LogError& e) {
-      throw Failure(e.what());
-    }
-  }
+  for (const auto& p : paths) parts.emplace_back(p, runlog::read_file_text(p));
   return merge_shard_texts(parts, kind);
 }
 

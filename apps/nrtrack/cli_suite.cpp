@@ -236,13 +236,9 @@ EntryResult replay_flight(const SuiteEntry& e, const Suite& suite, const plugins
   EntryResult r;
   flightlog::FlightLog log;
   flightlog::Report report;
-  try {
-    log = flightlog::read_flight_log(e.log_path);
-    report = flightlog::analyse(log);
-    r.flight_aligned = flightlog::aligned_for_tracking(log);
-  } catch (const runlog::LogError& err) {
-    throw Failure(err.what());
-  }
+  log = flightlog::read_flight_log(e.log_path);
+  report = flightlog::analyse(log);
+  r.flight_aligned = flightlog::aligned_for_tracking(log);
   Json j;
   j["controller"] = e.options.controller;
   j["trajectory"] = e.options.trajectory;
@@ -275,7 +271,7 @@ std::vector<EntryResult> run_entries(const Suite& suite, const std::vector<size_
     } catch (const Failure& f) {
       throw Failure(suite.path + ": " + e.options.controller + " on " + e.options.trajectory +
                         ": " + f.what(),
-                    f.code);
+                    f.kind);
     }
   };
   std::function<void(size_t, size_t)> show;

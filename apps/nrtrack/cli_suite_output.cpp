@@ -446,11 +446,7 @@ void write_suite_report_file(const Json& result, const std::vector<ReportInput>&
     }
     rep.sections.push_back(std::move(s));
   }
-  try {
-    plot::write_suite_report(rep, path);
-  } catch (const runlog::LogError& e) {
-    throw Failure(e.what(), kOutputFailed);
-  }
+  plot::write_suite_report(rep, path);
 }
 
 }  // namespace nrtrack::cli

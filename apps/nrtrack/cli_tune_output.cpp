@@ -222,11 +222,7 @@ void write_plot(const Json& r, const std::string& path) {
     }
     svg = plot::tune_curve_svg(c);
   }
-  try {
-    plot::write_tune_plot(svg, title, path);
-  } catch (const runlog::LogError& e) {
-    throw Failure(e.what(), kOutputFailed);
-  }
+  plot::write_tune_plot(svg, title, path);
 }
 
 }  // namespace

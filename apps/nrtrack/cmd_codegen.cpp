@@ -91,8 +91,8 @@ void add_controller(const plugins::Registry& registry, const CodegenOptions& o,
   try {
     settings = codegen::nr_settings(setup.params, vehicle.vehicle.model(), rest_x, rest_u);
   } catch (const codegen::CodegenError& e) {
-    if (!e.key.empty()) throw Failure(setup.params.origin(e.key) + ": " + e.what());
-    throw Failure(e.what());
+    if (!e.key.empty()) throw Failure(setup.params.origin(e.key) + ": " + e.what(), e.kind, e.key);
+    throw;
   }
   settings.vehicle = vehicle.vehicle.name();
   // The file's name, not its path: the same config gives the same bytes on every machine.
@@ -129,12 +129,7 @@ codegen::GeneratedFiles generate(const plugins::Registry& registry, const Codege
                                  const VehicleSetup& vehicle, const codegen::CodeNames& names,
                                  codegen::Target target, bool quiet) {
   const auto& v = vehicle.vehicle;
-  codegen::GeneratedFiles files;
-  try {
-    files = codegen::model_code(v.model(), v.name(), names);
-  } catch (const codegen::CodegenError& e) {
-    throw Failure(e.what());
-  }
+  codegen::GeneratedFiles files = codegen::model_code(v.model(), v.name(), names);
   record_vehicle_parameters(o, vehicle, names, files);
 
   // The rest point at outputs 0: where reset starts without a u0, and the example begins.
@@ -169,14 +164,9 @@ void run(const CodegenOptions& o, const Globals& g) {
   VehicleSetup vehicle = make_vehicle(*registry, o.vehicle, o.vehicle_sets);
   const auto& v = vehicle.vehicle;
 
-  codegen::CodeNames names;
-  codegen::Target target;
-  try {
-    target = codegen::parse_target(o.target);
-    names = codegen::CodeNames::make(o.prefix.empty() ? v.name() + "_" : o.prefix, o.single);
-  } catch (const codegen::CodegenError& e) {
-    throw Failure(e.what());
-  }
+  const codegen::Target target = codegen::parse_target(o.target);
+  const codegen::CodeNames names =
+      codegen::CodeNames::make(o.prefix.empty() ? v.name() + "_" : o.prefix, o.single);
   const codegen::GeneratedFiles files = generate(*registry, o, vehicle, names, target, false);
   check_prefix_is_free(*registry, o, vehicle, names, target);
 

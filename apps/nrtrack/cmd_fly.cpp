@@ -477,15 +477,11 @@ void run(FlyOptions& o, const Globals& g) {
   if (log.rows() == 0) metrics::mark_undefined(tracking, "no controller step ran: " + stop.reason);
   auto compute = metrics::compute(metrics::solve_times_us(log), 0.0);
   compute.deadline_misses = flight->deadline_misses();
-  try {
-    if (!o.log.empty()) runlog::write_csv(log, o.log);
-    if (!o.plot.empty()) {
-      plot::RunPlotOptions popt;
-      popt.notes.push_back("nrtrack fly: " + stop.kind + " (" + stop.reason + ")");
-      plot::write_run_plot(log, o.plot, popt);
-    }
-  } catch (const runlog::LogError& e) {
-    throw Failure(e.what(), kOutputFailed);
+  if (!o.log.empty()) runlog::write_csv(log, o.log);
+  if (!o.plot.empty()) {
+    plot::RunPlotOptions popt;
+    popt.notes.push_back("nrtrack fly: " + stop.kind + " (" + stop.reason + ")");
+    plot::write_run_plot(log, o.plot, popt);
   }
 
   JsonWriter j;

@@ -206,11 +206,7 @@ void run(const Options& o, const Globals& g) {
   auto registry = open_registry(g);
   std::string vehicle_spec = o.vehicle;
   if (vehicle_spec.empty()) {
-    try {
-      vehicle_spec = replay::default_vehicle(flightlog::read_flight_log(named.front().path));
-    } catch (const runlog::LogError& e) {
-      throw Failure(e.what(), kBadInput);
-    }
+    vehicle_spec = replay::default_vehicle(flightlog::read_flight_log(named.front().path));
     if (vehicle_spec.empty())
       throw Failure(named.front().path + ": the log does not say which vehicle flew; give --vehicle NAME|FILE.yaml");
   }

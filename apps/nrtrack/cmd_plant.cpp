@@ -402,13 +402,7 @@ void run(PlantOptions& o, const Globals& g) {
   log.metadata["period_s"] = exact_number(1.0 / o.rate_hz);
   log.metadata["nrtrack_version"] = NRTRACK_VERSION;
   log.metadata["events"] = events_object(plant->events());
-  if (!o.log.empty()) {
-    try {
-      runlog::write_csv(log, o.log);
-    } catch (const runlog::LogError& e) {
-      throw Failure(e.what(), kOutputFailed);
-    }
-  }
+  if (!o.log.empty()) runlog::write_csv(log, o.log);
   JsonWriter j;
   j.begin_object()
       .field("vehicle", v.name())

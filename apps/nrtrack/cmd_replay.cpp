@@ -26,11 +26,7 @@ flightlog::FlightLog read(const Options& o) {
   ro.format = o.format;
   ro.mapping_path = o.mapping;
   ro.allow_damaged = o.allow_damaged;
-  try {
-    return flightlog::read_flight_log(o.log, ro);
-  } catch (const runlog::LogError& e) {
-    throw Failure(e.what(), kBadInput);
-  }
+  return flightlog::read_flight_log(o.log, ro);
 }
 
 // The NR lookahead of each vehicle's paper configuration: what its predictions are used for.
@@ -73,11 +69,7 @@ void write_plot(const Options& o, const flightlog::FlightLog& log, const flightl
     po.companion_label = "twin (" + extras.twin->controller + ")";
     po.companion_t0 = log.log.t[extras.twin->start_row];
   }
-  try {
-    plot::write_run_plot(log.log, o.plot, po);
-  } catch (const runlog::LogError& e) {
-    throw Failure(e.what(), kOutputFailed);
-  }
+  plot::write_run_plot(log.log, o.plot, po);
 }
 
 // Every number in its documented range, and no option given where it cannot act.

@@ -101,12 +101,7 @@ void run_suite(CommandOptions& o, const Globals& g) {
 // line gives on top. A log is data: it never names a process to start (a PIL run reruns with
 // --pil given again here), and the files it recorded are checked against their fingerprints.
 RerunCheck apply_rerun(CommandOptions& o) {
-  runlog::RunLog log;
-  try {
-    log = runlog::read_csv(o.rerun);
-  } catch (const runlog::LogError& e) {
-    throw Failure(e.what());
-  }
+  const runlog::RunLog log = runlog::read_csv(o.rerun);
   SimulateOptions recorded;
   bool any = false;
   std::string recorded_pil;
@@ -180,13 +175,7 @@ void run(CommandOptions& o, const Globals& g) {
                                rerun ? &*rerun : nullptr);
   if (show_progress) std::fprintf(stderr, "\r%40s\r", "");
 
-  if (!o.log.empty()) {
-    try {
-      runlog::write_csv(out.log, o.log);
-    } catch (const runlog::LogError& e) {
-      throw Failure(e.what(), kOutputFailed);
-    }
-  }
+  if (!o.log.empty()) runlog::write_csv(out.log, o.log);
   if (!o.plot.empty()) {
     plot::RunPlotOptions popt;
     char line[160];
@@ -196,11 +185,7 @@ void run(CommandOptions& o, const Globals& g) {
                   m.rmse_position_m, m.rmse_position_clipped_m, m.rmse_yaw_rad, out.compute.median_us);
     popt.notes.push_back(line);
     if (out.diverged) popt.notes.push_back(out.message);
-    try {
-      plot::write_run_plot(out.log, o.plot, popt);
-    } catch (const runlog::LogError& e) {
-      throw Failure(e.what(), kOutputFailed);
-    }
+    plot::write_run_plot(out.log, o.plot, popt);
   }
   if (o.json) std::cout << run_json(out) << "\n";
   else print_run_table(out);

@@ -131,16 +131,17 @@ int run_app(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     // Bad command lines are bad input like any other: one error line, exit 2.
     spdlog::error("{}", parse_error_text(app, e, argc, argv));
-    return kBadInput;
-  } catch (const Failure& e) {
+    return exit_code(nrtrack::ErrorKind::kBadInput);
+  } catch (const nrtrack::Error& e) {
+    // The one place an error's kind becomes the exit code (README, "Exit codes").
     spdlog::error("{}", e.what());
-    return e.code;
+    return exit_code(e.kind);
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
-    return kRunFailed;
+    return exit_code(nrtrack::ErrorKind::kRunFailed);
   } catch (...) {
     spdlog::error("unknown failure");
-    return kRunFailed;
+    return exit_code(nrtrack::ErrorKind::kRunFailed);
   }
   return 0;
 }
@@ -154,7 +155,7 @@ int main(int argc, char** argv) {
   // A table or JSON that did not reach its destination is an output failure, not a success.
   if (!flush_stdout()) {
     spdlog::error("cannot write to standard output: {}", std::strerror(errno));
-    return code ? code : kOutputFailed;
+    return code ? code : exit_code(nrtrack::ErrorKind::kOutput);
   }
   return code;
 }

@@ -7,9 +7,9 @@
 //                                                   nrtrack::cli::Globals& g) { ... }};
 //
 // The setup function adds a CLI11 subcommand to `parent`, declares its options and sets its
-// callback. Callbacks report failure by throwing nrtrack::cli::Failure (message + exit code);
-// main() prints it through spdlog and exits with the code. Any other exception is caught in
-// main() too, so nothing escapes as a crash.
+// callback. Callbacks report failure by throwing nrtrack::Error (cli::Failure: a message and its
+// kind), as the libraries do; main() prints it through spdlog and exits with the kind's code. Any
+// other exception is caught in main() too (exit 1), so nothing escapes as a crash.
 #pragma once
 
 #include <nrtrack/run/failure.hpp>

@@ -13,4 +13,5 @@ add_library(nrtrack::runlog ALIAS nrtrack_runlog)
 target_include_directories(nrtrack_runlog PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(nrtrack_runlog PUBLIC nrtrack_sdk)  # nrtrack/error.hpp
 target_compile_features(nrtrack_runlog PUBLIC cxx_std_20)

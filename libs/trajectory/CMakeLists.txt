@@ -14,6 +14,6 @@ add_library(nrtrack::trajectory ALIAS nrtrack_trajectory)
 target_include_directories(nrtrack_trajectory
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(nrtrack_trajectory PRIVATE yaml-cpp nrtrack_runlog)
+target_link_libraries(nrtrack_trajectory PUBLIC nrtrack_sdk PRIVATE yaml-cpp nrtrack_runlog)
 target_compile_features(nrtrack_trajectory PUBLIC cxx_std_20)
 set_target_properties(nrtrack_trajectory PROPERTIES EXPORT_NAME trajectory)

@@ -29,7 +29,7 @@ inline std::optional<cli::Merged> merged_parts(Bytes input, cli::ShardKind kind)
     return cli::merge_shard_texts(shard_parts(input), kind);
   } catch (const cli::Failure& f) {
     const std::string what = f.what();
-    if (f.code != cli::kBadInput) throw InvariantBroken("a refused part is not exit 2: " + what);
+    if (f.kind != cli::kBadInput) throw InvariantBroken("a refused part is not exit 2: " + what);
     if (!what.starts_with("part1.json: ") && !what.starts_with("part2.json: ") &&
         !what.starts_with("the parts lack entries"))
       throw InvariantBroken("the error names no part: " + what);

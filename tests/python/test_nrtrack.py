@@ -87,8 +87,12 @@ def test_bad_input_is_a_valueerror_with_the_clis_message():
     with pytest.raises(ValueError) as e:
         nrtrack.simulate(noise=[0.1, 0.2])
     assert "error: " + str(e.value) == r.stderr.strip()
-    with pytest.raises(ValueError, match="not a simulate option"):
+    with pytest.raises(ValueError, match="not a simulate option") as e:
         nrtrack.simulate(nosie=0.1)
+    assert e.value.key == "nosie"
+    with pytest.raises(ValueError, match="key 'plant-step'") as e:
+        nrtrack.simulate(plant_step="fast")
+    assert e.value.key == "plant-step"
     with pytest.raises(ValueError, match="unknown"):
         nrtrack.model("no_such_vehicle")
 

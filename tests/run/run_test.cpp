@@ -85,7 +85,37 @@ TEST(Run, ABadValueIsRefusedBeforeTheRunWithItsOption) {
     RunSpec spec(o, registry(), nullptr);
     FAIL() << "a two-value --noise for a 12-state vehicle was accepted";
   } catch (const Failure& e) {
-    EXPECT_EQ(e.code, nrtrack::cli::kBadInput);
+    EXPECT_EQ(e.kind, nrtrack::ErrorKind::kBadInput);
     EXPECT_NE(std::string(e.what()).find("--noise: give 1 or"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Run, EveryErrorCarriesTheKindItsExitCodeComesFrom) {
+  // The simulator's own option check: bad input (exit 2), where any other exception of a run is
+  // the run failing (exit 1).
+  SimulateOptions o = blimp_run();
+  o.plant_step_ms = 50;  // longer than NR's 25 ms period on the blimp
+  try {
+    nrtrack::cli::simulate_run(o, registry(), nullptr);
+    FAIL() << "a plant step longer than the control period was accepted";
+  } catch (const nrtrack::Error& e) {
+    EXPECT_EQ(e.kind, nrtrack::ErrorKind::kBadInput);
+    EXPECT_NE(std::string(e.what()).find("no longer than the control period"), std::string::npos) << e.what();
+  }
+  // A log: reading it is input, writing it an output.
+  const auto out = nrtrack::cli::simulate_run(blimp_run(), registry(), nullptr);
+  try {
+    nrtrack::runlog::write_csv(out.log, std::string(NRTRACK_BINARY_DIR) + "/no_such_folder/run.csv");
+    FAIL() << "a log was written into a missing folder";
+  } catch (const nrtrack::Error& e) {
+    EXPECT_EQ(e.kind, nrtrack::ErrorKind::kOutput);
+    EXPECT_EQ(nrtrack::exit_code(e.kind), 3);
+  }
+  try {
+    nrtrack::runlog::read_csv(std::string(NRTRACK_BINARY_DIR) + "/no_such_folder/run.csv");
+    FAIL() << "a missing log was read";
+  } catch (const nrtrack::Error& e) {
+    EXPECT_EQ(e.kind, nrtrack::ErrorKind::kBadInput);
+    EXPECT_EQ(nrtrack::exit_code(e.kind), 2);
   }
 }

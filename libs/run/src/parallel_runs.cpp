@@ -6,6 +6,7 @@
 #include <atomic>
 #include <charconv>
 #include <filesystem>
+#include <exception>
 #include <mutex>
 #include <optional>
 #include <thread>
@@ -17,7 +18,7 @@ namespace fs = std::filesystem;
 
 void run_parallel(size_t count, int jobs, const std::function<void(size_t)>& task,
                   const std::function<void(size_t, size_t)>& progress) {
-  std::vector<std::optional<Failure>> errors(count);
+  std::vector<std::exception_ptr> errors(count);
   std::atomic<size_t> next{0}, done{0};
   std::atomic<bool> stop{false};
   std::mutex progress_mutex;
@@ -25,11 +26,8 @@ void run_parallel(size_t count, int jobs, const std::function<void(size_t)>& tas
     for (size_t k; !stop && (k = next++) < count;) {
       try {
         task(k);
-      } catch (const Failure& f) {
-        errors[k] = f;
-        stop = true;
-      } catch (const std::exception& e) {
-        errors[k] = Failure(e.what(), kRunFailed);
+      } catch (...) {
+        errors[k] = std::current_exception();
         stop = true;
       }
       const size_t n = ++done;
@@ -46,7 +44,7 @@ void run_parallel(size_t count, int jobs, const std::function<void(size_t)>& tas
   worker();
   for (auto& t : pool) t.join();
   for (auto& e : errors)
-    if (e) throw *e;
+    if (e) std::rethrow_exception(e);
 }
 
 Shard parse_shard(const std::string& text) {

@@ -65,12 +65,8 @@ bool looks_like_file(const std::string& spec) {
 config::ParamSet configured(const nrtrack_plugin& plugin, const std::optional<config::ConfigFile>& file,
                             const std::vector<std::string>& sets, const std::string& sets_option) {
   config::ParamSet params(plugin);
-  try {
-    if (file) params.apply(*file);
-    for (const auto& s : sets) params.set(s, sets_option);
-  } catch (const config::ConfigError& e) {
-    throw Failure(e.what());
-  }
+  if (file) params.apply(*file);
+  for (const auto& s : sets) params.set(s, sets_option);
   return params;
 }
 
@@ -79,14 +75,10 @@ config::ParamSet configured(const nrtrack_plugin& plugin, const std::optional<co
 std::optional<config::ConfigFile> load_config(const std::string& path) {
   std::error_code ec;
   if (fs::is_directory(path, ec)) throw Failure(path + ": is a folder, not a config file");
-  try {
-    auto file = config::ConfigFile::load(path);
-    if (file.entries().empty())
-      throw Failure(path + ": has no keys (an empty config file; give 'plugin: <name>' and its parameters)");
-    return file;
-  } catch (const config::ConfigError& e) {
-    throw Failure(e.what());
-  }
+  auto file = config::ConfigFile::load(path);
+  if (file.entries().empty())
+    throw Failure(path + ": has no keys (an empty config file; give 'plugin: <name>' and its parameters)");
+  return file;
 }
 
 }  // namespace
@@ -161,12 +153,7 @@ ControllerSetup make_controller(const plugins::Registry& registry, const std::st
       plugin_name = file->plugin();
     }
   }
-  const plugins::LoadedPlugin* plugin = nullptr;
-  try {
-    plugin = &registry.find(NRTRACK_KIND_CONTROLLER, plugin_name);
-  } catch (const plugins::PluginError& e) {
-    throw Failure(e.what());
-  }
+  const plugins::LoadedPlugin* plugin = &registry.find(NRTRACK_KIND_CONTROLLER, plugin_name);
   if (!plugin->supports(model.vehicle.name()))
     throw Failure("controller '" + plugin_name + "' does not support vehicle '" +
                   model.vehicle.name() + "' (it supports: " + plugin->desc->supported_vehicles +
@@ -180,11 +167,7 @@ ControllerSetup make_controller(const plugins::Registry& registry, const std::st
     } else if (shipped) {
       // The vehicle's own defaults for this controller, named as the file in its plugin folder.
       path = "<" + model.vehicle.name() + " plugin>/" + shipped_path;
-      try {
-        file = config::ConfigFile::parse(shipped->text, path);
-      } catch (const config::ConfigError& e) {
-        throw Failure(e.what());
-      }
+      file = config::ConfigFile::parse(shipped->text, path);
       if (!file->plugin().empty() && file->plugin() != plugin_name)
         throw Failure(file->where("plugin") + ": config is for controller '" + file->plugin() +
                       "', not '" + plugin_name + "'");
@@ -271,7 +254,7 @@ std::unique_ptr<trajectory::Trajectory> make_trajectory(const std::string& spec,
     std::string also;
     if (vehicle.plugin)
       for (const auto& n : shipped_trajectories(*vehicle.plugin)) also += (also.empty() ? "" : ", ") + n;
-    if (also.empty() || spec.find_first_of("./") != std::string::npos) throw Failure(e.what());
+    if (also.empty() || spec.find_first_of("./") != std::string::npos) throw;
     throw Failure(std::string(e.what()) + "; vehicle '" + vehicle.vehicle.name() + "' ships: " + also);
   }
 }
@@ -298,13 +281,9 @@ std::vector<double> parse_numbers(const std::string& text, size_t n, const std::
 }
 
 void write_file_atomically(const std::string& path, const std::string& text) {
-  try {
-    runlog::AtomicFile file(path, "file");
-    file.write(text);
-    file.commit();
-  } catch (const runlog::LogError& e) {
-    throw Failure(e.what(), kOutputFailed);
-  }
+  runlog::AtomicFile file(path, "file");
+  file.write(text);
+  file.commit();
 }
 
 }  // namespace nrtrack::cli

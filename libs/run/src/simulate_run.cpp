@@ -557,9 +557,8 @@ RunOutput fly(RunSpec& spec, const std::function<void(double, double)>& progress
   try {
     res = sim::simulate(plant, controller, *traj, spec.sim);
   } catch (const plugins::PluginError& e) {
+    // A plugin's error while it flies is the run failing (created, its parameters were accepted).
     throw Failure(e.what(), kRunFailed);
-  } catch (const std::runtime_error& e) {
-    throw Failure(e.what());
   }
 
   RunOutput out;

@@ -88,12 +88,7 @@ void YamlFile::only_keys(const YAML::Node& node, const std::vector<std::string>&
 YamlFile load_yaml_map(const std::string& path) {
   std::error_code ec;
   if (fs::is_directory(path, ec)) throw Failure(path + ": is a folder, not a YAML file");
-  std::string text;
-  try {
-    text = runlog::read_file_text(path, runlog::kMaxSettingsBytes);
-  } catch (const runlog::LogError& e) {
-    throw Failure(e.what());
-  }
+  const std::string text = runlog::read_file_text(path, runlog::kMaxSettingsBytes);
   YamlFile f{path, {}};
   try {
     f.root = YAML::Load(text);

@@ -90,14 +90,15 @@ void untrack(int slot) {
 
 AtomicFile::AtomicFile(std::string path, std::string kind)
     : path_(std::move(path)), kind_(std::move(kind)) {
-  if (path_.empty()) throw LogError("cannot write a " + kind_ + ": empty output path");
+  if (path_.empty()) throw LogError::output("cannot write a " + kind_ + ": empty output path");
   struct stat st {};
   if (::stat(path_.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
-    if (S_ISDIR(st.st_mode)) throw LogError("cannot write " + kind_ + " '" + path_ + "': it is a folder");
+    if (S_ISDIR(st.st_mode))
+      throw LogError::output("cannot write " + kind_ + " '" + path_ + "': it is a folder");
     file_ = std::fopen(path_.c_str(), "wb");
     if (!file_) {
       const int e = errno;
-      throw LogError("cannot write " + kind_ + " '" + path_ + "': " + std::strerror(e));
+      throw LogError::output("cannot write " + kind_ + " '" + path_ + "': " + std::strerror(e));
     }
     return;  // no temporary: commit() only flushes and closes
   }
@@ -107,8 +108,8 @@ AtomicFile::AtomicFile(std::string path, std::string kind)
   const int fd = ::mkstemp(name.data());
   if (fd < 0) {
     const int e = errno;
-    throw LogError("cannot write " + kind_ + " '" + path_ + "': cannot create a temporary file in its folder: " +
-                   std::strerror(e));
+    throw LogError::output("cannot write " + kind_ + " '" + path_ +
+                           "': cannot create a temporary file in its folder: " + std::strerror(e));
   }
   temp_path_.assign(name.data());
   slot_ = track(temp_path_);
@@ -142,19 +143,19 @@ void AtomicFile::discard() noexcept {
 
 void AtomicFile::fail(const std::string& what, int error_number) {
   discard();
-  throw LogError("cannot write " + kind_ + " '" + path_ + "': " + what +
-                 (error_number ? std::string(": ") + std::strerror(error_number) : std::string()));
+  throw LogError::output("cannot write " + kind_ + " '" + path_ + "': " + what +
+                         (error_number ? std::string(": ") + std::strerror(error_number) : std::string()));
 }
 
 void AtomicFile::write(std::string_view bytes) {
-  if (!file_) throw LogError("cannot write " + kind_ + " '" + path_ + "': file already closed");
+  if (!file_) throw LogError::output("cannot write " + kind_ + " '" + path_ + "': file already closed");
   if (bytes.empty()) return;
   errno = 0;
   if (std::fwrite(bytes.data(), 1, bytes.size(), file_) != bytes.size()) fail("write failed", errno);
 }
 
 void AtomicFile::commit() {
-  if (!file_) throw LogError("cannot write " + kind_ + " '" + path_ + "': file already closed");
+  if (!file_) throw LogError::output("cannot write " + kind_ + " '" + path_ + "': file already closed");
   errno = 0;
   if (std::fflush(file_) != 0 || std::ferror(file_)) fail("write failed", errno);
   const bool direct = temp_path_.empty();

@@ -14,8 +14,8 @@ namespace nrtrack::runlog {
 namespace {
 void check_column_name(const std::string& name, const std::string& path) {
   if (name.empty() || name.find_first_of(",\"\r\n") != std::string::npos)
-    throw LogError("cannot write log '" + path + "': column name '" + name +
-                   "' is empty or holds a comma, quote or line break");
+    throw LogError::output("cannot write log '" + path + "': column name '" + name +
+                           "' is empty or holds a comma, quote or line break");
 }
 
 template <typename T>
@@ -42,14 +42,14 @@ void write_csv(const RunLog& log, const std::string& path) {
   try {
     check_shape(log);
   } catch (const LogError& e) {
-    throw LogError("cannot write log '" + path + "': " + e.what());
+    throw LogError::output("cannot write log '" + path + "': " + e.what());
   }
   for (const auto& name : log.state_names) check_column_name(name, path);
   for (const auto& name : log.input_names) check_column_name(name, path);
   for (const auto& [key, value] : log.metadata) {
     if (key.empty() || is_reserved_metadata_key(key))
-      throw LogError("cannot write log '" + path + "': metadata key '" + key +
-                     "' is empty or reserved by the log format");
+      throw LogError::output("cannot write log '" + path + "': metadata key '" + key +
+                             "' is empty or reserved by the log format");
   }
 
   std::string out;

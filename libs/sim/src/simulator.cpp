@@ -62,28 +62,28 @@ class ComputeClock {
 void validate(const plugins::Vehicle& plant, double period, const Options& o) {
   const int nx = plant.nx(), nu = plant.nu();
   if (!(period > 0) || !std::isfinite(period))
-    throw std::runtime_error("controller period must be positive");
+    throw Error("controller period must be positive");
   if (!(o.plant_step_s > 0) || o.plant_step_s > period)
-    throw std::runtime_error("plant step must be positive and no longer than the control period");
+    throw Error("plant step must be positive and no longer than the control period");
   if (!o.noise_std.empty() && static_cast<int>(o.noise_std.size()) != nx)
-    throw std::runtime_error("noise needs one standard deviation per state (" +
-                             std::to_string(nx) + ")");
+    throw Error("noise needs one standard deviation per state (" +
+                std::to_string(nx) + ")");
   if (!o.x0.empty() && static_cast<int>(o.x0.size()) != nx)
-    throw std::runtime_error("initial state needs " + std::to_string(nx) + " values");
+    throw Error("initial state needs " + std::to_string(nx) + " values");
   if (!o.u0.empty() && static_cast<int>(o.u0.size()) != nu)
-    throw std::runtime_error("initial input needs " + std::to_string(nu) + " values");
+    throw Error("initial input needs " + std::to_string(nu) + " values");
   const auto& l = o.latency;
   if (o.input_delay_s < 0 || l.fixed_s < 0 || !(l.cpu_scale > 0))
-    throw std::runtime_error("delays must be non-negative and the CPU scale positive");
+    throw Error("delays must be non-negative and the CPU scale positive");
   if (l.mode == Latency::Mode::kLognormal && (!(l.mean_s > 0) || !(l.std_s >= 0)))
-    throw std::runtime_error("a compute-time distribution needs a positive mean and std >= 0");
+    throw Error("a compute-time distribution needs a positive mean and std >= 0");
   if (l.mode == Latency::Mode::kReported && !l.step_cost_s)
-    throw std::runtime_error("a reported compute time needs the controller's step cost");
+    throw Error("a reported compute time needs the controller's step cost");
   if (l.delay_compensation) {
     if (l.architecture != Latency::Architecture::kDecoupled)
-      throw std::runtime_error("delay compensation goes with the decoupled architecture");
+      throw Error("delay compensation goes with the decoupled architecture");
     if (!l.prediction_model || l.prediction_model->nx() != nx || l.prediction_model->nu() != nu)
-      throw std::runtime_error("delay compensation needs the controller's model of the plant");
+      throw Error("delay compensation needs the controller's model of the plant");
   }
 }
 

@@ -2,6 +2,8 @@
 // nrtrack/codegen/generated_file.hpp — what code generation produces: named texts, and its error.
 #pragma once
 
+#include <nrtrack/error.hpp>
+
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -29,10 +31,9 @@ std::vector<std::string> library_sources(const GeneratedFiles& files);
 
 // A request that cannot be generated (a plugin without emit_c, a config the C controller cannot
 // express). `key` names the offending controller parameter, when there is one.
-struct CodegenError : std::runtime_error {
+struct CodegenError : Error {
   explicit CodegenError(const std::string& message, std::string k = "")
-      : std::runtime_error(message), key(std::move(k)) {}
-  std::string key;
+      : Error(message, ErrorKind::kBadInput, std::move(k)) {}
 };
 
 }  // namespace nrtrack::codegen

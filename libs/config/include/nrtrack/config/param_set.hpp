@@ -7,6 +7,7 @@
 #pragma once
 
 #include <nrtrack/abi.h>
+#include <nrtrack/error.hpp>
 
 #include <map>
 #include <optional>
@@ -16,8 +17,8 @@
 
 namespace nrtrack::config {
 
-struct ConfigError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+struct ConfigError : Error {
+  using Error::Error;
 };
 
 // One value as written in a file, with where it was written.

@@ -1,21 +1,15 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// failure.hpp — the exception every run library and command throws: a message and the exit code
-// main() turns it into (the README's exit-code contract).
+// failure.hpp — the commands' and libs/run's name for nrtrack::Error (nrtrack/error.hpp): every
+// `throw Failure(message[, kind])` is that one type, whose kind main() maps to the exit code.
 #pragma once
 
-#include <stdexcept>
-#include <string>
+#include <nrtrack/error.hpp>
 
 namespace nrtrack::cli {
 
-// Exit codes: 1 = the run itself failed (divergence, solver failure), 2 = bad input (files,
-// names, values), 3 = an output could not be written.
-enum ExitCode : int { kRunFailed = 1, kBadInput = 2, kOutputFailed = 3 };
-
-struct Failure : std::runtime_error {
-  Failure(const std::string& message, int exit_code = kBadInput)
-      : std::runtime_error(message), code(exit_code) {}
-  int code;
-};
+using Failure = nrtrack::Error;
+inline constexpr ErrorKind kBadInput = ErrorKind::kBadInput;
+inline constexpr ErrorKind kRunFailed = ErrorKind::kRunFailed;
+inline constexpr ErrorKind kOutputFailed = ErrorKind::kOutput;
 
 }  // namespace nrtrack::cli

@@ -18,7 +18,7 @@ using Json = nlohmann::ordered_json;
 
 constexpr int kMaxJobs = 1024;  // the --jobs range: 0 (all cores) to this
 
-// Calls task(i) for i in [0, count) on `jobs` threads (0: all cores). The first Failure (by
+// Calls task(i) for i in [0, count) on `jobs` threads (0: all cores). The first exception (by
 // task index) is rethrown after every thread stopped; after a failure no new task starts.
 // `progress(done, count)` (may be empty) is called under a lock after each task.
 void run_parallel(size_t count, int jobs, const std::function<void(size_t)>& task,

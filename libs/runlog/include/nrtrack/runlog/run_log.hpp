@@ -3,6 +3,8 @@
 // nrtrack's own CSV log format (docs/log-format.md).
 #pragma once
 
+#include <nrtrack/error.hpp>
+
 #include <cstdint>
 #include <map>
 #include <stdexcept>
@@ -41,8 +43,11 @@ struct RunLog {
   void reserve(size_t rows);
 };
 
-struct LogError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+// A log or file that cannot be read (bad input) or written (ErrorKind::kOutput).
+struct LogError : Error {
+  using Error::Error;
+  // Whatever stops a file being written is an output failure (exit 3), whatever the cause.
+  static LogError output(const std::string& message) { return LogError(message, ErrorKind::kOutput); }
 };
 
 // Throws LogError when the blocks disagree in size (x not rows*nx, ref not rows*4, limits not nu,

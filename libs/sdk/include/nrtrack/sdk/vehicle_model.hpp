@@ -9,6 +9,7 @@
 #pragma once
 
 #include <nrtrack/abi.h>
+#include <nrtrack/error.hpp>
 
 #include <limits>
 #include <stdexcept>
@@ -18,10 +19,9 @@
 namespace nrtrack::sdk {
 
 // A plugin that refused its parameters (`key` names the one, when it said), or a plugin call
-// that failed.
-struct PluginError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-  std::string key;
+// that failed: bad input unless the caller knows better (a call failing mid-run).
+struct PluginError : Error {
+  using Error::Error;
 };
 
 class Vehicle {

@@ -75,7 +75,7 @@ struct Result {
 
 // `plant` is integrated, its inputs saturated at the plant's actuator limits; `controller` was
 // created on its own model (which may differ from the plant: model mismatch). Throws
-// std::runtime_error only for invalid options.
+// nrtrack::Error (bad input) only for invalid options.
 Result simulate(const plugins::Vehicle& plant, plugins::Controller& controller,
                 const trajectory::Trajectory& reference, const Options& options);
 

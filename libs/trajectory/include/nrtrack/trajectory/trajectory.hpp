@@ -5,6 +5,8 @@
 // own as YAML waypoints or CSV samples. Yaw is continuous (unwrapped).
 #pragma once
 
+#include <nrtrack/error.hpp>
+
 #include <array>
 #include <memory>
 #include <optional>
@@ -18,8 +20,8 @@ constexpr int kOutputs = 4;  // x, y, z, yaw
 using Vec4 = std::array<double, kOutputs>;
 
 // Bad trajectory name or file; the message lists the known names or names the file and line.
-struct TrajectoryError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+struct TrajectoryError : Error {
+  using Error::Error;
 };
 
 class Trajectory {
