@@ -17,7 +17,8 @@ set_target_properties(nrtrack_python PROPERTIES OUTPUT_NAME _nrtrack
                       LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python/nrtrack)
 target_link_libraries(nrtrack_python PRIVATE nrtrack_run)
 file(RELATIVE_PATH _plugins ${PROJECT_BINARY_DIR}/python/nrtrack ${NRTRACK_PLUGIN_OUTPUT_DIR})
-file(RELATIVE_PATH _configs ${PROJECT_BINARY_DIR}/python/nrtrack ${PROJECT_BINARY_DIR}/${NRTRACK_CONFIG_SUBDIR})
+file(RELATIVE_PATH _configs ${PROJECT_BINARY_DIR}/python/nrtrack
+     ${PROJECT_BINARY_DIR}/${NRTRACK_CONFIG_SUBDIR})
 target_compile_definitions(nrtrack_python PRIVATE NRTRACK_PY_PLUGINS_FROM_MODULE="${_plugins}"
                                                   NRTRACK_PY_CONFIGS_FROM_MODULE="${_configs}")
 # The package's Python half beside the extension, so build/python is importable as installed.

@@ -166,7 +166,8 @@ py::tuple simulate(const py::dict& kwargs, const std::vector<std::string>& plugi
       continue;
     }
     try {
-      cli::set_simulate_option(o, key, yaml_of(value), "simulate(" + py::str(name).cast<std::string>() + "=...)");
+      const std::string where = "simulate(" + py::str(name).cast<std::string>() + "=...)";
+      cli::set_simulate_option(o, key, yaml_of(value), where);
     } catch (const nrtrack::Error& e) {
       if (!e.key.empty()) throw;
       throw nrtrack::Error(e.what(), e.kind, key);  // the keyword it is about, for the exception's .key
@@ -196,7 +197,8 @@ py::tuple simulate(const py::dict& kwargs, const std::vector<std::string>& plugi
 // A vehicle model: f(x, u) and its exact Jacobians, as `nrtrack model eval`.
 class Model {
  public:
-  Model(const std::string& vehicle, const std::vector<std::string>& sets, const std::vector<std::string>& plugin_dirs)
+  Model(const std::string& vehicle, const std::vector<std::string>& sets,
+        const std::vector<std::string>& plugin_dirs)
       : setup_(cli::make_vehicle(registry(plugin_dirs), vehicle, sets)) {}
 
   int nx() const { return setup_.vehicle.nx(); }
@@ -259,6 +261,8 @@ PYBIND11_MODULE(_nrtrack, m) {
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
+    } catch (const plugins::PluginError& e) {
+      PyErr_SetString(PyExc_RuntimeError, e.what());  // a plugin call that failed, as main.cpp says
     } catch (const nrtrack::Error& e) {
       PyObject* type = e.kind == ErrorKind::kBadInput ? PyExc_ValueError
                        : e.kind == ErrorKind::kOutput ? PyExc_OSError

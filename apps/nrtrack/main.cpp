@@ -132,6 +132,11 @@ int run_app(int argc, char** argv) {
     // Bad command lines are bad input like any other: one error line, exit 2.
     spdlog::error("{}", parse_error_text(app, e, argc, argv));
     return exit_code(nrtrack::ErrorKind::kBadInput);
+  } catch (const nrtrack::plugins::PluginError& e) {
+    // A plugin call that failed (f, a Jacobian, a period): the run failed. Where a plugin refuses
+    // what the user gave, resolve.cpp says so as bad input.
+    spdlog::error("{}", e.what());
+    return exit_code(nrtrack::ErrorKind::kRunFailed);
   } catch (const nrtrack::Error& e) {
     // The one place an error's kind becomes the exit code (README, "Exit codes").
     spdlog::error("{}", e.what());

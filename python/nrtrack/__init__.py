@@ -72,7 +72,8 @@ def model(vehicle="blimp", vehicle_set=None, plugin_dir=None):
     """
     sets = vehicle_set or []
     if isinstance(sets, dict):
-        sets = [f"{k}={','.join(map(repr, v)) if isinstance(v, (list, tuple)) else v}" for k, v in sets.items()]
+        sets = [f"{k}={','.join(map(repr, v)) if isinstance(v, (list, tuple)) else v}"
+                for k, v in sets.items()]
     return _nrtrack.Model(vehicle, list(sets), _dirs(plugin_dir))
 
 

@@ -33,8 +33,8 @@ def printed(v):
 def test_simulate_gives_the_clis_figures():
     run = nrtrack.simulate(vehicle="quadrotor", trajectory="helix", duration=12, noise=0.001, seed=5,
                            wind=[0.1, 0, 0], plant_step="0.5ms")
-    ref = cli_json("simulate", "--vehicle", "quadrotor", "-t", "helix", "--duration", "12", "--noise", "0.001",
-                   "--seed", "5", "--wind", "0.1,0,0", "--plant-step", "0.5ms")
+    ref = cli_json("simulate", "--vehicle", "quadrotor", "-t", "helix", "--duration", "12",
+                   "--noise", "0.001", "--seed", "5", "--wind", "0.1,0,0", "--plant-step", "0.5ms")
     assert run.metrics == ref["metrics"]
     assert run.events == ref["events"]
     for key in ("vehicle", "controller", "trajectory", "duration_s", "period_s", "configs", "energy"):
@@ -73,7 +73,8 @@ def test_model_is_model_eval():
     x = [0.3, -0.2, 0.1, 0.05, -0.02, 0.01, 0.4, -0.3, 1.2, 0.1, 0.2, -0.1]
     u = [0.01, -0.005, 0.002, 0.0003]
     m = nrtrack.model("blimp")
-    ref = cli_json("model", "eval", "--vehicle", "blimp", "--x", ",".join(map(str, x)), "--u", ",".join(map(str, u)))
+    ref = cli_json("model", "eval", "--vehicle", "blimp", "--x", ",".join(map(str, x)),
+                   "--u", ",".join(map(str, u)))
     a, b = m.jacobians(x, u)
     assert [printed(v) for v in m.f(x, u)] == ref["xdot"]
     assert [[printed(v) for v in row] for row in a] == ref["dfdx"]

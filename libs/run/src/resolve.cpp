@@ -57,9 +57,9 @@ bool looks_like_file(const std::string& spec) {
   }
   if (origin == "default")
     throw Failure((path.empty() ? "" : path + ": ") + "key '" + e.key + "' is not set (the plugin's "
-                  "default applies): " + e.what());
-  if (!origin.empty()) throw Failure(origin + ": key '" + e.key + "': " + e.what());
-  throw Failure(e.what());
+                  "default applies): " + e.what(), kBadInput, e.key);
+  if (!origin.empty()) throw Failure(origin + ": key '" + e.key + "': " + e.what(), kBadInput, e.key);
+  throw Failure(e.what(), kBadInput, e.key);  // refused parameters are the user's input
 }
 
 config::ParamSet configured(const nrtrack_plugin& plugin, const std::optional<config::ConfigFile>& file,
@@ -153,7 +153,12 @@ ControllerSetup make_controller(const plugins::Registry& registry, const std::st
       plugin_name = file->plugin();
     }
   }
-  const plugins::LoadedPlugin* plugin = &registry.find(NRTRACK_KIND_CONTROLLER, plugin_name);
+  const plugins::LoadedPlugin* plugin = nullptr;
+  try {
+    plugin = &registry.find(NRTRACK_KIND_CONTROLLER, plugin_name);
+  } catch (const plugins::PluginError& e) {
+    throw Failure(e.what(), kBadInput);  // a name the user gave; a plugin call failing is a failed run
+  }
   if (!plugin->supports(model.vehicle.name()))
     throw Failure("controller '" + plugin_name + "' does not support vehicle '" +
                   model.vehicle.name() + "' (it supports: " + plugin->desc->supported_vehicles +

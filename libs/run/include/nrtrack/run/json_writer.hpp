@@ -113,7 +113,9 @@ class JsonWriter {
   JsonWriter& open(char c) {
     if (mode_ == kTree) {
       put(c == '{' ? Json::object() : Json::array());
-      Json* at = open_.empty() ? &tree_ : open_.back()->is_object() ? &(*open_.back())[key_] : &open_.back()->back();
+      Json* at = open_.empty()                ? &tree_
+                 : open_.back()->is_object() ? &(*open_.back())[key_]
+                                             : &open_.back()->back();
       open_.push_back(at);
       return *this;
     }
