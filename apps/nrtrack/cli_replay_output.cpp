@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // cli_replay_output.cpp — the replay report as a table (default) or JSON (--json).
-#include "metrics_json.hpp"
+#include <nrtrack/run/metrics_json.hpp>
 #include "replay.hpp"
 
 #include <cmath>
@@ -321,7 +321,8 @@ std::string report_json(const flightlog::FlightLog& log, const flightlog::Report
   if (extras.twin) {
     const Twin& tw = *extras.twin;
     const SimulateOptions& s = tw.options;
-    j.key("twin").extend_object(tw.run.json);
+    j.key("twin").begin_object();
+    write_run_fields(j, tw.run);
     j.key("paper").begin_object();
     if (!tw.paper_rule.empty()) {
       j.field("rule", tw.paper_rule == "blimp" ? "docs/replay.md#blimp-rmse-rule" : "docs/replay.md#quadrotor-rmse-rule");

@@ -2,13 +2,13 @@
 // cli_suite.cpp — suite files, the parallel runner, shards and merge (see suite.hpp).
 #include "suite.hpp"
 
-#include "option_numbers.hpp"
-#include "parallel_runs.hpp"
+#include <nrtrack/run/option_numbers.hpp>
+#include <nrtrack/run/parallel_runs.hpp>
 #include "replay.hpp"
-#include "resolve.hpp"
+#include <nrtrack/run/resolve.hpp>
 #include "shard_file.hpp"
 #include "suite_output.hpp"
-#include "yaml_file.hpp"
+#include <nrtrack/run/yaml_file.hpp>
 
 #include <nrtrack/config/param_set.hpp>
 #include <nrtrack/flightlog/readers.hpp>
@@ -236,13 +236,9 @@ EntryResult replay_flight(const SuiteEntry& e, const Suite& suite, const plugins
   EntryResult r;
   flightlog::FlightLog log;
   flightlog::Report report;
-  try {
-    log = flightlog::read_flight_log(e.log_path);
-    report = flightlog::analyse(log);
-    r.flight_aligned = flightlog::aligned_for_tracking(log);
-  } catch (const runlog::LogError& err) {
-    throw Failure(err.what());
-  }
+  log = flightlog::read_flight_log(e.log_path);
+  report = flightlog::analyse(log);
+  r.flight_aligned = flightlog::aligned_for_tracking(log);
   Json j;
   j["controller"] = e.options.controller;
   j["trajectory"] = e.options.trajectory;
@@ -269,13 +265,13 @@ std::vector<EntryResult> run_entries(const Suite& suite, const std::vector<size_
         results[k] = replay_flight(e, suite, registry);
       } else {
         RunOutput out = simulate_run(e.options, registry, platform);
-        results[k].json = Json::parse(out.json);
+        results[k].json = run_json_tree(out);
         results[k].run = std::move(out);
       }
     } catch (const Failure& f) {
       throw Failure(suite.path + ": " + e.options.controller + " on " + e.options.trajectory +
                         ": " + f.what(),
-                    f.code);
+                    f.kind);
     }
   };
   std::function<void(size_t, size_t)> show;

@@ -2,7 +2,7 @@
 // cli_suite_output.cpp — the paper's tables and the report of a suite result (suite_output.hpp).
 #include "suite_output.hpp"
 
-#include "metrics_json.hpp"
+#include <nrtrack/run/metrics_json.hpp>
 #include "subcommand.hpp"
 
 #include <algorithm>
@@ -446,11 +446,7 @@ void write_suite_report_file(const Json& result, const std::vector<ReportInput>&
     }
     rep.sections.push_back(std::move(s));
   }
-  try {
-    plot::write_suite_report(rep, path);
-  } catch (const runlog::LogError& e) {
-    throw Failure(e.what(), kOutputFailed);
-  }
+  plot::write_suite_report(rep, path);
 }
 
 }  // namespace nrtrack::cli

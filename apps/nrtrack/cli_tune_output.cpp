@@ -3,8 +3,8 @@
 #include "tune.hpp"
 #include "tune_output.hpp"
 
-#include "metrics_json.hpp"
-#include "resolve.hpp"
+#include <nrtrack/run/metrics_json.hpp>
+#include <nrtrack/run/resolve.hpp>
 
 #include <nrtrack/plot/tune_plot.hpp>
 #include <nrtrack/runlog/run_log.hpp>
@@ -222,11 +222,7 @@ void write_plot(const Json& r, const std::string& path) {
     }
     svg = plot::tune_curve_svg(c);
   }
-  try {
-    plot::write_tune_plot(svg, title, path);
-  } catch (const runlog::LogError& e) {
-    throw Failure(e.what(), kOutputFailed);
-  }
+  plot::write_tune_plot(svg, title, path);
 }
 
 }  // namespace

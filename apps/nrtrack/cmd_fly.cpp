@@ -5,11 +5,11 @@
 // the watchdog and the faults that stop the setpoints and command hold or land (docs/fly.md).
 #include "dds_link.hpp"
 #include "fly_safety.hpp"
-#include "metrics_json.hpp"
-#include "option_numbers.hpp"
-#include "parallel_runs.hpp"
-#include "resolve.hpp"
-#include "simulate_run.hpp"
+#include <nrtrack/run/metrics_json.hpp>
+#include <nrtrack/run/option_numbers.hpp>
+#include <nrtrack/run/parallel_runs.hpp>
+#include <nrtrack/run/resolve.hpp>
+#include <nrtrack/run/simulate_run.hpp>
 #include "subcommand.hpp"
 
 #include <nrtrack/dds/link.hpp>
@@ -477,15 +477,11 @@ void run(FlyOptions& o, const Globals& g) {
   if (log.rows() == 0) metrics::mark_undefined(tracking, "no controller step ran: " + stop.reason);
   auto compute = metrics::compute(metrics::solve_times_us(log), 0.0);
   compute.deadline_misses = flight->deadline_misses();
-  try {
-    if (!o.log.empty()) runlog::write_csv(log, o.log);
-    if (!o.plot.empty()) {
-      plot::RunPlotOptions popt;
-      popt.notes.push_back("nrtrack fly: " + stop.kind + " (" + stop.reason + ")");
-      plot::write_run_plot(log, o.plot, popt);
-    }
-  } catch (const runlog::LogError& e) {
-    throw Failure(e.what(), kOutputFailed);
+  if (!o.log.empty()) runlog::write_csv(log, o.log);
+  if (!o.plot.empty()) {
+    plot::RunPlotOptions popt;
+    popt.notes.push_back("nrtrack fly: " + stop.kind + " (" + stop.reason + ")");
+    plot::write_run_plot(log, o.plot, popt);
   }
 
   JsonWriter j;

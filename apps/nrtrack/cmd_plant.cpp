@@ -5,10 +5,10 @@
 // offboard mode does (docs/fly.md): it needs the offboard heartbeat, honours arm and mode commands,
 // and holds when setpoints stop for longer than the offboard-loss timeout.
 #include "dds_link.hpp"
-#include "option_numbers.hpp"
-#include "parallel_runs.hpp"
-#include "resolve.hpp"
-#include "simulate_run.hpp"
+#include <nrtrack/run/option_numbers.hpp>
+#include <nrtrack/run/parallel_runs.hpp>
+#include <nrtrack/run/resolve.hpp>
+#include <nrtrack/run/simulate_run.hpp>
 #include "subcommand.hpp"
 
 #include <nrtrack/dds/link.hpp>
@@ -403,13 +403,7 @@ void run(PlantOptions& o, const Globals& g) {
   log.metadata["period_s"] = exact_number(1.0 / o.rate_hz);
   log.metadata["nrtrack_version"] = NRTRACK_VERSION;
   log.metadata["events"] = events_object(plant->events());
-  if (!o.log.empty()) {
-    try {
-      runlog::write_csv(log, o.log);
-    } catch (const runlog::LogError& e) {
-      throw Failure(e.what(), kOutputFailed);
-    }
-  }
+  if (!o.log.empty()) runlog::write_csv(log, o.log);
   JsonWriter j;
   j.begin_object()
       .field("vehicle", v.name())

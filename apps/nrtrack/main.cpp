@@ -2,7 +2,7 @@
 // main.cpp — the `nrtrack` binary: global options, the registered subcommands, and the one place
 // where failures become messages and exit codes.
 #include "subcommand.hpp"
-#include "terminal_text.hpp"
+#include <nrtrack/run/terminal_text.hpp>
 
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
@@ -131,16 +131,22 @@ int run_app(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     // Bad command lines are bad input like any other: one error line, exit 2.
     spdlog::error("{}", parse_error_text(app, e, argc, argv));
-    return kBadInput;
-  } catch (const Failure& e) {
+    return exit_code(nrtrack::ErrorKind::kBadInput);
+  } catch (const nrtrack::plugins::PluginError& e) {
+    // A plugin call that failed (f, a Jacobian, a period): the run failed. Where a plugin refuses
+    // what the user gave, resolve.cpp says so as bad input.
     spdlog::error("{}", e.what());
-    return e.code;
+    return exit_code(nrtrack::ErrorKind::kRunFailed);
+  } catch (const nrtrack::Error& e) {
+    // The one place an error's kind becomes the exit code (README, "Exit codes").
+    spdlog::error("{}", e.what());
+    return exit_code(e.kind);
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
-    return kRunFailed;
+    return exit_code(nrtrack::ErrorKind::kRunFailed);
   } catch (...) {
     spdlog::error("unknown failure");
-    return kRunFailed;
+    return exit_code(nrtrack::ErrorKind::kRunFailed);
   }
   return 0;
 }
@@ -154,7 +160,7 @@ int main(int argc, char** argv) {
   // A table or JSON that did not reach its destination is an output failure, not a success.
   if (!flush_stdout()) {
     spdlog::error("cannot write to standard output: {}", std::strerror(errno));
-    return code ? code : kOutputFailed;
+    return code ? code : exit_code(nrtrack::ErrorKind::kOutput);
   }
   return code;
 }

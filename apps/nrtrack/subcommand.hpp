@@ -7,15 +7,17 @@
 //                                                   nrtrack::cli::Globals& g) { ... }};
 //
 // The setup function adds a CLI11 subcommand to `parent`, declares its options and sets its
-// callback. Callbacks report failure by throwing nrtrack::cli::Failure (message + exit code);
-// main() prints it through spdlog and exits with the code. Any other exception is caught in
-// main() too, so nothing escapes as a crash.
+// callback. Callbacks report failure by throwing nrtrack::Error (cli::Failure: a message and its
+// kind), as the libraries do; main() prints it through spdlog and exits with the kind's code. Any
+// other exception is caught in main() too (exit 1), so nothing escapes as a crash.
 #pragma once
+
+#include <nrtrack/run/failure.hpp>
+#include <nrtrack/run/resolve.hpp>
 
 #include <CLI/CLI.hpp>
 
 #include <functional>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -28,15 +30,10 @@ struct Globals {
   bool quiet = false;                    // -q
 };
 
-// Exit codes: 1 = the run itself failed (divergence, solver failure), 2 = bad input (files,
-// names, values), 3 = an output could not be written.
-enum ExitCode : int { kRunFailed = 1, kBadInput = 2, kOutputFailed = 3 };
-
-struct Failure : std::runtime_error {
-  Failure(const std::string& message, int exit_code = kBadInput)
-      : std::runtime_error(message), code(exit_code) {}
-  int code;
-};
+// Every plugin on the search path, --plugin-dir first.
+inline std::unique_ptr<plugins::Registry> open_registry(const Globals& globals) {
+  return open_registry(globals.plugin_dirs);
+}
 
 using Setup = std::function<void(CLI::App& parent, Globals& globals)>;
 

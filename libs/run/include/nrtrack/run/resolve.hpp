@@ -3,7 +3,7 @@
 // trajectories, with errors that say what is available and where a bad value was written.
 #pragma once
 
-#include "subcommand.hpp"
+#include "failure.hpp"
 
 #include <nrtrack/config/param_set.hpp>
 #include <nrtrack/plugin_loader/instances.hpp>
@@ -17,9 +17,9 @@
 
 namespace nrtrack::cli {
 
-// Opens every plugin on the search path (--plugin-dir first), each at the best instruction-set
-// level this CPU supports or the one $NRTRACK_ISA names (a bad one is an error).
-std::unique_ptr<plugins::Registry> open_registry(const Globals& globals);
+// Opens every plugin on the search path, `plugin_dirs` (--plugin-dir) first, each at the best
+// instruction-set level this CPU supports or the one $NRTRACK_ISA names (a bad one is an error).
+std::unique_ptr<plugins::Registry> open_registry(const std::vector<std::string>& plugin_dirs);
 
 struct VehicleSetup {
   std::string spec;         // what the user named

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// cli_resolve.cpp — names and files to instances (see resolve.hpp).
+// resolve.cpp — names and files to instances (see resolve.hpp).
 #include "resolve.hpp"
 #include "terminal_text.hpp"
 
@@ -24,8 +24,8 @@ namespace nrtrack::cli {
 
 namespace fs = std::filesystem;
 
-std::unique_ptr<plugins::Registry> open_registry(const Globals& globals) {
-  for (const auto& d : globals.plugin_dirs) {
+std::unique_ptr<plugins::Registry> open_registry(const std::vector<std::string>& plugin_dirs) {
+  for (const auto& d : plugin_dirs) {
     std::error_code ec;
     if (!fs::is_directory(d, ec)) throw Failure("--plugin-dir " + d + ": not a folder");
   }
@@ -36,7 +36,7 @@ std::unique_ptr<plugins::Registry> open_registry(const Globals& globals) {
     throw Failure("NRTRACK_ISA=" + terminal_safe(e.value) + ": " + e.what());
   }
   auto registry = std::make_unique<plugins::Registry>(std::move(isa_preference));
-  registry->load(plugins::Registry::search_path(globals.plugin_dirs));
+  registry->load(plugins::Registry::search_path(plugin_dirs));
   return registry;
 }
 
@@ -64,20 +64,16 @@ bool looks_like_file(const std::string& spec) {
   }
   if (origin == "default")
     throw Failure((path.empty() ? "" : path + ": ") + "key '" + e.key + "' is not set (the plugin's "
-                  "default applies): " + e.what());
-  if (!origin.empty()) throw Failure(origin + ": key '" + e.key + "': " + e.what());
-  throw Failure(e.what());
+                  "default applies): " + e.what(), kBadInput, e.key);
+  if (!origin.empty()) throw Failure(origin + ": key '" + e.key + "': " + e.what(), kBadInput, e.key);
+  throw Failure(e.what(), kBadInput, e.key);  // refused parameters are the user's input
 }
 
 config::ParamSet configured(const nrtrack_plugin& plugin, const std::optional<config::ConfigFile>& file,
                             const std::vector<std::string>& sets, const std::string& sets_option) {
   config::ParamSet params(plugin);
-  try {
-    if (file) params.apply(*file);
-    for (const auto& s : sets) params.set(s, sets_option);
-  } catch (const config::ConfigError& e) {
-    throw Failure(e.what());
-  }
+  if (file) params.apply(*file);
+  for (const auto& s : sets) params.set(s, sets_option);
   return params;
 }
 
@@ -86,14 +82,10 @@ config::ParamSet configured(const nrtrack_plugin& plugin, const std::optional<co
 std::optional<config::ConfigFile> load_config(const std::string& path) {
   std::error_code ec;
   if (fs::is_directory(path, ec)) throw Failure(path + ": is a folder, not a config file");
-  try {
-    auto file = config::ConfigFile::load(path);
-    if (file.entries().empty())
-      throw Failure(path + ": has no keys (an empty config file; give 'plugin: <name>' and its parameters)");
-    return file;
-  } catch (const config::ConfigError& e) {
-    throw Failure(e.what());
-  }
+  auto file = config::ConfigFile::load(path);
+  if (file.entries().empty())
+    throw Failure(path + ": has no keys (an empty config file; give 'plugin: <name>' and its parameters)");
+  return file;
 }
 
 }  // namespace
@@ -172,7 +164,7 @@ ControllerSetup make_controller(const plugins::Registry& registry, const std::st
   try {
     plugin = &registry.find(NRTRACK_KIND_CONTROLLER, plugin_name);
   } catch (const plugins::PluginError& e) {
-    throw Failure(e.what());
+    throw Failure(e.what(), kBadInput);  // a name the user gave; a plugin call failing is a failed run
   }
   if (!plugin->supports(model.vehicle.name()))
     throw Failure("controller '" + plugin_name + "' does not support vehicle '" +
@@ -187,11 +179,7 @@ ControllerSetup make_controller(const plugins::Registry& registry, const std::st
     } else if (shipped) {
       // The vehicle's own defaults for this controller, named as the file in its plugin folder.
       path = "<" + model.vehicle.name() + " plugin>/" + shipped_path;
-      try {
-        file = config::ConfigFile::parse(shipped->text, path);
-      } catch (const config::ConfigError& e) {
-        throw Failure(e.what());
-      }
+      file = config::ConfigFile::parse(shipped->text, path);
       if (!file->plugin().empty() && file->plugin() != plugin_name)
         throw Failure(file->where("plugin") + ": config is for controller '" + file->plugin() +
                       "', not '" + plugin_name + "'");
@@ -278,7 +266,7 @@ std::unique_ptr<trajectory::Trajectory> make_trajectory(const std::string& spec,
     std::string also;
     if (vehicle.plugin)
       for (const auto& n : shipped_trajectories(*vehicle.plugin)) also += (also.empty() ? "" : ", ") + n;
-    if (also.empty() || spec.find_first_of("./") != std::string::npos) throw Failure(e.what());
+    if (also.empty() || spec.find_first_of("./") != std::string::npos) throw;
     throw Failure(std::string(e.what()) + "; vehicle '" + vehicle.vehicle.name() + "' ships: " + also);
   }
 }
@@ -305,13 +293,9 @@ std::vector<double> parse_numbers(const std::string& text, size_t n, const std::
 }
 
 void write_file_atomically(const std::string& path, const std::string& text) {
-  try {
-    runlog::AtomicFile file(path, "file");
-    file.write(text);
-    file.commit();
-  } catch (const runlog::LogError& e) {
-    throw Failure(e.what(), kOutputFailed);
-  }
+  runlog::AtomicFile file(path, "file");
+  file.write(text);
+  file.commit();
 }
 
 }  // namespace nrtrack::cli
