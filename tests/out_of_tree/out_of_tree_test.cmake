@@ -34,7 +34,9 @@ endif()
 execute_process(COMMAND ${CMAKE_COMMAND} -E env NRTRACK_ISA=baseline
                         ${WORK}/prefix/bin/nrtrack plugins --json --plugin-dir ${WORK}/build
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(rc OR NOT out MATCHES "\"name\":\"point_mass\"" OR out MATCHES "\"isa\":\"[^b]")
+# (A native build has no levels: its files say "native".)
+string(REGEX REPLACE "\"isa\":\"(baseline|native)\"" "" other_levels "${out}")
+if(rc OR NOT out MATCHES "\"name\":\"point_mass\"" OR other_levels MATCHES "\"isa\":")
   message(FATAL_ERROR "NRTRACK_ISA=baseline did not load every plugin's baseline file (${rc}): ${out}${err}")
 endif()
 execute_process(COMMAND ${WORK}/prefix/bin/nrtrack --plugin-dir ${WORK}/build model eval

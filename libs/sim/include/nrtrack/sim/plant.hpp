@@ -7,6 +7,7 @@
 
 #include <nrtrack/plugin_loader/instances.hpp>
 #include <nrtrack/runlog/run_log.hpp>
+#include <nrtrack/error.hpp>
 #include <nrtrack/sdk/input_lag.hpp>
 #include <nrtrack/sdk/integrator.hpp>
 #include <nrtrack/sim/simulator.hpp>
@@ -104,9 +105,10 @@ class Plant {
         rk4_(static_cast<int>(z_.size())) {
     // RK4 steps much longer than a lag are unstable (h > 2.78 tau): the lag must outlast the step.
     if (lag_.shortest() < o.plant_step_s)
-      throw std::runtime_error("vehicle '" + v.name() + "': input_lag " + std::to_string(lag_.shortest()) +
-                               " s is shorter than the plant step (" + std::to_string(o.plant_step_s) +
-                               " s); give a shorter --plant-step or a longer lag");
+      throw Error("vehicle '" + v.name() + "': input_lag " + std::to_string(lag_.shortest()) +
+                      " s is shorter than the plant step (" + std::to_string(o.plant_step_s) +
+                      " s); give a shorter --plant-step or a longer lag",
+                  ErrorKind::kBadInput, "input_lag");
     // At rest on the reference's first point unless given.
     double r0[trajectory::kOutputs];
     reference.sample(0.0, r0, nullptr, nullptr);
