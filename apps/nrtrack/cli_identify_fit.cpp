@@ -207,6 +207,11 @@ FitResult fit(const VehicleSetup& base, const Recipe& recipe,
     if (best_delay == fitted_at) break;
     values = minimise(values, best_delay, best);
   }
+  // One more BOBYQA from there: the first run stops at its tolerance in the long valley where the
+  // yaw gain trades against the damping, at a point that moves with the model's last bits (a
+  // held-out refit came out at 2.36 on one instruction-set level, 2.81 on the others); restarted,
+  // every level lands on the same minimum.
+  values = minimise(values, best_delay, best);
   result.values = values;
   result.delay_s = best_delay;
   result.cost_fitted = best;

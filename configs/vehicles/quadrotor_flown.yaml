@@ -1,7 +1,7 @@
 # quadrotor identified from 19 flights: nrtrack identify --suite paper-quadrotor --vehicle
 #     quadrotor_hw (docs/identify.md), output-error windows of 2 s every 1 s.
 #   mass 2.2 kg (nominal 1.75)
-#   input_lag[0] 0.0115 s (nominal 0)
+#   input_lag[0] 0.0398 s (nominal 0)
 #   command delay 0.05 s: not a parameter of the model; fly it with --input-delay 50
 #   held nominal: delay: the flights cannot tell the command delay from the lags: delay and lags fit
 #     alike at 0.08 + 0, 0.06 + 0.035 and 0.1 + 0.01 s; the delay is held at the twins' stated 50 ms
@@ -19,4 +19,4 @@ mass: 2.2
 g: 9.806
 input_lower: [0, -3.8397, -3.8397, -3.4907]
 input_upper: [27, 3.8397, 3.8397, 3.4907]
-input_lag: [0.0115, 0, 0, 0]
+input_lag: [0.0398, 0, 0, 0]
