@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <thread>
 
 namespace {
 
@@ -206,11 +207,17 @@ TEST(ProcessorInTheLoop, TheProcessGroupEndsWithASuccessfulRun) {
   ASSERT_EQ(r.code, 0) << r.text;
   const std::string pid = read_text(pid_file).substr(0, read_text(pid_file).find('\n'));
   ASSERT_FALSE(pid.empty());
-  // Killed before nrtrack returned: gone, or a zombie its new parent has not reaped yet.
-  const std::string stat = read_text("/proc/" + pid + "/stat");
-  const auto state = stat.find(") ");
-  EXPECT_TRUE(stat.empty() || (state != std::string::npos && stat[state + 2] == 'Z'))
-      << "the PIL's child " << pid << " outlived the run: " << stat;
+  // Killed before nrtrack returned: gone, or a zombie its new parent has not reaped yet. SIGKILL
+  // is sent before nrtrack returns, but a loaded kernel may take a moment to finish the exit: wait
+  // up to 2 s for it (a child that outlived the run would still be sleeping then).
+  auto ended = [&](std::string& stat) {
+    stat = read_text("/proc/" + pid + "/stat");
+    const auto state = stat.find(") ");
+    return stat.empty() || (state != std::string::npos && stat[state + 2] == 'Z');
+  };
+  std::string stat;
+  for (int i = 0; i < 100 && !ended(stat); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  EXPECT_TRUE(ended(stat)) << "the PIL's child " << pid << " outlived the run: " << stat;
 }
 
 TEST(ProcessorInTheLoop, SilenceTimesOutAndEndsTheProcess) {
